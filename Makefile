@@ -1,0 +1,33 @@
+# `make book` and `make test` each set up .venv from environment.txt on a fresh clone.
+PYTHON ?= python3
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+.PHONY: setup figures book test lint clean
+
+setup: $(STAMP)
+
+$(STAMP): environment.txt pyproject.toml
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --disable-pip-version-check -r environment.txt
+	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	touch $(STAMP)
+
+figures: $(STAMP)
+	$(PY) -m repro figures
+
+# -W: a Sphinx warning fails the build; -n: nitpicky references; --keep-going: list them all.
+# execute.raise_on_error in book/_config.yml makes a notebook that raises fail it too.
+book: figures
+	$(VENV)/bin/jupyter-book build book --all -W -n --keep-going
+
+lint: $(STAMP)
+	$(VENV)/bin/ruff check src tests
+
+test: figures lint
+	$(PY) -m pytest tests
+	$(PY) -m pytest --nbval --nbval-current-env -p no:cacheprovider book
+
+clean:
+	rm -rf book/_build

@@ -1,0 +1,137 @@
+"""Command line: ``python -m repro figures | table1 | design | force``.
+
+The JSON keys printed here are a public interface (documented in the README);
+bad input ends with a one-line reason on stderr and exit status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+from repro.data import takuma_parameters
+from repro.errors import ReproError
+from repro.statics import STATICS
+
+EXIT_BAD_INPUT = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line, not usage plus message."""
+
+    def error(self, message):  # noqa: D102 - argparse's hook
+        raise ReproError(f"{self.prog}: {message}")
+
+
+def _figures(args) -> dict:
+    from repro.plotting import FIGURES, save
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for name, make in FIGURES.items():
+        save(make(), out / name)
+        written.append(str(out / name))
+    print("\n".join(written))
+    return {}
+
+
+def _table1(args) -> None:
+    from repro.takuma import table1
+
+    frame = table1()
+    sys.stdout.write(frame.to_csv(index=False, float_format="%.6g", lineterminator="\n"))
+
+
+def _design(args) -> None:
+    from repro.design import construct
+    from repro.takuma import table_coordinates
+
+    params = takuma_parameters()
+    design = construct(
+        params,
+        (args.fx, args.fy),
+        tension=args.tension,
+        statics=args.statics,
+        p1_along_t1=args.p1_along_t1,
+    )
+    knee, hip = table_coordinates(params, design.points)
+    p1_distance = float((design.points[1] - design.points[0]) @ design.t1.direction)
+    _print_json(
+        {
+            "statics": design.statics,
+            "fx": float(design.force[0]),
+            "fy": float(design.force[1]),
+            "tension": design.tension,
+            "knee": knee.tolist(),
+            "hip": hip.tolist(),
+            "radii_mm": (design.radii * 1e3).tolist(),
+            "moment_arms_mm": (design.arms * 1e3).tolist(),
+            "p1_along_t1": p1_distance,
+        }
+    )
+
+
+def _force(args) -> None:
+    from repro.statics import forward_force
+    from repro.takuma import routing_points
+
+    params = takuma_parameters()
+    tension = params.tension if args.tension is None else args.tension
+    points = routing_points(params, args.knee, args.hip)
+    wrench = forward_force(points, params.jump_posture, params.lengths, tension, args.statics)
+    _print_json(
+        {
+            "statics": args.statics,
+            "tension": tension,
+            "fx": wrench.fx,
+            "fy": wrench.fy,
+            "residual": wrench.moment,
+            "cop_m": wrench.cop if np.isfinite(wrench.cop) else None,
+        }
+    )
+
+
+def _print_json(payload: dict) -> None:
+    print(json.dumps(payload, indent=2, allow_nan=False))
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="python -m repro", description=__doc__.splitlines()[0])
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    figures = commands.add_parser("figures", help="regenerate every figure into figures/")
+    figures.add_argument("--out", default=str(Path(__file__).resolve().parents[2] / "figures"))
+    figures.set_defaults(run=_figures)
+
+    commands.add_parser("table1", help="Table 1 recomputed, as CSV").set_defaults(run=_table1)
+
+    design = commands.add_parser("design", help="pulley positions for a desired toe force (JSON)")
+    design.add_argument("--fx", type=float, required=True, help="toe force along Xk [N]")
+    design.add_argument("--fy", type=float, required=True, help="toe force along Yk [N], negative pushes down")
+    design.add_argument("--tension", type=float, default=None, help="wire tension [N] (default: the paper's)")
+    design.add_argument("--statics", choices=STATICS, default="paper")
+    design.add_argument("--p1-along-t1", type=float, default=None, help="distance of P1 from P0 along t1 [m]")
+    design.set_defaults(run=_design)
+
+    force = commands.add_parser("force", help="toe force of a routing (JSON)")
+    force.add_argument("--knee", type=float, nargs=2, required=True, metavar=("XK", "YK"))
+    force.add_argument("--hip", type=float, nargs=2, required=True, metavar=("XH", "YH"))
+    force.add_argument("--tension", type=float, default=None)
+    force.add_argument("--statics", choices=STATICS, default="paper")
+    force.set_defaults(run=_force)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    try:
+        args = build_parser().parse_args(argv)
+        args.run(args)
+    except ReproError as exc:
+        print(f"error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    return 0

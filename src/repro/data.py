@@ -1,0 +1,199 @@
+"""Loading and validating the papers' numbers from ``data/``.
+
+Every file is a CSV whose first lines are ``# key: value`` provenance comments
+(``paper``, ``source``, ``page``), followed by a header whose column names end in
+their unit (``_m``, ``_mm``, ``_n``, ``_rad``, ``_pct``) unless the column is a
+label or a count.  Each file has a schema here; a file that breaks it raises
+:class:`repro.errors.DataFileError` naming the file, the line and the column.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from repro.errors import DataFileError
+from repro.monopod import MonopodParameters
+
+#: The repository's ``data/`` folder (the package is installed in editable mode).
+DATA_DIR = Path(__file__).resolve().parents[2] / "data"
+
+PROVENANCE_KEYS = ("paper", "source", "page")
+
+
+@dataclass(frozen=True)
+class Column:
+    """One column of a schema: its type (``float``, ``int``, ``str``), its range, and
+    whether a cell may be left empty (read as NaN)."""
+
+    kind: type = float
+    low: float = -math.inf
+    high: float = math.inf
+    optional: bool = False
+
+
+SCHEMAS: dict[str, dict[str, Column]] = {
+    "takuma2020_parameters.csv": {"name": Column(str), "value": Column(float), "unit": Column(str)},
+    "takuma2020_table1.csv": {
+        "fy_n": Column(float, -100, 0),
+        "c1_mm": Column(float, 0, 1000),
+        "c2_mm": Column(float, 0, 1000),
+        "c3_mm": Column(float, 0, 1000),
+    },
+    "takuma2020_table2.csv": {
+        "desired_fy_n": Column(float, -100, 0),
+        "xk_m": Column(float, -1, 1),
+        "yk_m": Column(float, -1, 1),
+        "xh_m": Column(float, -1, 1),
+        "yh_m": Column(float, -1, 1),
+        "measured_fy_n": Column(float, -100, 0),
+        "fy_rel_error_pct": Column(float, 0, 100),
+    },
+    "takuma2020_table3.csv": {
+        "number": Column(int, 1, 100),
+        "desired_fx_n": Column(float, -100, 100),
+        "desired_fy_n": Column(float, -100, 0),
+        "xi_rad": Column(float, -math.pi, math.pi),
+        "xk_m": Column(float, -1, 1),
+        "yk_m": Column(float, -1, 1),
+        "xh_m": Column(float, -1, 1),
+        "yh_m": Column(float, -1, 1),
+        "measured_fx_n": Column(float, -100, 100),
+        "fx_rel_error_pct": Column(float, 0, 100),
+        "measured_fy_n": Column(float, -100, 0),
+        "fy_rel_error_pct": Column(float, 0, 100),
+    },
+    "takuma2020_fig6.csv": {"panel": Column(str), "fy_n": Column(float, -100, 0)},
+    "takuma2020_jumps.csv": {
+        "trial": Column(str),
+        "designed": Column(int, 0, 1),
+        "desired_fy_n": Column(float, -100, 0, optional=True),
+        "xk_m": Column(float, -1, 1),
+        "yk_m": Column(float, -1, 1),
+        "xh_m": Column(float, -1, 1),
+        "yh_m": Column(float, -1, 1),
+        "knee_path_mm": Column(float, 0, 1000),
+    },
+}
+
+#: Units of the named parameters in ``takuma2020_parameters.csv``.
+PARAMETER_UNITS = {
+    **{f"l{i}": "m" for i in range(1, 5)},
+    "tension": "N",
+    **{f"jump_theta{i}": "rad" for i in range(1, 4)},
+    **{f"reference_theta{i}": "rad" for i in range(1, 4)},
+    "p0_x": "m",
+    "p0_y": "m",
+    "p3_x": "m",
+    "p3_y": "m",
+}
+
+
+def _parse(text: str, column: Column, where: str) -> object:
+    if text.strip() == "":
+        if column.optional:
+            return math.nan
+        raise DataFileError(f"{where}: empty cell")
+    if column.kind is str:
+        return text.strip()
+    try:
+        value = column.kind(text)
+    except ValueError as exc:
+        raise DataFileError(f"{where}: {text!r} is not a valid {column.kind.__name__}") from exc
+    if not math.isfinite(value):
+        raise DataFileError(f"{where}: {text!r} is not finite")
+    if not column.low <= value <= column.high:
+        raise DataFileError(f"{where}: {value} is outside the range [{column.low}, {column.high}]")
+    return value
+
+
+def read_table(path: Path | str, schema: dict[str, Column] | None = None) -> pd.DataFrame:
+    """Read one data file, check it against its schema and return it as a DataFrame.
+
+    The provenance comments are kept in ``frame.attrs["provenance"]``.
+    """
+    path = Path(path)
+    schema = SCHEMAS.get(path.name) if schema is None else schema
+    if schema is None:
+        raise DataFileError(f"{path}: no schema is known for this file")
+    try:
+        lines = path.read_text(encoding="utf-8").splitlines()
+    except OSError as exc:
+        raise DataFileError(f"{path}: cannot be read ({exc.strerror})") from exc
+    provenance: dict[str, str] = {}
+    body_start = 0
+    for number, line in enumerate(lines, start=1):
+        if not line.startswith("#"):
+            body_start = number - 1
+            break
+        key, sep, value = line[1:].partition(":")
+        if not sep:
+            raise DataFileError(f"{path}, line {number}: a comment line must read '# key: value'")
+        provenance[key.strip()] = value.strip()
+    else:
+        raise DataFileError(f"{path}: no header line after the comments")
+    missing = [key for key in PROVENANCE_KEYS if key not in provenance]
+    if missing:
+        raise DataFileError(f"{path}: provenance comment(s) missing: {', '.join(missing)}")
+    rows = list(csv.reader(lines[body_start:]))
+    header = rows[0]
+    if header != list(schema):
+        raise DataFileError(f"{path}, line {body_start + 1}: header {header} differs from the expected {list(schema)}")
+    if len(rows) < 2:
+        raise DataFileError(f"{path}: no data rows")
+    records = []
+    for offset, row in enumerate(rows[1:], start=body_start + 2):
+        if len(row) != len(header):
+            raise DataFileError(f"{path}, line {offset}: {len(row)} cells where the header has {len(header)}")
+        records.append(
+            [
+                _parse(cell, column, f"{path}, line {offset}, column '{name}'")
+                for cell, (name, column) in zip(row, schema.items())
+            ]
+        )
+    frame = pd.DataFrame(records, columns=header)
+    frame.attrs["provenance"] = provenance
+    frame.attrs["file"] = path.name
+    return frame
+
+
+def load(name: str) -> pd.DataFrame:
+    """Read ``data/<name>`` (e.g. ``"takuma2020_table1.csv"``) with its schema."""
+    return read_table(DATA_DIR / name)
+
+
+def takuma_parameters(path: Path | str | None = None) -> MonopodParameters:
+    """The monopod's parameters from ``data/takuma2020_parameters.csv``."""
+    path = DATA_DIR / "takuma2020_parameters.csv" if path is None else Path(path)
+    frame = read_table(path, SCHEMAS["takuma2020_parameters.csv"])
+    names = list(frame["name"])
+    for name in PARAMETER_UNITS:
+        if names.count(name) != 1:
+            raise DataFileError(f"{path}: parameter '{name}' must appear exactly once, found {names.count(name)}")
+    unknown = sorted(set(names) - set(PARAMETER_UNITS))
+    if unknown:
+        raise DataFileError(f"{path}: unknown parameter(s) {unknown}")
+    values = {}
+    for line, (name, value, unit) in enumerate(frame.itertuples(index=False), start=len(frame.attrs["provenance"]) + 2):
+        if unit != PARAMETER_UNITS[name]:
+            raise DataFileError(f"{path}, line {line}, column 'unit': '{name}' must be in {PARAMETER_UNITS[name]}, got {unit!r}")
+        values[name] = value
+    return MonopodParameters(
+        lengths=tuple(values[f"l{i}"] for i in range(1, 5)),
+        tension=values["tension"],
+        jump_posture=tuple(values[f"jump_theta{i}"] for i in range(1, 4)),
+        reference_posture=tuple(values[f"reference_theta{i}"] for i in range(1, 4)),
+        p0_k=(values["p0_x"], values["p0_y"]),
+        p3_k=(values["p3_x"], values["p3_y"]),
+    )
+
+
+def check_relative_errors(frame: pd.DataFrame, desired: str, measured: str, error: str) -> np.ndarray:
+    """The paper's relative errors recomputed from its own desired and measured
+    columns, in percent (to compare with ``error``)."""
+    return 100 * np.abs(frame[measured] - frame[desired]) / np.abs(frame[desired])

@@ -1,0 +1,145 @@
+"""Figures of the book.  Each function returns a matplotlib ``Figure``; the CLI
+(``python -m repro figures``) and the notebooks decide where it goes.
+
+Drawings are in Σk (the toe at the origin, the foot along +Xk): with the foot
+flat on the ground that is the world as the robot stands in it.
+"""
+
+from __future__ import annotations
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+import numpy as np  # noqa: E402
+from matplotlib.figure import Figure  # noqa: E402
+
+from repro.data import load, takuma_parameters  # noqa: E402
+from repro.design import Design, construct  # noqa: E402
+from repro.monopod import MonopodParameters, joint_positions, sigma0_to_sigma_k  # noqa: E402
+from repro.takuma import table1  # noqa: E402
+
+WIRE_COLOUR = "#c0392b"
+LINK_COLOUR = "#2c3e50"
+CIRCLE_COLOURS = ("#2980b9", "#27ae60", "#8e44ad")
+
+
+def _draw_leg(ax, params: MonopodParameters, theta) -> None:
+    top = sigma0_to_sigma_k(np.zeros(2), theta, params.lengths)
+    joints = sigma0_to_sigma_k(joint_positions(theta, params.lengths), theta, params.lengths)
+    chain = np.vstack((top, joints))
+    ax.plot(chain[:, 0], chain[:, 1], "-", color=LINK_COLOUR, lw=4, solid_capstyle="round", zorder=2)
+    ax.plot(joints[:3, 0], joints[:3, 1], "o", color="white", mec=LINK_COLOUR, mew=2, ms=7, zorder=3)
+    for name, point in zip(("J1", "J2", "J3"), joints[:3]):
+        ax.annotate(name, point, xytext=(6, -12), textcoords="offset points", fontsize=9, color=LINK_COLOUR)
+    ax.axhline(0.0, color="0.6", lw=1, zorder=0)
+
+
+def _line_through(ax, point, direction, span, **style) -> None:
+    ends = np.array([point - span * direction, point + span * direction])
+    ax.plot(ends[:, 0], ends[:, 1], **style)
+
+
+def draw_design(ax, design: Design, params: MonopodParameters, *, labels: bool = True) -> None:
+    """Draw a construction on ``ax``: leg, circles Ci, tangents t1–t3, wire and pulleys."""
+    theta, lengths = design.theta, params.lengths
+    _draw_leg(ax, params, theta)
+    to_k = lambda p: sigma0_to_sigma_k(p, theta, lengths)  # noqa: E731
+    rotation = lambda d: d @ np.array([[np.sin(theta.sum()), np.cos(theta.sum())], [-np.cos(theta.sum()), np.sin(theta.sum())]])  # noqa: E731
+    angles = np.linspace(0, 2 * np.pi, 200)
+    for i, (joint, radius) in enumerate(zip(to_k(design.joints), design.radii)):
+        ax.plot(joint[0] + radius * np.cos(angles), joint[1] + radius * np.sin(angles), color=CIRCLE_COLOURS[i], lw=1.2)
+        if labels:
+            ax.annotate(f"C{i + 1}", joint + radius * np.array([0.75, 0.75]), fontsize=9, color=CIRCLE_COLOURS[i])
+    for name, line in (("t1", design.t1), ("t2", design.t2), ("t3", design.t3)):
+        point, direction = to_k(line.point), rotation(line.direction)
+        _line_through(ax, point, direction, 0.25, color="0.45", lw=0.8, ls="--", zorder=1)
+    wire = to_k(design.points)
+    ax.plot(wire[:, 0], wire[:, 1], "-", color=WIRE_COLOUR, lw=1.6, zorder=4)
+    ax.plot(wire[:, 0], wire[:, 1], "s", color=WIRE_COLOUR, ms=5, zorder=5)
+    if labels:
+        for i, point in enumerate(wire):
+            ax.annotate(f"P{i}", point, xytext=(-16, 4), textcoords="offset points", fontsize=9, color=WIRE_COLOUR)
+    ax.set_aspect("equal")
+    ax.set_xlim(-0.12, 0.10)
+    ax.set_ylim(-0.02, 0.32)
+    ax.set_xlabel("$X_k$ [m]")
+    ax.set_ylabel("$Y_k$ [m]")
+
+
+def figure_construction(params: MonopodParameters | None = None, fy: float = -7.0, statics: str = "paper") -> Figure:
+    """Fig. 3: the circles Ci and the tangent lines ti of one construction."""
+    params = takuma_parameters() if params is None else params
+    design = construct(params, (0.0, fy), statics=statics)
+    fig, ax = plt.subplots(figsize=(4.5, 5.5))
+    draw_design(ax, design, params)
+    ax.set_title(f"Construction, $F_y$ = {fy:g} N, {statics} statics", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def figure_force_panels(params: MonopodParameters | None = None, statics: str = "paper") -> Figure:
+    """Fig. 6 a–c: the construction for the vertical forces of the paper's Fig. 6."""
+    params = takuma_parameters() if params is None else params
+    panels = load("takuma2020_fig6.csv")
+    fig, axes = plt.subplots(1, len(panels), figsize=(11, 5), sharey=True)
+    for ax, (_, panel) in zip(axes, panels.iterrows()):
+        # Fig. 6 shows every force, so the link margin is lifted here; the chapter reports the gaps.
+        draw_design(ax, construct(params, (0.0, panel["fy_n"]), statics=statics, margin=np.inf), params)
+        ax.set_title(f"({panel['panel']}) $F_y$ = {panel['fy_n']:g} N", fontsize=10)
+    fig.suptitle(f"Circles $C_i$ and tangents $t_i$ ({statics} statics, T = {params.tension:g} N)", fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def figure_p1_family(params: MonopodParameters | None = None, fy: float = -6.8, statics: str = "paper", count: int = 7) -> Figure:
+    """The family of designs for one force as P1 slides along t1 (step 6-1)."""
+    params = takuma_parameters() if params is None else params
+    reference = construct(params, (0.0, fy), statics=statics)
+    s0 = float((reference.points[1] - reference.points[0]) @ reference.t1.direction)
+    fig, ax = plt.subplots(figsize=(4.5, 5.5))
+    draw_design(ax, reference, params)
+    theta, lengths = reference.theta, params.lengths
+    for s in np.linspace(0.5 * s0, 1.5 * s0, count):
+        try:
+            design = construct(params, (0.0, fy), statics=statics, p1_along_t1=s, margin=np.inf)
+        except ValueError:
+            continue  # a position with no admissible t2 leaves a gap in the family
+        wire = sigma0_to_sigma_k(design.points, theta, lengths)
+        ax.plot(wire[:, 0], wire[:, 1], "-", color=WIRE_COLOUR, lw=0.7, alpha=0.5)
+        ax.plot(wire[1:3, 0], wire[1:3, 1], "o", color=WIRE_COLOUR, ms=3, alpha=0.7)
+    ax.set_title(f"P1 along $t_1$, $F_y$ = {fy:g} N ({statics})", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def figure_table1(params: MonopodParameters | None = None) -> Figure:
+    """Table 1: radii recomputed from Eq. (5) with the stated parameters against the printed ones."""
+    frame = table1(params)
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for i, colour in enumerate(CIRCLE_COLOURS, start=1):
+        ax.plot(frame["fy_n"], frame[f"c{i}_mm"], "-", color=colour, label=f"$C_{i}$ recomputed")
+        ax.plot(frame["fy_n"], frame[f"c{i}_paper_mm"], "o", color=colour, mfc="none", label=f"$C_{i}$ printed")
+    ax.set_xlabel("$F_y$ [N]")
+    ax.set_ylabel("radius [mm]")
+    ax.legend(fontsize=8, ncol=2)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+#: Every figure of ``python -m repro figures``: file name → function.
+FIGURES = {
+    "fig3_construction.png": figure_construction,
+    "fig6_force_panels.png": figure_force_panels,
+    "fig6_force_panels_wire.png": lambda: figure_force_panels(statics="wire"),
+    "p1_family.png": figure_p1_family,
+    "p1_family_wire.png": lambda: figure_p1_family(statics="wire"),
+    "table1_radii.png": figure_table1,
+}
+
+
+def save(fig: Figure, path) -> None:
+    """Write ``fig`` as a PNG without the metadata that would change between runs."""
+    fig.savefig(path, dpi=120, metadata={"Software": None})
+    plt.close(fig)

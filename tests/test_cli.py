@@ -1,0 +1,59 @@
+import csv
+import io
+import json
+
+import pytest
+
+from repro.cli import main
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_table1_csv(capsys):
+    code, out, _ = run(capsys, "table1")
+    assert code == 0
+    rows = list(csv.reader(io.StringIO(out)))
+    assert rows[0] == "fy_n,c1_mm,c2_mm,c3_mm,c1_paper_mm,c2_paper_mm,c3_paper_mm,c1_rel_err,c2_rel_err,c3_rel_err".split(",")
+    assert len(rows) == 10
+
+
+@pytest.mark.parametrize("statics", ["paper", "wire"])
+def test_design_fed_back_into_force(capsys, statics):
+    code, out, _ = run(capsys, "design", "--fx", "0.3", "--fy", "-6", "--statics", statics)
+    assert code == 0
+    design = json.loads(out)
+    assert {"knee", "hip", "radii_mm", "statics"} <= set(design)
+    code, out, _ = run(
+        capsys, "force", "--knee", *map(repr, design["knee"]), "--hip", *map(repr, design["hip"]), "--statics", statics
+    )
+    assert code == 0
+    force = json.loads(out)
+    assert {"fx", "fy", "residual", "statics"} <= set(force)
+    assert abs(force["fx"] - 0.3) < 1e-9 and abs(force["fy"] + 6.0) < 1e-9 and abs(force["residual"]) < 1e-9
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ("design", "--fx", "0", "--fy", "nan"),
+        ("design", "--fx", "0", "--fy", "-6.8", "--tension", "0"),
+        ("design", "--fx", "0", "--fy", "-60"),
+        ("design", "--fx", "zero", "--fy", "-6"),
+        ("design", "--fy", "-6"),
+        ("force", "--knee", "0", "--hip", "0", "0"),
+        ("force", "--knee", "inf", "0", "--hip", "0", "0"),
+        ("force", "--knee", "-0.01", "0.09", "--hip", "-0.03", "0.23", "--statics", "magic"),
+        ("bogus",),
+        (),
+    ],
+)
+def test_bad_arguments_give_one_line(capsys, argv):
+    code, out, err = run(capsys, *argv)
+    assert code == 2
+    assert out == ""
+    assert len(err.strip().splitlines()) == 1 and err.startswith("error: ")
+    assert "Traceback" not in err
