@@ -27,7 +27,7 @@ lint: $(STAMP)
 
 test: figures lint
 	$(PY) -m pytest tests
-	$(PY) -m pytest --nbval --nbval-current-env -p no:cacheprovider book
+	$(PY) -m pytest --nbval --nbval-current-env -p no:cacheprovider --ignore=book/_build book
 
 clean:
 	rm -rf book/_build

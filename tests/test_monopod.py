@@ -78,7 +78,9 @@ def test_points_on_the_foot_keep_their_sigma_k_coordinates(theta_a, theta_b):
 
 def test_carrying_the_trunk_point_keeps_its_distance_to_the_hip(params, jump):
     p0 = carry_k(params.p0_k, TRUNK, params.reference_posture, jump, params.lengths)
-    hip_ref = sigma0_to_sigma_k(joint_positions(params.reference_posture, params.lengths)[0], params.reference_posture, params.lengths)
+    hip_ref = sigma0_to_sigma_k(
+        joint_positions(params.reference_posture, params.lengths)[0], params.reference_posture, params.lengths
+    )
     hip_jump = sigma0_to_sigma_k(joint_positions(jump, params.lengths)[0], jump, params.lengths)
     assert np.isclose(np.hypot(*(p0 - hip_jump)), np.hypot(*(np.asarray(params.p0_k) - hip_ref)))
 

@@ -151,10 +151,7 @@ def read_table(path: Path | str, schema: dict[str, Column] | None = None) -> pd.
         if len(row) != len(header):
             raise DataFileError(f"{path}, line {offset}: {len(row)} cells where the header has {len(header)}")
         records.append(
-            [
-                _parse(cell, column, f"{path}, line {offset}, column '{name}'")
-                for cell, (name, column) in zip(row, schema.items())
-            ]
+            [_parse(cell, column, f"{path}, line {offset}, column '{name}'") for cell, (name, column) in zip(row, schema.items())]
         )
     frame = pd.DataFrame(records, columns=header)
     frame.attrs["provenance"] = provenance

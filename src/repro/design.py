@@ -168,8 +168,9 @@ def _close(setup: _Setup, pivot_name: str, distance: float, margin: float) -> De
     _check_on_links(points, setup.joints, margin)
     p1, p2 = points[1], points[2]
     wire_t2 = Line(p1, (p2 - p1) / np.hypot(*(p2 - p1)))
-    return Design(setup.theta, setup.statics, setup.force, setup.tension, setup.arms, points, setup.joints,
-                  setup.t1, wire_t2, setup.t3)
+    return Design(
+        setup.theta, setup.statics, setup.force, setup.tension, setup.arms, points, setup.joints, setup.t1, wire_t2, setup.t3
+    )
 
 
 #: Range (m from P0 along t1) and grid step searched for the default position of P1.

@@ -110,9 +110,7 @@ def moment_arms(points, joints) -> np.ndarray:
     p = np.asarray(points, dtype=float)
     j = np.asarray(joints, dtype=float)
     names = ("P1 and P0", "P2 and P1", "P3 and P2")
-    return np.array(
-        [cross(p[i] - j[i - 1], unit(p[i - 1] - p[i], f"segment between {names[i - 1]}")) for i in (1, 2, 3)]
-    )
+    return np.array([cross(p[i] - j[i - 1], unit(p[i - 1] - p[i], f"segment between {names[i - 1]}")) for i in (1, 2, 3)])
 
 
 def eq2_torques_as_printed(points, joints, tension) -> np.ndarray:

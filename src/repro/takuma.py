@@ -81,7 +81,9 @@ def printed_force(params, knee_k, hip_k, statics: str, tension=None, reading: st
 # ---------------------------------------------------------------- Table 1
 
 
-def circle_radii(fy, params: MonopodParameters, *, tension=None, theta=None, lengths=None, xi=np.pi / 2, statics="paper") -> np.ndarray:
+def circle_radii(
+    fy, params: MonopodParameters, *, tension=None, theta=None, lengths=None, xi=np.pi / 2, statics="paper"
+) -> np.ndarray:
     """Radii |Ri| (m) of C1, C2, C3 for a vertical force ``fy`` (Table 1's recipe).
 
     ``paper`` follows Eq. (5) (Eq. 4 at ξ = π/2 with K = −F/T and F = Fy, as the
@@ -162,7 +164,12 @@ def table1_hypotheses(params: MonopodParameters | None = None) -> list[Hypothesi
         ("foot length", "l4 fitted", [lengths0[3]], lambda x: {"lengths": np.r_[lengths0[:3], x[0]]}),
         ("direction", "ξ fitted", [np.pi / 2], lambda x: {"xi": x[0]}),
         ("posture", "θ2, θ3 fitted", list(theta0[1:]), lambda x: {"theta": posture(*x)}),
-        ("tension + ankle", "T and θ3 fitted", [params.tension, theta0[2]], lambda x: {"tension": x[0], "theta": posture(t3=x[1])}),
+        (
+            "tension + ankle",
+            "T and θ3 fitted",
+            [params.tension, theta0[2]],
+            lambda x: {"tension": x[0], "theta": posture(t3=x[1])},
+        ),
         (
             "tension + posture",
             "T, θ2 and θ3 fitted",
@@ -188,9 +195,7 @@ def table1_hypotheses(params: MonopodParameters | None = None) -> list[Hypothesi
                 fitted.update({f"l{i + 1}": float(v) for i, v in enumerate(value) if v != lengths0[i]})
             elif key != "statics":
                 fitted[key] = float(value)
-        in_rounding = all(
-            abs(fitted[f"theta{i}"] - theta0[i - 1]) <= 0.005 + 1e-12 for i in (2, 3) if f"theta{i}" in fitted
-        )
+        in_rounding = all(abs(fitted[f"theta{i}"] - theta0[i - 1]) <= 0.005 + 1e-12 for i in (2, 3) if f"theta{i}" in fitted)
         results.append(
             Hypothesis(
                 name,
@@ -361,6 +366,76 @@ def construction_gaps(params: MonopodParameters | None = None, statics: str = "p
                 "designed_hip_mm": np.round(hip_d * 1e3, 1),
                 "hip_gap_mm": float(np.hypot(*(hip_d - row["hip"])) * 1e3),
                 "knee_gap_mm": float(np.hypot(*(knee_d - row["knee"])) * 1e3),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def rounding_table(params: MonopodParameters | None = None) -> pd.DataFrame:
+    """How much the 1 cm rounding of the printed positions can move the predicted force.
+
+    For every printed routing and statics: Fy at the printed position, the range of
+    Fy over the ±5 mm box each printed coordinate stands for, and the largest
+    |∂Fy/∂coordinate| in N per mm.
+    """
+    params = takuma_parameters() if params is None else params
+    rows = []
+    step = 1e-6
+    for _, row in printed_routings().iterrows():
+        for statics in STATICS:
+            base = printed_force(params, row["knee"], row["hip"], statics)
+            low, high = rounding_spread(params, row["knee"], row["hip"], statics)
+            slopes = []
+            for index in range(4):
+                delta = np.zeros(4)
+                delta[index] = step
+                moved = printed_force(params, row["knee"] + delta[:2], row["hip"] + delta[2:], statics)
+                slopes.append(abs(moved.fy - base.fy) / (step * 1e3))
+            rows.append(
+                {
+                    "table": row["table"],
+                    "row": row["row"],
+                    "statics": statics,
+                    "desired_fy_n": row["desired_fy_n"],
+                    "fy_n": base.fy,
+                    "fy_low_n": low[1],
+                    "fy_high_n": high[1],
+                    "max_dfy_per_mm": max(slopes),
+                    "desired_in_range": bool(low[1] <= row["desired_fy_n"] <= high[1]),
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def eq2_vs_wire_sample(params: MonopodParameters | None = None, count: int = 200, seed: int = 0) -> pd.DataFrame:
+    """Eq. (2) against the wire's virtual work at random postures.
+
+    The routing of the successful jump (Table 2, row 2, as printed) is carried to
+    ``count`` postures drawn uniformly from ±π/2 about the jumping posture; for
+    each, the torques of both models, the finite-difference check of the wire
+    model, and the residual of the explanation "Eq. (2) summed from each joint
+    outwards is the wire's torque".
+    """
+    from repro.monopod import joint_positions
+    from repro.statics import Routing, paper_torques, wire_torques, wire_torques_finite_difference
+
+    params = takuma_parameters() if params is None else params
+    jump = printed_routings().iloc[1]
+    routing = Routing.from_sigma0(routing_points(params, jump["knee"], jump["hip"]), params.jump_posture, params.lengths)
+    rng = np.random.default_rng(seed)
+    outward_sum = np.triu(np.ones((3, 3)))
+    rows = []
+    for theta in np.asarray(params.jump_posture) + rng.uniform(-np.pi / 2, np.pi / 2, size=(count, 3)):
+        points = routing.points(theta)
+        joints = joint_positions(theta, params.lengths)[:3]
+        paper = paper_torques(points, joints, params.tension)
+        wire = wire_torques(points, joints, params.tension)
+        numeric = wire_torques_finite_difference(routing, theta, params.tension)
+        rows.append(
+            {
+                "max_paper_minus_wire_nm": float(np.abs(paper - wire).max()),
+                "max_wire_minus_fd_nm": float(np.abs(wire - numeric).max()),
+                "max_outward_sum_residual_nm": float(np.abs(outward_sum @ paper - wire).max()),
             }
         )
     return pd.DataFrame(rows)
