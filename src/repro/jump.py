@@ -20,7 +20,7 @@ from __future__ import annotations
 import math
 import os
 import tempfile
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pybullet
@@ -79,13 +79,16 @@ class Actuator:
 
 @dataclass(frozen=True)
 class Settings:
-    """Numerical settings of a run (s)."""
+    """Numerical settings of a run: times in s, ``gravity`` in m/s², and
+    ``start_height`` (m) of the sole above the ground at the start (0: standing)."""
 
     timestep: float = 1e-3
     settle_time: float = 0.2
     duration: float = 0.6
     solver_iterations: int = 50
     frame_every: int = 10
+    gravity: float = GRAVITY
+    start_height: float = 0.0
 
     def __post_init__(self):
         for name in ("timestep", "duration"):
@@ -157,6 +160,7 @@ class Trajectory:
     tension: list = field(default_factory=list)
     angular_momentum: list = field(default_factory=list)
     inertia: list = field(default_factory=list)
+    ground_force: list = field(default_factory=list)
     frames: list = field(default_factory=list)
     frame_times: list = field(default_factory=list)
 
@@ -217,7 +221,7 @@ class Monopod:
             deterministicOverlappingPairs=1,
             physicsClientId=c,
         )
-        pybullet.setGravity(0, 0, -GRAVITY, physicsClientId=c)
+        pybullet.setGravity(0, 0, -self.settings.gravity, physicsClientId=c)
         plane = pybullet.createCollisionShape(pybullet.GEOM_PLANE, physicsClientId=c)
         self.ground = pybullet.createMultiBody(0, plane, physicsClientId=c)
         pybullet.changeDynamics(self.ground, -1, lateralFriction=self.body.friction, restitution=0.0, physicsClientId=c)
@@ -243,7 +247,7 @@ class Monopod:
         pitch = math.pi / 2 - phi_foot
         toe_0 = np.array(self._toe_sigma0(theta))
         rot = np.array([[math.cos(pitch), -math.sin(pitch)], [math.sin(pitch), math.cos(pitch)]])
-        top = np.array([0.0, self.body.sole_thickness]) - rot @ toe_0
+        top = np.array([0.0, self.body.sole_thickness + self.settings.start_height]) - rot @ toe_0
         self.initial = (float(top[0]), float(top[1]), pitch, *map(float, theta))
         for joint, value in enumerate(self.initial):
             pybullet.resetJointState(self.robot, joint, value, 0.0, physicsClientId=c)
@@ -268,8 +272,37 @@ class Monopod:
 
     # ------------------------------------------------------------ the run
 
-    def run(self, *, record: bool = True) -> Trajectory:
-        """Settle with the boards, fire, and simulate ``duration``; returns the trajectory."""
+    def ground_force(self) -> tuple[float, float]:
+        """Force (world x, z) that the ground exerts on the robot, from the contacts of
+        the last step."""
+        fx = fz = 0.0
+        for contact in pybullet.getContactPoints(self.robot, self.ground, physicsClientId=self.client):
+            normal, magnitude = contact[7], contact[9]
+            fx += magnitude * normal[0] + contact[10] * contact[11][0] + contact[12] * contact[13][0]
+            fz += magnitude * normal[2] + contact[10] * contact[11][2] + contact[12] * contact[13][2]
+        return fx, fz
+
+    def weld_foot(self) -> int:
+        """Fix the foot to the world where it stands (a foot bolted to a load cell);
+        returns the constraint, whose force :meth:`weld_force` reads."""
+        state = pybullet.getLinkState(self.robot, FOOT_LINK, computeForwardKinematics=1, physicsClientId=self.client)
+        self.weld = pybullet.createConstraint(
+            self.robot, FOOT_LINK, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0], [0, 0, 0], state[4],
+            childFrameOrientation=state[5], physicsClientId=self.client,
+        )  # fmt: skip
+        return self.weld
+
+    def weld_force(self) -> tuple[float, float]:
+        """World (x, z) components of the force the weld carries."""
+        force = pybullet.getConstraintState(self.weld, physicsClientId=self.client)
+        return float(force[0]), float(force[2])
+
+    def run(self, *, record: bool = True, probe=None) -> Trajectory:
+        """Settle with the boards, fire, and simulate ``duration``; returns the trajectory.
+
+        ``probe`` (e.g. :meth:`ground_force` or :meth:`weld_force`) is called every
+        step and its (x, z) result kept in ``ground_force``.
+        """
         c, robot = self.client, self.robot
         settings, actuator = self.settings, self.actuator
         step = pybullet.stepSimulation
@@ -338,6 +371,8 @@ class Monopod:
                 heel_z = az + ac * (heel - l4)
                 trajectory.sole_height.append(min(toe_z, heel_z) - as_ * thickness)
                 trajectory.tension.append(tension)
+                if probe is not None:
+                    trajectory.ground_force.append(probe())
                 if k % settings.frame_every == 0:
                     trajectory.frames.append(((tx, tz), (hx, hz), (kx, kz), (ax, az), (toe_x, toe_z)))
                     trajectory.frame_times.append(time)
@@ -419,3 +454,38 @@ def simulate_jump(params: MonopodParameters, routing_points, **kwargs) -> tuple[
     with Monopod(params, routing_points, **kwargs) as robot:
         trajectory = robot.run()
         return metrics(trajectory, robot.total_mass), trajectory
+
+
+def force_plate(
+    params: MonopodParameters, routing_points, *, mount: str = "welded", average_over: float = 0.2, **kwargs
+) -> tuple[float, float]:
+    """The virtual force plate: trunk clamped at the jumping posture (the paper's Fig. 5).
+
+    ``mount="welded"``: the foot is bolted to a load cell, so the posture cannot
+    change; ``"resting"``: the foot stands on the plate, held only by contact and
+    friction, and may tip.  Returns the force (Fx, Fy) the toe exerts on the plate in
+    the paper's convention (Σk, which is the world frame with the foot flat; Fy < 0
+    pushes down), averaged over the last ``average_over`` s of the run, with the
+    reading at zero tension subtracted (the paper's scale is tared with the robot
+    on it).
+    """
+    if mount not in ("welded", "resting"):
+        raise InvalidInputError(f"mount must be 'welded' or 'resting', got {mount!r}")
+    settings = kwargs.pop("settings", None) or Settings(duration=1.0)
+    actuator = kwargs.pop("actuator", None) or Actuator(tension=params.tension)
+    readings = []
+    for tension in (actuator.tension, None):
+        used = actuator if tension is not None else replace(actuator, tension=1e-12)
+        with Monopod(params, routing_points, clamped=True, settings=settings, actuator=used, **kwargs) as robot:
+            if mount == "welded":
+                robot.weld_foot()
+                trajectory = robot.run(probe=robot.weld_force)
+                sign = 1.0  # the weld's force on the foot is the plate's reaction
+            else:
+                trajectory = robot.run(probe=robot.ground_force)
+                sign = 1.0
+        count = max(1, int(round(average_over / settings.timestep)))
+        readings.append(sign * np.mean(np.asarray(trajectory.ground_force[-count:]), axis=0))
+    reaction = readings[0] - readings[1]
+    # The plate's reaction on the foot is minus the toe's push.
+    return float(-reaction[0]), float(-reaction[1])
