@@ -57,3 +57,27 @@ def test_bad_arguments_give_one_line(capsys, argv):
     assert out == ""
     assert len(err.strip().splitlines()) == 1 and err.startswith("error: ")
     assert "Traceback" not in err
+
+
+def test_jump_json(capsys):
+    code, out, _ = run(capsys, "jump", "--knee", "-0.01", "0.09", "--hip", "-0.03", "0.23", "--json")
+    assert code == 0
+    result = json.loads(out)
+    keys = {"lifted_off", "liftoff_time_s", "apex_rise_m", "drift_m", "push_angle_deg", "spin_deg_s"}
+    assert keys | {"knee_path_mm", "knee_path_angle_deg"} <= set(result)
+    assert result["lifted_off"] is True
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ("jump", "--knee", "0.3", "0.09", "--hip", "-0.03", "0.23"),
+        ("jump", "--knee", "0", "nan", "--hip", "-0.03", "0.23"),
+        ("jump", "--knee", "-0.01", "0.09", "--hip", "-0.03", "0.23", "--tension", "-1"),
+    ],
+)
+def test_bad_jumps_give_one_line(capfd, argv):
+    code = main(list(argv))
+    out, err = capfd.readouterr()
+    assert code == 2 and out == ""
+    assert len(err.strip().splitlines()) == 1 and err.startswith("error: ")

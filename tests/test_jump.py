@@ -1,7 +1,7 @@
 import math
 
 import numpy as np
-import pybullet
+from repro.quiet import pybullet
 import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st

@@ -27,8 +27,8 @@ class _Parser(argparse.ArgumentParser):
         raise ReproError(f"{self.prog}: {message}")
 
 
-def _figures(args) -> dict:
-    from repro.plotting import FIGURES, save
+def _figures(args) -> None:
+    from repro.plotting import FIGURES, jump_figures, save
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -36,8 +36,30 @@ def _figures(args) -> dict:
     for name, make in FIGURES.items():
         save(make(), out / name)
         written.append(str(out / name))
+    written += [str(path) for path in jump_figures(out)]
     print("\n".join(written))
-    return {}
+
+
+def _jump(args) -> None:
+    from repro.jump import Actuator, simulate_jump
+    from repro.plotting import jump_gif
+    from repro.takuma import routing_points
+
+    from repro.design import check_on_links
+    from repro.monopod import joint_positions
+
+    params = takuma_parameters()
+    tension = params.tension if args.tension is None else args.tension
+    points = routing_points(params, args.knee, args.hip)
+    check_on_links(points, joint_positions(params.jump_posture, params.lengths)[:3])
+    result, trajectory = simulate_jump(params, points, actuator=Actuator(tension=tension))
+    if args.gif:
+        jump_gif(trajectory, args.gif, "jump")
+    if args.json:
+        _print_json(result.as_dict())
+    else:
+        for key, value in result.as_dict().items():
+            print(f"{key:22s} {value if value is None or isinstance(value, bool) else f'{value:.4g}'}")
 
 
 def _table1(args) -> None:
@@ -124,6 +146,14 @@ def build_parser() -> argparse.ArgumentParser:
     force.add_argument("--tension", type=float, default=None)
     force.add_argument("--statics", choices=STATICS, default="paper")
     force.set_defaults(run=_force)
+
+    jump = commands.add_parser("jump", help="simulate a jump of a routing in PyBullet")
+    jump.add_argument("--knee", type=float, nargs=2, required=True, metavar=("XK", "YK"))
+    jump.add_argument("--hip", type=float, nargs=2, required=True, metavar=("XH", "YH"))
+    jump.add_argument("--tension", type=float, default=None)
+    jump.add_argument("--json", action="store_true", help="print the metrics as JSON")
+    jump.add_argument("--gif", default=None, metavar="PATH", help="also write an animation")
+    jump.set_defaults(run=_jump)
     return parser
 
 

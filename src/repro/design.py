@@ -91,7 +91,9 @@ def _link_gaps(points, joints) -> float:
     return max(distance_to_segment(points[1], hip, knee), distance_to_segment(points[2], knee, ankle))
 
 
-def _check_on_links(points, joints, margin: float) -> None:
+def check_on_links(points, joints, margin: float = DEFAULT_LINK_MARGIN) -> None:
+    """Raise :class:`PulleyOffLinkError` when P1 or P2 sits farther than ``margin`` (m)
+    from the thigh or the shank."""
     p1, p2 = points[1], points[2]
     hip, knee, ankle = joints
     for name, pulley, start, end in (("P1", p1, hip, knee), ("P2", p2, knee, ankle)):
@@ -165,7 +167,7 @@ def _close(setup: _Setup, pivot_name: str, distance: float, margin: float) -> De
     # Both tangents can pass every sign test (the pulley then sits on the far side of
     # the other line); the one nearer the links is the one a designer would build.
     points = min(candidates, key=lambda candidate: _link_gaps(candidate, setup.joints))
-    _check_on_links(points, setup.joints, margin)
+    check_on_links(points, setup.joints, margin)
     p1, p2 = points[1], points[2]
     wire_t2 = Line(p1, (p2 - p1) / np.hypot(*(p2 - p1)))
     return Design(

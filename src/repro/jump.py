@@ -23,7 +23,8 @@ import tempfile
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-import pybullet
+
+from repro.quiet import pybullet
 
 from repro.errors import InvalidInputError
 from repro.monopod import MonopodParameters
@@ -165,6 +166,10 @@ class Trajectory:
     frame_times: list = field(default_factory=list)
 
 
+def _connect() -> int:
+    return pybullet.connect(pybullet.DIRECT)
+
+
 class Monopod:
     """A PyBullet world with the monopod standing at the jumping posture.
 
@@ -193,7 +198,7 @@ class Monopod:
         if points.shape != (4, 2) or not np.all(np.isfinite(points)):
             raise InvalidInputError(f"routing points must be a finite 4×2 array, got shape {points.shape}")
         self.locals = [tuple(map(float, p)) for p in pulley_locals(params, points, theta)]
-        self.client = pybullet.connect(pybullet.DIRECT)
+        self.client = _connect()
         try:
             self._build(theta)
         except Exception:
@@ -322,11 +327,12 @@ class Monopod:
         thickness = self.body.sole_thickness
         masses, total = self.masses, self.total_mass
         trajectory = Trajectory()
+        velocity = 1 if record else 0
         rest_length = None
         previous_length = None
         steps = int(round(settings.duration / dt))
         for k in range(steps + 1):
-            states = link_states(robot, LEG_LINKS, computeLinkVelocity=1, computeForwardKinematics=1, physicsClientId=c)
+            states = link_states(robot, LEG_LINKS, computeLinkVelocity=velocity, computeForwardKinematics=1, physicsClientId=c)
             frames = []
             for state in states:
                 position, orientation = state[4], state[5]

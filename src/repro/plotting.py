@@ -143,3 +143,138 @@ def save(fig: Figure, path) -> None:
     """Write ``fig`` as a PNG without the metadata that would change between runs."""
     fig.savefig(path, dpi=120, metadata={"Software": None})
     plt.close(fig)
+
+
+# ---------------------------------------------------------------- jumps
+
+ROUTING_COLOURS = {"paper, designed": "#c0392b", "paper, not designed": "#7f8c8d", "wire statics design": "#2980b9"}
+
+
+def _until_apex(trajectory):
+    """Index of the last stick-figure frame up to (and a little after) the apex."""
+    com_z = np.asarray(trajectory.com)[:, 1]
+    apex_time = trajectory.time[int(np.argmax(com_z))]
+    times = np.asarray(trajectory.frame_times)
+    return int(np.searchsorted(times, apex_time)) + 1
+
+
+def figure_jump_frames(trajectories: dict) -> Figure:
+    """Stick figures of each jump from firing to the apex, with the centre-of-mass path."""
+    fig, axes = plt.subplots(1, len(trajectories), figsize=(4 * len(trajectories), 4.8), sharey=True)
+    for ax, (name, trajectory) in zip(np.atleast_1d(axes), trajectories.items()):
+        last = _until_apex(trajectory)
+        frames = trajectory.frames[:last]
+        colours = plt.cm.viridis(np.linspace(0, 1, max(len(frames), 2)))
+        for frame, colour in zip(frames, colours):
+            chain = np.array(frame)
+            ax.plot(chain[:, 0], chain[:, 1], "-o", color=colour, lw=1.2, ms=2.5)
+        com = np.asarray(trajectory.com)
+        apex = int(np.argmax(com[:, 1]))
+        ax.plot(com[: apex + 1, 0], com[: apex + 1, 1], "--", color=ROUTING_COLOURS.get(name, "k"), lw=1.5, label="centre of mass")
+        ax.axhline(0.0, color="0.5", lw=1)
+        ax.set_aspect("equal")
+        ax.set_title(name, fontsize=10)
+        ax.set_xlabel("x [m] (toe →)")
+        ax.set_xlim(-0.12, 0.22)
+        ax.legend(fontsize=8, loc="upper left")
+    np.atleast_1d(axes)[0].set_ylabel("z [m]")
+    fig.suptitle("Firing to apex, every 10 ms (dark → light)", fontsize=11)
+    fig.tight_layout()
+    return fig
+
+
+def jump_gif(trajectory, path, title: str = "") -> None:
+    """Write an animation of one jump (firing to apex and a little after) as a GIF."""
+    from PIL import Image
+
+    images = []
+    com = np.asarray(trajectory.com)
+    last = min(len(trajectory.frames), _until_apex(trajectory) + 8)
+    for index in range(last):
+        fig, ax = plt.subplots(figsize=(3.2, 3.6), dpi=80)
+        chain = np.array(trajectory.frames[index])
+        ax.plot(chain[:, 0], chain[:, 1], "-o", color=LINK_COLOUR, lw=2, ms=3)
+        upto = int(np.searchsorted(trajectory.time, trajectory.frame_times[index])) + 1
+        ax.plot(com[:upto, 0], com[:upto, 1], "--", color=WIRE_COLOUR, lw=1)
+        ax.axhline(0.0, color="0.5", lw=1)
+        ax.set_xlim(-0.12, 0.22)
+        ax.set_ylim(-0.01, 0.42)
+        ax.set_aspect("equal")
+        ax.set_title(f"{title}  t = {trajectory.frame_times[index] * 1e3:.0f} ms", fontsize=8)
+        ax.tick_params(labelsize=6)
+        fig.tight_layout()
+        fig.canvas.draw()
+        images.append(Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[:, :, :3]).quantize(colors=32, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE))
+        plt.close(fig)
+    images[0].save(path, save_all=True, append_images=images[1:], duration=80, loop=0, optimize=False)
+
+
+def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None) -> Figure:
+    """Push direction and apex height over the knee pulley position, with the lines on
+    which each statics says the geometric condition holds."""
+    xs = np.unique(frame["xk_m"])
+    ys = np.unique(frame["yk_m"])
+
+    def grid(column):
+        return frame.pivot(index="yk_m", columns="xk_m", values=column).reindex(index=ys, columns=xs).to_numpy()
+
+    fig, axes = plt.subplots(1, 2, figsize=(10.5, 4.6), sharey=True)
+    panels = (("push_angle_deg", "push direction from vertical [deg]", "coolwarm", (-40, 40)), ("apex_rise_m", "apex rise [m]", "viridis", None))
+    for ax, (column, label, cmap, limits) in zip(axes, panels):
+        values = grid(column).astype(float)
+        mesh = ax.pcolormesh(xs * 1e3, ys * 1e3, values, cmap=cmap, shading="nearest",
+                             vmin=None if limits is None else limits[0], vmax=None if limits is None else limits[1])
+        fig.colorbar(mesh, ax=ax, label=label)
+        for model, style in (("paper", "-"), ("wire", "--")):
+            ax.contour(xs * 1e3, ys * 1e3, grid(f"{model}_moment_nm"), levels=[0.0], colors="k", linestyles=style, linewidths=1.2)
+            ax.contour(xs * 1e3, ys * 1e3, grid(f"{model}_fx_n"), levels=[0.0], colors="w", linestyles=style, linewidths=1.2)
+        if knees:
+            for model, marker in (("paper", "o"), ("wire", "s")):
+                ax.plot(*(knees[model] * 1e3), marker, mfc="none", mec="k", ms=9, mew=1.5, label=f"construction, {model}")
+        if printed_knee is not None:
+            ax.plot(*(np.asarray(printed_knee) * 1e3), "x", color="k", ms=9, mew=2, label="printed, designed")
+        ax.set_xlabel("knee pulley $x_k$ [mm]")
+        ax.set_aspect("equal")
+    axes[0].set_ylabel("knee pulley $y_k$ [mm]")
+    axes[0].legend(fontsize=7, loc="lower left")
+    fig.suptitle("Hip pulley as designed; black: contact moment M = 0, white: Fx = 0 (solid paper, dashed wire statics)", fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def figure_robustness(frame) -> Figure:
+    """Push direction of each routing under one-at-a-time parameter changes."""
+    parameters = list(dict.fromkeys(frame["parameter"]))
+    fig, axes = plt.subplots(1, len(parameters), figsize=(3.0 * len(parameters), 3.4), sharey=True)
+    for ax, parameter in zip(np.atleast_1d(axes), parameters):
+        part = frame[frame["parameter"] == parameter]
+        for name, group in part.groupby("routing", sort=False):
+            labels = [("∞" if np.isinf(v) else f"{v:g}") for v in group["value"]]
+            ax.plot(labels, group["push_angle_deg"], "-o", color=ROUTING_COLOURS.get(name, "k"), label=name, ms=4)
+        ax.axhspan(-5, 5, color="0.9", zorder=0)
+        ax.set_title(parameter, fontsize=9)
+        ax.tick_params(labelsize=7)
+    np.atleast_1d(axes)[0].set_ylabel("push direction from vertical [deg]")
+    np.atleast_1d(axes)[0].legend(fontsize=7)
+    fig.tight_layout()
+    return fig
+
+
+def jump_figures(out) -> list:
+    """Write the jump figures and animations into ``out``; returns the paths."""
+    from repro.jump_study import design_knees, outcome_map, robustness, trajectories
+
+    written = []
+    runs = trajectories()
+    save(figure_jump_frames(runs), out / "jump_frames.png")
+    written.append(out / "jump_frames.png")
+    for name, trajectory in runs.items():
+        path = out / f"jump_{name.replace(', ', '_').replace(' ', '_')}.gif"
+        jump_gif(trajectory, path, name)
+        written.append(path)
+    jumps = load("takuma2020_jumps.csv").set_index("trial")
+    printed = (jumps.loc["successful", "xk_m"], jumps.loc["successful", "yk_m"])
+    save(figure_outcome_map(outcome_map(progress=False), design_knees(), printed), out / "jump_outcome_map.png")
+    save(figure_robustness(robustness(progress=False)), out / "jump_robustness.png")
+    written += [out / "jump_outcome_map.png", out / "jump_robustness.png"]
+    return written
