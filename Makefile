@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: setup figures book test lint clean
+.PHONY: setup figures book test lint bench clean
 
 setup: $(STAMP)
 
@@ -25,9 +25,14 @@ book: figures
 lint: $(STAMP)
 	$(VENV)/bin/ruff check src tests
 
+# figures/ is committed: regenerating it on a clean checkout must change no byte.
 test: figures lint
+	if git rev-parse --git-dir >/dev/null 2>&1; then git diff --stat --exit-code -- figures; fi
 	$(PY) -m pytest tests
 	$(PY) -m pytest --nbval --nbval-current-env -p no:cacheprovider --ignore=book/_build book
+
+bench: $(STAMP)
+	$(PY) benchmarks/jump_speed.py
 
 clean:
 	rm -rf book/_build

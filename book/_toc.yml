@@ -6,6 +6,7 @@ parts:
       - file: monopod_model
       - file: geometric_design
       - file: experiments
+      - file: simulation
   - caption: Using the book
     chapters:
       - file: reexecute

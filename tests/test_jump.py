@@ -1,7 +1,6 @@
 import math
 
 import numpy as np
-from repro.quiet import pybullet
 import pytest
 from hypothesis import assume, given
 from hypothesis import strategies as st
@@ -11,6 +10,7 @@ from repro.errors import InvalidInputError
 from repro.geometry import cross
 from repro.jump import Actuator, Monopod, Settings, metrics, pulley_forces, simulate_jump, wire_tension
 from repro.monopod import joint_positions
+from repro.quiet import pybullet
 from repro.robot import BodyParameters, trunk_com_distance, urdf
 from repro.statics import Routing, wire_torques
 from repro.takuma import routing_points

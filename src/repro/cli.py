@@ -41,12 +41,11 @@ def _figures(args) -> None:
 
 
 def _jump(args) -> None:
+    from repro.design import check_on_links
     from repro.jump import Actuator, simulate_jump
+    from repro.monopod import joint_positions
     from repro.plotting import jump_gif
     from repro.takuma import routing_points
-
-    from repro.design import check_on_links
-    from repro.monopod import joint_positions
 
     params = takuma_parameters()
     tension = params.tension if args.tension is None else args.tension

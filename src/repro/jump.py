@@ -24,10 +24,9 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from repro.quiet import pybullet
-
 from repro.errors import InvalidInputError
 from repro.monopod import MonopodParameters
+from repro.quiet import pybullet
 from repro.robot import BodyParameters, heel_length, pulley_locals, urdf
 from repro.statics import check_tension
 
@@ -234,9 +233,7 @@ class Monopod:
             handle.write(urdf(self.params, self.body))
             path = handle.name
         try:
-            self.robot = pybullet.loadURDF(
-                path, useFixedBase=True, flags=pybullet.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c
-            )
+            self.robot = pybullet.loadURDF(path, useFixedBase=True, flags=pybullet.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
         finally:
             os.unlink(path)
         for link in range(pybullet.getNumJoints(self.robot, physicsClientId=c)):
@@ -386,7 +383,9 @@ class Monopod:
                 break
             if tension > 0.0:
                 for link, point, (fx, fz) in zip(LEG_LINKS, points, forces):
-                    apply_force(robot, link, (tension * fx, 0.0, tension * fz), (point[0], 0.0, point[1]), world, physicsClientId=c)
+                    apply_force(
+                        robot, link, (tension * fx, 0.0, tension * fz), (point[0], 0.0, point[1]), world, physicsClientId=c
+                    )
             step(physicsClientId=c)
         self.last_states = states
         return trajectory

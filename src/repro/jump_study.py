@@ -12,12 +12,12 @@ import math
 import numpy as np
 import pandas as pd
 
+from repro import sweep
 from repro.data import load, takuma_parameters
 from repro.design import construct
 from repro.jump import Actuator, Settings, force_plate, simulate_jump
 from repro.robot import BodyParameters
 from repro.statics import forward_force
-from repro import sweep
 from repro.takuma import printed_routings, routing_points, table_coordinates
 
 #: A push counts as vertical when the ground-reaction impulse is within this
@@ -96,9 +96,7 @@ def timestep_convergence(params=None, steps=(1e-3, 5e-4, 2.5e-4, 1e-4)) -> pd.Da
 def force_plate_table(params=None) -> pd.DataFrame:
     """Every routing of Tables 2–3 on the virtual force plate, beside both statics and the measurement."""
     params = takuma_parameters() if params is None else params
-    measured = {
-        ("Table 2", i + 1): (np.nan, fy) for i, fy in enumerate(load("takuma2020_table2.csv").measured_fy_n)
-    }
+    measured = {("Table 2", i + 1): (np.nan, fy) for i, fy in enumerate(load("takuma2020_table2.csv").measured_fy_n)}
     for _, row in load("takuma2020_table3.csv").iterrows():
         measured[("Table 3", int(row.number))] = (row.measured_fx_n, row.measured_fy_n)
     rows = []
@@ -205,3 +203,18 @@ def design_knees(params=None) -> dict[str, np.ndarray]:
         design = construct(params, (0.0, row.desired_fy_n), statics=model, p1_along_t1=s, margin=np.inf)
         knees[model] = table_coordinates(params, design.points)[0]
     return knees
+
+
+def robustness_summary(frame: pd.DataFrame) -> pd.DataFrame:
+    """Push direction (deg) per variation and routing, in the order of :data:`ROBUSTNESS`."""
+    table = frame.pivot(index=["parameter", "value"], columns="routing", values="push_angle_deg")
+    order = [(parameter, value) for parameter, values in ROBUSTNESS.items() for value in values]
+    routings = list(dict.fromkeys(frame["routing"]))
+    return table.reindex(index=pd.MultiIndex.from_tuples(order, names=["parameter", "value"]), columns=routings)
+
+
+def vertical_counts(frame: pd.DataFrame) -> pd.DataFrame:
+    """Per routing: variations run, those that lifted off, and those that pushed vertically."""
+    return frame.groupby("routing", sort=False).agg(
+        variations=("vertical", "size"), lifted_off=("lifted_off", "sum"), vertical=("vertical", "sum")
+    )

@@ -170,7 +170,9 @@ def figure_jump_frames(trajectories: dict) -> Figure:
             ax.plot(chain[:, 0], chain[:, 1], "-o", color=colour, lw=1.2, ms=2.5)
         com = np.asarray(trajectory.com)
         apex = int(np.argmax(com[:, 1]))
-        ax.plot(com[: apex + 1, 0], com[: apex + 1, 1], "--", color=ROUTING_COLOURS.get(name, "k"), lw=1.5, label="centre of mass")
+        ax.plot(
+            com[: apex + 1, 0], com[: apex + 1, 1], "--", color=ROUTING_COLOURS.get(name, "k"), lw=1.5, label="centre of mass"
+        )
         ax.axhline(0.0, color="0.5", lw=1)
         ax.set_aspect("equal")
         ax.set_title(name, fontsize=10)
@@ -204,7 +206,11 @@ def jump_gif(trajectory, path, title: str = "") -> None:
         ax.tick_params(labelsize=6)
         fig.tight_layout()
         fig.canvas.draw()
-        images.append(Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[:, :, :3]).quantize(colors=32, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE))
+        images.append(
+            Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[:, :, :3]).quantize(
+                colors=32, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE
+            )
+        )
         plt.close(fig)
     images[0].save(path, save_all=True, append_images=images[1:], duration=80, loop=0, optimize=False)
 
@@ -219,11 +225,21 @@ def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None) -> F
         return frame.pivot(index="yk_m", columns="xk_m", values=column).reindex(index=ys, columns=xs).to_numpy()
 
     fig, axes = plt.subplots(1, 2, figsize=(10.5, 4.6), sharey=True)
-    panels = (("push_angle_deg", "push direction from vertical [deg]", "coolwarm", (-40, 40)), ("apex_rise_m", "apex rise [m]", "viridis", None))
+    panels = (
+        ("push_angle_deg", "push direction from vertical [deg]", "coolwarm", (-40, 40)),
+        ("apex_rise_m", "apex rise [m]", "viridis", None),
+    )
     for ax, (column, label, cmap, limits) in zip(axes, panels):
         values = grid(column).astype(float)
-        mesh = ax.pcolormesh(xs * 1e3, ys * 1e3, values, cmap=cmap, shading="nearest",
-                             vmin=None if limits is None else limits[0], vmax=None if limits is None else limits[1])
+        mesh = ax.pcolormesh(
+            xs * 1e3,
+            ys * 1e3,
+            values,
+            cmap=cmap,
+            shading="nearest",
+            vmin=None if limits is None else limits[0],
+            vmax=None if limits is None else limits[1],
+        )
         fig.colorbar(mesh, ax=ax, label=label)
         for model, style in (("paper", "-"), ("wire", "--")):
             ax.contour(xs * 1e3, ys * 1e3, grid(f"{model}_moment_nm"), levels=[0.0], colors="k", linestyles=style, linewidths=1.2)
@@ -237,7 +253,9 @@ def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None) -> F
         ax.set_aspect("equal")
     axes[0].set_ylabel("knee pulley $y_k$ [mm]")
     axes[0].legend(fontsize=7, loc="lower left")
-    fig.suptitle("Hip pulley as designed; black: contact moment M = 0, white: Fx = 0 (solid paper, dashed wire statics)", fontsize=9)
+    fig.suptitle(
+        "Hip pulley as designed; black: contact moment M = 0, white: Fx = 0 (solid paper, dashed wire statics)", fontsize=9
+    )
     fig.tight_layout()
     return fig
 

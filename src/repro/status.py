@@ -182,14 +182,22 @@ def takuma_entries() -> list[Entry]:
             "takuma-xi",
         )
     )
+    from repro.jump_study import VERTICAL_TOLERANCE_DEG, jump_table
+
+    jumps = jump_table(params)
+    designed, failed, wire = (jumps.iloc[i] for i in range(3))
+    vertical = abs(designed.push_angle_deg) <= VERTICAL_TOLERANCE_DEG
     entries.append(
         Entry(
             paper,
             "Fig. 7, vertical and failed jumps",
-            NOT_YET,
-            "the jump simulation is the subject of a later chapter (issue 3)",
-            "experiments",
-            "",
+            REPRODUCED if vertical else DIFFERS,
+            f"simulated: the designed routing rises {designed.apex_rise_m * 1e3:.0f} mm (the other "
+            f"{failed.apex_rise_m * 1e3:.0f} mm) but pushes {designed.push_angle_deg:.0f}° from vertical; the wire-statics "
+            f"design pushes {wire.push_angle_deg:.0f}°; knee travel {designed.knee_path_mm:.0f} / {failed.knee_path_mm:.0f} mm "
+            f"against the printed {designed.paper_knee_path_mm:g} / {failed.paper_knee_path_mm:g} mm",
+            "simulation",
+            "jump-experiment",
         )
     )
     entries.append(
@@ -228,7 +236,7 @@ def status_html(frame: pd.DataFrame | None = None) -> str:
     cells = []
     for _, row in frame.iterrows():
         cells.append(
-            f"<tr><td>{row['paper']}</td><td><a href=\"{row['link']}\">{row['item']}</a></td>"
+            f'<tr><td>{row["paper"]}</td><td><a href="{row["link"]}">{row["item"]}</a></td>'
             f"<td><b>{row['status']}</b></td><td>{row['finding']}</td></tr>"
         )
     head = "<tr><th>paper</th><th>item</th><th>status</th><th>finding</th></tr>"

@@ -28,8 +28,9 @@ CACHE_DIR = Path(__file__).resolve().parents[2] / ".cache" / "sweeps"
 @lru_cache(maxsize=1)
 def code_fingerprint() -> str:
     """Hash of every source file of ``repro`` and of the PyBullet version."""
-    import pybullet  # noqa: F401  (its version is part of the fingerprint)
     from importlib.metadata import version
+
+    import pybullet  # noqa: F401  (its version is part of the fingerprint)
 
     digest = hashlib.sha256(version("pybullet").encode())
     for path in sorted(Path(__file__).resolve().parent.glob("*.py")):
@@ -98,7 +99,7 @@ def run(
             temporary.replace(path)
 
     if missing:
-        from tqdm.auto import tqdm
+        from tqdm import tqdm
 
         bar = tqdm(total=len(missing), disable=not progress, desc=function_name.rpartition(".")[2], leave=False)
         if serial:
