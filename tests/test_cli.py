@@ -81,3 +81,17 @@ def test_bad_jumps_give_one_line(capfd, argv):
     out, err = capfd.readouterr()
     assert code == 2 and out == ""
     assert len(err.strip().splitlines()) == 1 and err.startswith("error: ")
+
+
+def test_classify_json(capsys):
+    code, out, _ = run(capsys, "classify", "--active", "[[1,1],[1,-1]]", "--passive", "[[-1,0]]", "--json")
+    assert code == 0
+    result = json.loads(out)
+    assert set(result) == {"class", "joints", "rank_j", "rank_a", "bias_force", "sub_bias_forces", "separable", "decoupled"}
+    assert result["class"] == "CF" and result["bias_force"] == [1.0, 1.0, 2.0]
+
+
+@pytest.mark.parametrize("argv", [("classify",), ("classify", "--active", "[[1,1],[1]]"), ("classify", "--active", "x")])
+def test_bad_classify(capsys, argv):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and len(err.strip().splitlines()) == 1

@@ -117,6 +117,38 @@ def _force(args) -> None:
     )
 
 
+def _matrix_argument(text: str | None, name: str):
+    if text is None:
+        return None
+    try:
+        value = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise ReproError(f"{name} must be a JSON matrix such as \"[[1,1],[1,-1]]\" ({exc.msg})") from exc
+    if not isinstance(value, list) or not all(isinstance(row, list) for row in value):
+        raise ReproError(f"{name} must be a JSON list of rows, got {text!r}")
+    if any(isinstance(v, bool) or not isinstance(v, (int, float)) for row in value for v in row):
+        raise ReproError(f"{name} entries must be numbers, got {text!r}")
+    return value
+
+
+def _classify(args) -> None:
+    from repro.tdm import Mechanism
+
+    mechanism = Mechanism.from_lists(_matrix_argument(args.active, "--active"), _matrix_argument(args.passive, "--passive"))
+    summary = mechanism.summary()
+    if args.json:
+        summary.pop("subtdms")
+        _print_json(summary)
+        return
+    print(f"class            {summary['class']}")
+    print(f"joints N         {summary['joints']}")
+    print(f"rank J_j, J_a    {summary['rank_j']}, {summary['rank_a']}")
+    print(f"bias force       {summary['bias_force'] if summary['bias_force'] is not None else 'none'}")
+    print(f"sub-bias forces  {summary['sub_bias_forces']}")
+    print(f"separable        {summary['separable']}" + (f" into tendons {summary['subtdms']}" if summary["separable"] else ""))
+    print(f"decoupled        {summary['decoupled']}")
+
+
 def _print_json(payload: dict) -> None:
     print(json.dumps(payload, indent=2, allow_nan=False))
 
@@ -145,6 +177,12 @@ def build_parser() -> argparse.ArgumentParser:
     force.add_argument("--tension", type=float, default=None)
     force.add_argument("--statics", choices=STATICS, default="paper")
     force.set_defaults(run=_force)
+
+    classify = commands.add_parser("classify", help="classify a tendon-driven mechanism (Ozawa 2014)")
+    classify.add_argument("--active", default=None, help='active tendon Jacobian as JSON rows, e.g. "[[1,1],[1,-1]]"')
+    classify.add_argument("--passive", default=None, help="passive tendon Jacobian as JSON rows")
+    classify.add_argument("--json", action="store_true")
+    classify.set_defaults(run=_classify)
 
     jump = commands.add_parser("jump", help="simulate a jump of a routing in PyBullet")
     jump.add_argument("--knee", type=float, nargs=2, required=True, metavar=("XK", "YK"))

@@ -69,6 +69,32 @@ SCHEMAS: dict[str, dict[str, Column]] = {
         "fy_rel_error_pct": Column(float, 0, 100),
     },
     "takuma2020_fig6.csv": {"panel": Column(str), "fy_n": Column(float, -100, 0)},
+    "ozawa2014_tables_printed.csv": {
+        "table": Column(str),
+        "mechanism": Column(str),
+        "block": Column(str),
+        "matrix": Column(str),
+        "bias_force": Column(str),
+        "joints": Column(int, 1, 10),
+        "rank_j": Column(int, 0, 10),
+        "rank_a": Column(int, 0, 10),
+    },
+    "ozawa2014_tables_reconstructed.csv": {
+        "mechanism": Column(str),
+        "matrix": Column(str),
+        "active_rows": Column(str),
+        "bias_force": Column(str),
+        "edits": Column(int, 1, 10),
+        "alternatives": Column(int, 1, 1000),
+        "confidence": Column(str),
+    },
+    "ozawa2014_table5.csv": {
+        "actuation": Column(str),
+        "class": Column(str),
+        "drive": Column(str),
+        "finger": Column(str),
+        "reference": Column(int, 1, 100),
+    },
     "takuma2020_jumps.csv": {
         "trial": Column(str),
         "designed": Column(int, 0, 1),
@@ -194,3 +220,33 @@ def check_relative_errors(frame: pd.DataFrame, desired: str, measured: str, erro
     """The paper's relative errors recomputed from its own desired and measured
     columns, in percent (to compare with ``error``)."""
     return 100 * np.abs(frame[measured] - frame[desired]) / np.abs(frame[desired])
+
+
+def _json_cell(text: str, where: str):
+    import json
+
+    try:
+        return json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise DataFileError(f"{where}: {text!r} is not valid JSON ({exc.msg})") from exc
+
+
+def ozawa_printed_tables() -> pd.DataFrame:
+    """Tables I–III as printed, with ``matrix`` parsed to a list of rows and
+    ``bias_force`` to a list (None for 'none'); checks the shapes are rectangular."""
+    frame = load("ozawa2014_tables_printed.csv")
+    path = DATA_DIR / "ozawa2014_tables_printed.csv"
+    first = len(frame.attrs["provenance"]) + 2
+    matrices, biases = [], []
+    for line, row in enumerate(frame.itertuples(index=False), start=first):
+        matrix = _json_cell(row.matrix, f"{path}, line {line}, column 'matrix'")
+        if not (isinstance(matrix, list) and matrix and all(isinstance(r, list) for r in matrix)) or len({len(r) for r in matrix}) != 1:
+            raise DataFileError(f"{path}, line {line}, column 'matrix': not a rectangular list of rows")
+        bias = None if row.bias_force == "none" else _json_cell(row.bias_force, f"{path}, line {line}, column 'bias_force'")
+        if row.block not in ("J_a", "J_e", "J_a;J_e"):
+            raise DataFileError(f"{path}, line {line}, column 'block': {row.block!r} is not J_a, J_e or J_a;J_e")
+        matrices.append(matrix)
+        biases.append(bias)
+    frame["matrix"] = matrices
+    frame["bias_force"] = biases
+    return frame

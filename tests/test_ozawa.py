@@ -1,0 +1,36 @@
+import numpy as np
+
+from repro.data import ozawa_printed_tables
+from repro.ozawa import audit, check_row, rows_as_set, statement_checks
+
+
+def test_consistent_rows_pass_their_own_check():
+    frame = ozawa_printed_tables().set_index("mechanism")
+    for label in ("CF-2", "CF-4", "CP-1", "CP-2", "UF-1", "UF-2", "UF-4", "UP-1", "UP-2", "UP-3", "UP-4"):
+        assert not check_row(frame.loc[[label]].reset_index().iloc[0]).problems, label
+
+
+def test_audit_reconstructions():
+    table = audit().set_index("mechanism")
+    assert table.loc["CF-2", "edits"] == 0
+    cs2 = table.loc["CS-2"]
+    assert cs2.edits == 1 and cs2.confidence == "high"
+    assert rows_as_set(cs2.reconstruction) == rows_as_set([[1, 1], [-1, -1], [1, 0], [-1, 0]])
+    assert rows_as_set(table.loc["N-2", "reconstruction"]) == rows_as_set([[1, 0], [-1, 0], [-1, -1]])
+    assert (table.edits >= 0).all()  # every row has a reconstruction within two edits
+
+
+def test_statement_checks_find_the_known_slips():
+    checks = statement_checks().set_index("statement")
+    assert not checks.loc["the printed bias-force basis satisfies J_jᵀ f_b = 0", "holds"]
+    assert not checks.loc["Fig. 7(b) combines (CF-1) and (UF-4)", "holds"]
+    assert checks.loc["J3 is a TSTM", "holds"]
+    assert np.all(checks.loc[checks.index.str.match(r"J[1-4] "), "holds"])
+
+
+def test_reconstruction_file_is_the_search_output():
+    from repro.data import DATA_DIR, load
+    from repro.ozawa import RECONSTRUCTIONS, reconstruction_csv
+
+    assert (DATA_DIR / RECONSTRUCTIONS).read_text() == reconstruction_csv()
+    assert len(load(RECONSTRUCTIONS)) > 0
