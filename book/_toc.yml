@@ -7,6 +7,10 @@ parts:
       - file: geometric_design
       - file: experiments
       - file: simulation
+  - caption: Ozawa, Kobayashi & Hashirii 2014, tendon-driven mechanisms
+    chapters:
+      - file: tdm_classification
+      - file: tdm_design
   - caption: Using the book
     chapters:
       - file: reexecute

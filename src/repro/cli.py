@@ -123,7 +123,7 @@ def _matrix_argument(text: str | None, name: str):
     try:
         value = json.loads(text)
     except json.JSONDecodeError as exc:
-        raise ReproError(f"{name} must be a JSON matrix such as \"[[1,1],[1,-1]]\" ({exc.msg})") from exc
+        raise ReproError(f'{name} must be a JSON matrix such as "[[1,1],[1,-1]]" ({exc.msg})') from exc
     if not isinstance(value, list) or not all(isinstance(row, list) for row in value):
         raise ReproError(f"{name} must be a JSON list of rows, got {text!r}")
     if any(isinstance(v, bool) or not isinstance(v, (int, float)) for row in value for v in row):

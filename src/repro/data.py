@@ -240,7 +240,10 @@ def ozawa_printed_tables() -> pd.DataFrame:
     matrices, biases = [], []
     for line, row in enumerate(frame.itertuples(index=False), start=first):
         matrix = _json_cell(row.matrix, f"{path}, line {line}, column 'matrix'")
-        if not (isinstance(matrix, list) and matrix and all(isinstance(r, list) for r in matrix)) or len({len(r) for r in matrix}) != 1:
+        if (
+            not (isinstance(matrix, list) and matrix and all(isinstance(r, list) for r in matrix))
+            or len({len(r) for r in matrix}) != 1
+        ):
             raise DataFileError(f"{path}, line {line}, column 'matrix': not a rectangular list of rows")
         bias = None if row.bias_force == "none" else _json_cell(row.bias_force, f"{path}, line {line}, column 'bias_force'")
         if row.block not in ("J_a", "J_e", "J_a;J_e"):

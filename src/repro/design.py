@@ -175,6 +175,10 @@ def _close(setup: _Setup, pivot_name: str, distance: float, margin: float) -> De
     )
 
 
+#: Stand-in gap (m) for a position of P1 with no admissible construction: finite,
+#: so that the bounded minimiser never subtracts infinities.
+INFEASIBLE_GAP = 1e6
+
 #: Range (m from P0 along t1) and grid step searched for the default position of P1.
 P1_SEARCH = (0.005, 0.40, 0.002)
 
@@ -192,12 +196,12 @@ def default_p1_distance(setup: _Setup) -> float:
         try:
             design = _close(setup, "P1", s, np.inf)
         except (InfeasibleDesignError, NoTangentError, ParallelLinesError):
-            return np.inf  # no admissible t2 from this P1: not a candidate
+            return INFEASIBLE_GAP  # no admissible t2 from this P1: not a candidate
         return _link_gaps(design.points, design.joints)
 
     grid = np.arange(*P1_SEARCH)
     gaps = np.array([worst_gap(s) for s in grid])
-    if not np.any(np.isfinite(gaps)):
+    if not np.any(gaps < INFEASIBLE_GAP):
         raise InfeasibleDesignError(
             f"no position of P1 within {P1_SEARCH[1] * 1e3:.0f} mm of P0 along t1 gives a construction "
             "whose wire passes each joint on the side its moment arm requires"

@@ -312,7 +312,10 @@ def reconstruct(row, frame: pd.DataFrame | None = None, max_edits: int = 2) -> R
     own listed properties and with the text (:func:`text_constraints`)."""
     frame = ozawa_printed_tables() if frame is None else frame
     statements = text_constraints(row.mechanism, frame)
-    start = (tuple(tuple(float(v) for v in r) for r in row.matrix), None if row.bias_force is None else tuple(float(v) for v in row.bias_force))
+    start = (
+        tuple(tuple(float(v) for v in r) for r in row.matrix),
+        None if row.bias_force is None else tuple(float(v) for v in row.bias_force),
+    )
     frontier = [(start, [])]
     seen = {start}
     for edits in range(max_edits + 1):
@@ -350,8 +353,12 @@ def audit(max_edits: int = 2) -> pd.DataFrame:
                 "printed_consistent": rec.edits == 0,
                 "problems": "; ".join(problems),
                 "edits": rec.edits,
-                "reconstruction": None if first is None else [[int(v) if float(v).is_integer() else v for v in r] for r in first.matrix],
-                "active_rows": None if first is None else sorted({c.active_rows for c, _ in rec.candidates if c.matrix == first.matrix}),
+                "reconstruction": None
+                if first is None
+                else [[int(v) if float(v).is_integer() else v for v in r] for r in first.matrix],
+                "active_rows": None
+                if first is None
+                else sorted({c.active_rows for c, _ in rec.candidates if c.matrix == first.matrix}),
                 "bias_force": None if first is None or first.bias is None else [float(v) for v in first.bias],
                 "alternatives": len(rec.distinct),
                 "alternative_matrices": [[[int(v) for v in r] for r in c.matrix] for c in rec.distinct[1:]],
@@ -402,23 +409,43 @@ def statement_checks() -> pd.DataFrame:
     )
     t43 = np.array([[0.5, 0.5, 0.5]])
     j46 = design_product(np.eye(2), np.array([[1.0], [-1.0]]), t43)
-    add("Eq. 46", "J_j1 = P̄₁W̄₁T̄₁ = [[1,1,1],[−1,−1,−1]] with P̄₁ = I", np.allclose(j46, [[1, 1, 1], [-1, -1, -1]]),
-        f"P̄₁W̄₁T̄₁ = {j46.tolist()}: the printed matrix needs P̄₁ = 2I")
+    add(
+        "Eq. 46",
+        "J_j1 = P̄₁W̄₁T̄₁ = [[1,1,1],[−1,−1,−1]] with P̄₁ = I",
+        np.allclose(j46, [[1, 1, 1], [-1, -1, -1]]),
+        f"P̄₁W̄₁T̄₁ = {j46.tolist()}: the printed matrix needs P̄₁ = 2I",
+    )
     frame = ozawa_printed_tables()
     passive_b = design_product(np.eye(4), np.vstack((np.eye(2), -np.eye(2))), np.array([[0, 1, -1], [1, -1, 0]]))
-    add("§VI-A", "Fig. 7(b) combines (CF-1) and (UF-4)",
+    add(
+        "§VI-A",
+        "Fig. 7(b) combines (CF-1) and (UF-4)",
         rows_as_set(passive_b) == rows_as_set(_printed(frame, "CF-1")),
-        "its passive part (Eq. 52) has the rows of (UP-4)" if rows_as_set(passive_b) == rows_as_set(_printed(frame, "UP-4")) else "")
+        "its passive part (Eq. 52) has the rows of (UP-4)"
+        if rows_as_set(passive_b) == rows_as_set(_printed(frame, "UP-4"))
+        else "",
+    )
     example = _example_52()
     add("Ex. 5.2", "J_j2 corresponds to (CF-2) up to row order", rows_as_set(example[1]) == rows_as_set(_printed(frame, "CF-2")))
     add("Ex. 5.2", "J_j3 corresponds to (CF-4) up to row order", rows_as_set(example[2]) == rows_as_set(_printed(frame, "CF-4")))
-    add("Ex. 5.2", "J_j1 corresponds to (CS-2) up to row order (as printed)", rows_as_set(example[0]) == rows_as_set(_printed(frame, "CS-2")),
-        f"J_j1 = {example[0].astype(int).tolist()}")
+    add(
+        "Ex. 5.2",
+        "J_j1 corresponds to (CS-2) up to row order (as printed)",
+        rows_as_set(example[0]) == rows_as_set(_printed(frame, "CS-2")),
+        f"J_j1 = {example[0].astype(int).tolist()}",
+    )
     cf4 = Mechanism.from_lists(_printed(frame, "CF-4"))
-    add("Ex. 4.1", "(CF-4) has the sub-bias forces (1,1,2,0) and (1,0,0,1)", _cf4_rays(Candidate(tuple(map(tuple, _printed(frame, "CF-4"))), 4, None)))
+    add(
+        "Ex. 4.1",
+        "(CF-4) has the sub-bias forces (1,1,2,0) and (1,0,0,1)",
+        _cf4_rays(Candidate(tuple(map(tuple, _printed(frame, "CF-4"))), 4, None)),
+    )
     add("Ex. 4.1", "(CF-4) is not separable into two SubTDMs", not cf4.separable)
-    add("Ex. 4.1", "(CF-4) combines (CF-2) and (UF-2)",
-        rows_as_set(_printed(frame, "CF-4")) == rows_as_set(_printed(frame, "CF-2")) | rows_as_set(_printed(frame, "UF-2")))
+    add(
+        "Ex. 4.1",
+        "(CF-4) combines (CF-2) and (UF-2)",
+        rows_as_set(_printed(frame, "CF-4")) == rows_as_set(_printed(frame, "CF-2")) | rows_as_set(_printed(frame, "UF-2")),
+    )
     return pd.DataFrame(checks)
 
 
@@ -439,7 +466,9 @@ def reconstruction_rows() -> list[dict]:
                 "mechanism": row.mechanism,
                 "matrix": json.dumps(row.reconstruction, separators=(",", ":")),
                 "active_rows": json.dumps(row.active_rows, separators=(",", ":")),
-                "bias_force": "none" if row.bias_force is None else json.dumps([int(v) for v in row.bias_force], separators=(",", ":")),
+                "bias_force": "none"
+                if row.bias_force is None
+                else json.dumps([int(v) for v in row.bias_force], separators=(",", ":")),
                 "edits": int(row.edits),
                 "alternatives": int(row.alternatives),
                 "confidence": row.confidence.split(" ")[0],
@@ -468,3 +497,78 @@ def reconstruction_csv() -> str:
     writer.writeheader()
     writer.writerows(rows)
     return buffer.getvalue()
+
+
+def _fixed_bias(mechanism: str):
+    import json
+
+    from repro.data import load
+
+    row = load(RECONSTRUCTIONS).set_index("mechanism").loc[mechanism]
+    return None if row.bias_force == "none" else json.loads(row.bias_force)
+
+
+def regenerated_tables(use: str = "printed") -> pd.DataFrame:
+    """Tables I–III recomputed by the library, beside the printed properties.
+
+    ``use="printed"``: the printed matrices (for a stacked block, the active/passive
+    split that disagrees with the fewest listed properties); ``use="reconstructed"``:
+    the reconstructions where a row needed one.  ``agrees``: N, both ranks, the
+    class of the label and the listed bias force (J_jᵀ f_b = 0, f_b > 0, or 'none'
+    when the library finds none) all match.
+    """
+    import json
+
+    from repro.data import load
+
+    frame = ozawa_printed_tables()
+    fixes = {}
+    if use == "reconstructed":
+        for row in load(RECONSTRUCTIONS).itertuples(index=False):
+            fixes[row.mechanism] = (json.loads(row.matrix), json.loads(row.active_rows)[0])
+    out = []
+    for row in frame.itertuples(index=False):
+        if row.mechanism in fixes:
+            matrix, split = fixes[row.mechanism]
+            splits = [split]
+        else:
+            matrix = row.matrix
+            splits = list(_splits(row.block, len(matrix)))
+        m = np.array(matrix, dtype=float)
+        best = None
+        for split in splits:
+            mech = Mechanism(m[:split], m[split:])
+            score = (mech.joints != row.joints) + (mech.rank_j != row.rank_j) + (mech.rank_a != row.rank_a)
+            score += mech.classification != label_class(row.mechanism)
+            if best is None or score < best[0]:
+                best = (score, mech, split)
+        _, mech, split = best
+        bias = mech.bias_force
+        printed_bias = row.bias_force if row.mechanism not in fixes else _fixed_bias(row.mechanism)
+        if printed_bias is None:
+            bias_agrees = bias is None
+        else:
+            f = np.array(printed_bias, dtype=float)
+            bias_agrees = f.shape[0] == m.shape[0] and f.min() > 0 and np.abs(m.T @ f).max() <= 1e-9
+        out.append(
+            {
+                "mechanism": row.mechanism,
+                "active_rows": split,
+                "N": mech.joints,
+                "N_paper": row.joints,
+                "f_b": "none" if bias is None else [int(v) if float(v).is_integer() else round(float(v), 3) for v in bias],
+                "f_b_paper": "none" if row.bias_force is None else row.bias_force,
+                "rank_j": mech.rank_j,
+                "rank_j_paper": row.rank_j,
+                "rank_a": mech.rank_a,
+                "rank_a_paper": row.rank_a,
+                "class": mech.classification,
+                "class_label": label_class(row.mechanism),
+                "agrees": mech.joints == row.joints
+                and mech.rank_j == row.rank_j
+                and mech.rank_a == row.rank_a
+                and mech.classification == label_class(row.mechanism)
+                and bias_agrees,
+            }
+        )
+    return pd.DataFrame(out)

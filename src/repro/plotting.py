@@ -136,6 +136,7 @@ FIGURES = {
     "p1_family.png": figure_p1_family,
     "p1_family_wire.png": lambda: figure_p1_family(statics="wire"),
     "table1_radii.png": figure_table1,
+    "ozawa_fig5_decision_tree.png": lambda: figure_decision_tree(),
 }
 
 
@@ -296,3 +297,42 @@ def jump_figures(out) -> list:
     save(figure_robustness(robustness(progress=False)), out / "jump_robustness.png")
     written += [out / "jump_outcome_map.png", out / "jump_robustness.png"]
     return written
+
+
+# ---------------------------------------------------------------- Ozawa 2014
+
+
+def figure_decision_tree() -> Figure:
+    """Ozawa Fig. 5 / Table IV as a decision tree: bias force, rank J_j, rank J_a."""
+    fig, ax = plt.subplots(figsize=(9, 4.2))
+    ax.axis("off")
+    boxes = {
+        "start": (0.5, 0.92, "tendon transmission\n(J_a, J_e)"),
+        "bias": (0.5, 0.72, "positive bias force\nJ_jᵀ f = 0, f > 0 ?"),
+        "none": (0.12, 0.52, "non-tendon-drivable"),
+        "rank": (0.6, 0.52, "rank J_j = N ?"),
+        "C": (0.35, 0.32, "controllable (C-TDM)\nrank J_a = ?"),
+        "U": (0.82, 0.32, "uncontrollable (U-TDM)\nrank J_a = ?"),
+        "CF": (0.16, 0.08, "CF\nrank J_a = N"),
+        "CS": (0.34, 0.08, "CS\notherwise"),
+        "CP": (0.5, 0.08, "CP\nrank J_a = 0"),
+        "UF": (0.66, 0.08, "UF\nrank J_a = rank J_j"),
+        "US": (0.82, 0.08, "US\notherwise"),
+        "UP": (0.97, 0.08, "UP\nrank J_a = 0"),
+    }
+    for key, (x, y, text) in boxes.items():
+        colour = "#fdebd0" if key in ("CF", "CS", "CP", "UF", "US", "UP", "none") else "#eaf2f8"
+        ax.text(x, y, text, ha="center", va="center", fontsize=8.5, bbox={"boxstyle": "round", "fc": colour, "ec": "0.4"})
+    edges = [
+        ("start", "bias", ""), ("bias", "none", "no"), ("bias", "rank", "yes"), ("rank", "C", "yes"), ("rank", "U", "no"),
+        ("C", "CF", ""), ("C", "CS", ""), ("C", "CP", ""), ("U", "UF", ""), ("U", "US", ""), ("U", "UP", ""),
+    ]  # fmt: skip
+    for a, b, label in edges:
+        (x0, y0, _), (x1, y1, _) = boxes[a], boxes[b]
+        ax.annotate("", (x1, y1 + 0.06), (x0, y0 - 0.06), arrowprops={"arrowstyle": "->", "color": "0.3"})
+        if label:
+            ax.text((x0 + x1) / 2, (y0 + y1) / 2, label, fontsize=8, color="0.2")
+    ax.set_xlim(0, 1.05)
+    ax.set_ylim(0, 1)
+    fig.tight_layout()
+    return fig

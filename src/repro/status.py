@@ -213,20 +213,88 @@ def takuma_entries() -> list[Entry]:
     return entries
 
 
+def ozawa_entries() -> list[Entry]:
+    """Status of Ozawa et al. 2014's items (Tables I–V, Examples, §VI)."""
+    from repro.ozawa import audit, regenerated_tables, statement_checks
+
+    paper = "Ozawa et al. 2014"
+    table = audit()
+    fixed = regenerated_tables("reconstructed")
+    damaged = table[~table.printed_consistent]
+    high = int((damaged.confidence == "high").sum())
+    checks = statement_checks()
+    failed = checks[~checks.holds]
+    printed = regenerated_tables("printed")
+    consistent = printed[printed.mechanism.isin(table[table.printed_consistent].mechanism)]
+    labelled_ok = bool(consistent.agrees.all())
+    examples = checks[checks["where"].isin(["Ex. 4.1", "Ex. 5.1", "Ex. 5.2"]) & ~checks.statement.str.contains("as printed")]
+    examples_ok = bool(examples.holds.all())
+    return [
+        Entry(
+            paper,
+            "Tables I–III, properties of the example mechanisms",
+            DIFFERS if len(damaged) else REPRODUCED,
+            f"{int(table.printed_consistent.sum())} of {len(table)} printed rows consistent as printed; {len(damaged)} damaged, "
+            f"each reconstructed within {int(damaged.edits.max())} edits ({high} with high confidence); with the "
+            f"reconstructions {int(fixed.agrees.sum())} of {len(fixed)} rows agree",
+            "tdm_classification",
+            "ozawa-audit",
+        ),
+        Entry(
+            paper,
+            "Table IV and Fig. 5, the classification",
+            REPRODUCED if labelled_ok else DIFFERS,
+            f"computed as a decision procedure; every consistent printed row gets the class of its label "
+            f"({int(consistent.agrees.sum())} of {len(consistent)}); invariance under Theorem 3.1 is property-tested",
+            "tdm_classification",
+            "ozawa-tables",
+        ),
+        Entry(
+            paper,
+            "Table V, robotic index fingers",
+            NOT_REPRODUCIBLE,
+            "a literature survey: digitised and shown, nothing to recompute",
+            "tdm_classification",
+            "",
+        ),
+        Entry(
+            paper,
+            "Statements of the text (Examples 4.1–5.2, §VI)",
+            DIFFERS if len(failed) else REPRODUCED,
+            f"{int(checks.holds.sum())} of {len(checks)} computable statements hold; failing: "
+            + "; ".join(f"{r.where} {r.statement}" for r in failed.itertuples()),
+            "tdm_classification",
+            "",
+        ),
+        Entry(
+            paper,
+            "Examples 4.1, 5.1, 5.2 and the design procedure",
+            REPRODUCED if examples_ok else DIFFERS,
+            f"{int(examples.holds.sum())} of {len(examples)} statements of these examples hold on the printed matrices; "
+            "the designed Jacobians of Ex. 5.2 are those printed (up to row order)",
+            "tdm_design",
+            "",
+        ),
+        Entry(
+            paper,
+            "§VI, the finger designs and their simulation",
+            NOT_YET,
+            "the subject of a later chapter (issue 5)",
+            "tdm_design",
+            "",
+        ),
+        Entry(paper, "Atlas of mechanisms by class (beyond the paper)", NOT_YET, "not yet computed (issue 4)", "tdm_design", ""),
+    ]
+
+
 def status_table() -> pd.DataFrame:
     """Every entry as a DataFrame (paper, item, status, finding, link)."""
     rows = [
         {"paper": e.paper, "item": e.item, "status": e.status, "finding": e.finding, "link": e.link} for e in takuma_entries()
     ]
-    rows.append(
-        {
-            "paper": "Ozawa et al. 2014",
-            "item": "Tables I–V, Examples 4.1–5.2, §VI",
-            "status": NOT_YET,
-            "finding": "the tendon-mechanism analysis is the subject of later chapters (issues 4 and 5)",
-            "link": "intro.html",
-        }
-    )
+    rows += [
+        {"paper": e.paper, "item": e.item, "status": e.status, "finding": e.finding, "link": e.link} for e in ozawa_entries()
+    ]
     return pd.DataFrame(rows)
 
 
