@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: setup figures book test lint bench clean
+.PHONY: setup figures notebooks book test lint bench clean
 
 setup: $(STAMP)
 
@@ -16,6 +16,11 @@ $(STAMP): environment.txt pyproject.toml
 
 figures: $(STAMP)
 	$(PY) -m repro figures
+
+# Re-execute every chapter in place (after a change of src/repro) so that nbval
+# compares against current outputs.
+notebooks: figures
+	$(PY) scripts/execute_notebooks.py
 
 # -W: a Sphinx warning fails the build; -n: nitpicky references; --keep-going: list them all.
 # execute.raise_on_error in book/_config.yml makes a notebook that raises fail it too.
