@@ -38,6 +38,7 @@ test: figures lint
 
 bench: $(STAMP)
 	$(PY) benchmarks/jump_speed.py
+	$(PY) benchmarks/atlas_speed.py
 
 clean:
 	rm -rf book/_build

@@ -11,6 +11,7 @@ parts:
     chapters:
       - file: tdm_classification
       - file: tdm_design
+      - file: tdm_atlas
   - caption: Using the book
     chapters:
       - file: reexecute

@@ -95,3 +95,18 @@ def test_classify_json(capsys):
 def test_bad_classify(capsys, argv):
     code, out, err = run(capsys, *argv)
     assert code == 2 and len(err.strip().splitlines()) == 1
+
+
+def test_atlas_json(capsys):
+    code, out, _ = run(capsys, "atlas", "--max-joints", "2", "--json")
+    assert code == 0
+    rows = json.loads(out)
+    assert {(r["joints"], r["tendons"], r["universe"]) for r in rows} == {
+        (1, 2, "all"), (1, 2, "admissible"), (2, 3, "all"), (2, 3, "admissible"), (2, 4, "all"), (2, 4, "admissible"),
+    }  # fmt: skip
+    assert all(set(r["counts"]) == {"non-drivable", "CF", "CS", "CP", "UF", "US", "UP"} for r in rows)
+
+
+def test_atlas_refuses_large_sizes(capsys):
+    code, _, err = run(capsys, "atlas", "--max-joints", "4")
+    assert code == 2 and err.startswith("error: ")

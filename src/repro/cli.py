@@ -28,7 +28,7 @@ class _Parser(argparse.ArgumentParser):
 
 
 def _figures(args) -> None:
-    from repro.plotting import FIGURES, jump_figures, save
+    from repro.plotting import FIGURES, computed_figures, save
 
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -36,7 +36,7 @@ def _figures(args) -> None:
     for name, make in FIGURES.items():
         save(make(), out / name)
         written.append(str(out / name))
-    written += [str(path) for path in jump_figures(out)]
+    written += [str(path) for path in computed_figures(out)]
     print("\n".join(written))
 
 
@@ -149,6 +149,23 @@ def _classify(args) -> None:
     print(f"decoupled        {summary['decoupled']}")
 
 
+def _atlas(args) -> None:
+    from repro.atlas import atlas
+    from repro.tdm import CLASSES
+
+    if not 1 <= args.max_joints <= 3:
+        raise ReproError(f"--max-joints must be 1, 2 or 3 (the atlas of N = 4 has 81^8 row sets), got {args.max_joints}")
+    rows = atlas(args.max_joints)
+    if args.json:
+        print(json.dumps(rows, indent=2))
+        return
+    print(f"{'N':>2} {'L':>2} {'universe':<11}" + "".join(f"{c:>14}" for c in CLASSES))
+    for row in rows:
+        print(
+            f"{row['joints']:>2} {row['tendons']:>2} {row['universe']:<11}" + "".join(f"{row['counts'][c]:>14}" for c in CLASSES)
+        )
+
+
 def _print_json(payload: dict) -> None:
     print(json.dumps(payload, indent=2, allow_nan=False))
 
@@ -183,6 +200,11 @@ def build_parser() -> argparse.ArgumentParser:
     classify.add_argument("--passive", default=None, help="passive tendon Jacobian as JSON rows")
     classify.add_argument("--json", action="store_true")
     classify.set_defaults(run=_classify)
+
+    atlas = commands.add_parser("atlas", help="count every {-1,0,1} mechanism by class")
+    atlas.add_argument("--max-joints", type=int, default=3)
+    atlas.add_argument("--json", action="store_true")
+    atlas.set_defaults(run=_atlas)
 
     jump = commands.add_parser("jump", help="simulate a jump of a routing in PyBullet")
     jump.add_argument("--knee", type=float, nargs=2, required=True, metavar=("XK", "YK"))

@@ -279,8 +279,10 @@ def figure_robustness(frame) -> Figure:
     return fig
 
 
-def jump_figures(out) -> list:
-    """Write the jump figures and animations into ``out``; returns the paths."""
+def computed_figures(out) -> list:
+    """Write the figures that need a simulation or a sweep (the jumps, their
+    animations, the map, the robustness study, the atlas) into ``out``; returns the paths."""
+    from repro.atlas import atlas
     from repro.jump_study import design_knees, outcome_map, robustness, trajectories
 
     written = []
@@ -295,7 +297,8 @@ def jump_figures(out) -> list:
     printed = (jumps.loc["successful", "xk_m"], jumps.loc["successful", "yk_m"])
     save(figure_outcome_map(outcome_map(progress=False), design_knees(), printed), out / "jump_outcome_map.png")
     save(figure_robustness(robustness(progress=False)), out / "jump_robustness.png")
-    written += [out / "jump_outcome_map.png", out / "jump_robustness.png"]
+    save(figure_atlas(atlas(3)), out / "tdm_atlas.png")
+    written += [out / "jump_outcome_map.png", out / "jump_robustness.png", out / "tdm_atlas.png"]
     return written
 
 
@@ -334,5 +337,27 @@ def figure_decision_tree() -> Figure:
             ax.text((x0 + x1) / 2, (y0 + y1) / 2, label, fontsize=8, color="0.2")
     ax.set_xlim(0, 1.05)
     ax.set_ylim(0, 1)
+    fig.tight_layout()
+    return fig
+
+
+def figure_atlas(rows) -> Figure:
+    """Share of each class among the labelled (Jacobian, active set) pairs, per size."""
+    from repro.tdm import CLASSES
+
+    colours = dict(zip(CLASSES, ("#bdc3c7", "#2980b9", "#27ae60", "#8e44ad", "#e67e22", "#c0392b", "#f1c40f")))
+    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), sharey=True)
+    for ax, universe in zip(axes, ("all", "admissible")):
+        part = [r for r in rows if r["universe"] == universe]
+        labels = [f"N={r['joints']}\nL={r['tendons']}" for r in part]
+        bottom = np.zeros(len(part))
+        for klass in CLASSES:
+            share = np.array([r["counts"][klass] / sum(r["counts"].values()) for r in part])
+            ax.bar(labels, share, bottom=bottom, color=colours[klass], label=klass)
+            bottom += share
+        ax.set_title(f"universe: {universe}", fontsize=10)
+        ax.tick_params(labelsize=8)
+    axes[0].set_ylabel("share of (J, active set) pairs")
+    axes[1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     fig.tight_layout()
     return fig

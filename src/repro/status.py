@@ -213,6 +213,29 @@ def takuma_entries() -> list[Entry]:
     return entries
 
 
+COMPUTED = "computed (beyond the paper)"
+
+
+def atlas_entry() -> Entry:
+    """The atlas: checked against a brute force on the smallest sizes and against the total count."""
+    from repro.atlas import brute_force, count
+
+    agrees = all(count(joints, tendons) == brute_force(joints, tendons) for joints, tendons in ((1, 2), (2, 3)))
+    return Entry(
+        "Ozawa et al. 2014",
+        "Atlas of {−1, 0, 1} mechanisms by class (beyond the paper)",
+        COMPUTED if agrees else DIFFERS,
+        "exact counts for N ≤ 3, L ≤ 2N over all active/passive splits; "
+        + (
+            "equal to a brute force over labelled matrices for (N, L) = (1, 2), (2, 3)"
+            if agrees
+            else "DISAGREES with the brute force"
+        ),
+        "tdm_atlas",
+        "ozawa-atlas",
+    )
+
+
 def ozawa_entries() -> list[Entry]:
     """Status of Ozawa et al. 2014's items (Tables I–V, Examples, §VI)."""
     from repro.ozawa import audit, regenerated_tables, statement_checks
