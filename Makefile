@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: setup figures notebooks book test lint bench clean
+.PHONY: setup figures notebooks book check-book determinism test lint bench clean
 
 setup: $(STAMP)
 
@@ -27,8 +27,17 @@ notebooks: figures
 book: figures
 	$(VENV)/bin/jupyter-book build book --all -W -n --keep-going
 
+# Open every page in headless Chromium (Debian's package, installed when missing).
+check-book: $(STAMP)
+	test -x /usr/bin/chromium || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium)
+	$(PY) scripts/check_book.py
+
+# The outputs of the book build's execution equal the committed ones, images included.
+determinism: $(STAMP)
+	$(PY) scripts/compare_outputs.py
+
 lint: $(STAMP)
-	$(VENV)/bin/ruff check src tests
+	$(VENV)/bin/ruff check src tests scripts benchmarks book/_ext
 
 # figures/ is committed: regenerating it on a clean checkout must change no byte.
 test: figures lint
@@ -37,8 +46,7 @@ test: figures lint
 	$(PY) -m pytest --nbval --nbval-current-env -p no:cacheprovider --ignore=book/_build book
 
 bench: $(STAMP)
-	$(PY) benchmarks/jump_speed.py
-	$(PY) benchmarks/atlas_speed.py
+	cd benchmarks && ../$(PY) jump_speed.py && ../$(PY) atlas_speed.py
 
 clean:
 	rm -rf book/_build

@@ -43,4 +43,19 @@ def main() -> dict:
 
 
 if __name__ == "__main__":
-    print(json.dumps(main(), indent=2))
+    from report import write
+
+    result = main()
+    print(json.dumps(result, indent=2))
+    write(
+        "atlas_speed",
+        result,
+        {
+            "baseline, N=2 L=4 [s]": result["baseline_seconds"],
+            "atlas, N=2 L=4 [s]": result["atlas_same_size_seconds"],
+            "whole atlas, N≤3 L≤2N [s]": result["whole_atlas_seconds"],
+        },
+        "wall time [s]",
+        "Atlas against one LP per labelled matrix (goal: whole atlas < 30 s)",
+        goal=30,
+    )

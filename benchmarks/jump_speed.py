@@ -90,4 +90,19 @@ def main() -> dict:
 
 
 if __name__ == "__main__":
-    print(json.dumps(main(), indent=2))
+    from report import write
+
+    result = main()
+    print(json.dumps(result, indent=2))
+    write(
+        "jump_speed",
+        result,
+        {
+            "bare step [µs]": result["bare_step_us"],
+            "tendon work per step [µs]": result["tendon_per_step_us"],
+            "complete jumps per s, one core": result["jumps_per_second_one_core"],
+            "jumps per s, sweep on two cores": result["sweep_jumps_per_second_two_cores"],
+        },
+        "value",
+        "Jump simulation (goal: 50 jumps/s per core, tendon ≤ 25 % of a bare step)",
+    )

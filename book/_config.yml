@@ -33,6 +33,8 @@ launch_buttons:
   thebe: false
 
 sphinx:
+  local_extensions:
+    dedupe_scripts: _ext
   extra_extensions:
     - sphinx_proof
     - sphinx-mathjax-offline

@@ -15,4 +15,5 @@ parts:
   - caption: Using the book
     chapters:
       - file: reexecute
+      - file: benchmarks
       - file: references

@@ -1,3 +1,5 @@
+from collections import Counter
+
 import numpy as np
 import pytest
 from hypothesis import settings
@@ -16,3 +18,15 @@ def params():
 @pytest.fixture(scope="session")
 def jump(params):
     return np.asarray(params.jump_posture)
+
+
+#: Generated bad or extreme inputs per public function (tests/test_robustness.py).
+ROBUSTNESS_COUNTS: Counter = Counter()
+
+
+def pytest_terminal_summary(terminalreporter):
+    if ROBUSTNESS_COUNTS:
+        terminalreporter.section("robustness: generated inputs per function")
+        for name, number in sorted(ROBUSTNESS_COUNTS.items()):
+            terminalreporter.write_line(f"{name:40s} {number:6d}")
+        terminalreporter.write_line(f"{'total':40s} {sum(ROBUSTNESS_COUNTS.values()):6d}")

@@ -17,6 +17,13 @@ from repro.errors import InvalidInputError, NoTangentError, ParallelLinesError
 #: Relative tolerance under which two directions count as parallel.
 PARALLEL_TOLERANCE = 1e-9
 
+#: Largest coordinate (m) or force component (N) accepted: far beyond any robot,
+#: small enough that products of such numbers cannot overflow.
+MAX_COORDINATE = 1e6
+
+#: Largest magnitude of any other scalar input.
+MAX_SCALAR = 1e12
+
 
 def as_point(value, name: str) -> np.ndarray:
     """Return ``value`` as a finite float array of shape (2,), or raise naming ``name``."""
@@ -28,6 +35,8 @@ def as_point(value, name: str) -> np.ndarray:
         raise InvalidInputError(f"{name} must have shape (2,), got shape {array.shape}")
     if not np.all(np.isfinite(array)):
         raise InvalidInputError(f"{name} must be finite, got {array.tolist()}")
+    if np.any(np.abs(array) > MAX_COORDINATE):
+        raise InvalidInputError(f"{name} must lie within ±{MAX_COORDINATE:g}, got {array.tolist()}")
     return array
 
 
@@ -39,6 +48,8 @@ def as_finite(value, name: str) -> float:
         raise InvalidInputError(f"{name} must be a number, got {value!r}") from exc
     if not np.isfinite(number):
         raise InvalidInputError(f"{name} must be finite, got {number}")
+    if abs(number) > MAX_SCALAR:
+        raise InvalidInputError(f"{name} must lie within ±{MAX_SCALAR:g}, got {number}")
     return number
 
 

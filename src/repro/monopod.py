@@ -26,6 +26,9 @@ import numpy as np
 from repro.errors import InvalidInputError
 from repro.geometry import as_point, rotation
 
+#: Largest joint angle accepted (rad): beyond it sin and cos lose all precision.
+MAX_ANGLE = 1e4
+
 #: Indices of the links, proximal to distal.
 TRUNK, THIGH, SHANK, FOOT = 0, 1, 2, 3
 LINK_NAMES = ("trunk", "thigh", "shank", "foot")
@@ -70,6 +73,8 @@ def as_posture(theta, name: str = "theta") -> np.ndarray:
         raise InvalidInputError(f"{name} must have three joint angles, got shape {array.shape}")
     if not np.all(np.isfinite(array)):
         raise InvalidInputError(f"{name} must be finite, got {array.tolist()}")
+    if np.any(np.abs(array) > MAX_ANGLE):
+        raise InvalidInputError(f"{name} must lie within ±{MAX_ANGLE:g} rad, got {array.tolist()}")
     return array
 
 

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from repro.errors import InvalidInputError, SingularConfigurationError
-from repro.geometry import as_finite, cross, unit
+from repro.geometry import as_finite, as_point, cross, unit
 from repro.monopod import FOOT, SHANK, THIGH, TRUNK, as_posture, foot_rotation, from_link, joint_positions, to_link, toe_jacobian
 
 STATICS = ("paper", "wire")
@@ -51,11 +51,30 @@ def check_statics(statics: str) -> str:
     return statics
 
 
+#: Largest tension accepted (N).
+MAX_TENSION = 1e6
+
+
 def check_tension(tension) -> float:
     value = as_finite(tension, "tension")
     if value <= 0:
         raise InvalidInputError(f"tension must be positive (the wire only pulls), got {value} N")
+    if value > MAX_TENSION:
+        raise InvalidInputError(f"tension must be at most {MAX_TENSION:g} N, got {value} N")
     return value
+
+
+def check_points(points, name: str = "wire points") -> np.ndarray:
+    """P0…P3 as a finite 4×2 array within the coordinate bound, or a clear error."""
+    try:
+        array = np.asarray(points, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise InvalidInputError(f"{name} must be four (x, y) pairs") from exc
+    if array.shape != (4, 2):
+        raise InvalidInputError(f"{name} must have shape (4, 2), got {array.shape}")
+    for index, point in enumerate(array):
+        as_point(point, f"P{index}")
+    return array
 
 
 def difference_matrix() -> np.ndarray:
@@ -157,9 +176,8 @@ def required_moment_arms(force_k, theta, lengths, tension, statics: str) -> np.n
     With ``g = Jᵀ R F / T`` (Eq. 1 divided by T): ``paper`` needs ``D R = g``,
     i.e. ``R3 = g3, R2 = g2 + g3, R1 = g1 + g2 + g3``; ``wire`` needs ``R = g``.
     """
-    force = np.asarray(force_k, dtype=float)
-    if force.shape != (2,) or not np.all(np.isfinite(force)):
-        raise InvalidInputError(f"force must be two finite numbers (Fx, Fy) in N, got {force_k!r}")
+    force = as_point(force_k, "force (Fx, Fy)")
+    theta = as_posture(theta)
     g = toe_jacobian(theta, lengths).T @ foot_rotation(theta) @ force / check_tension(tension)
     if check_statics(statics) == "wire":
         return g
@@ -223,5 +241,6 @@ def toe_wrench(tau, theta, lengths) -> ToeWrench:
 def forward_force(points, theta, lengths, tension, statics: str) -> ToeWrench:
     """The toe wrench that a wire through ``points`` (P0…P3 in Σ0 at ``theta``) produces."""
     theta = as_posture(theta)
+    points = check_points(points)
     joints = joint_positions(theta, lengths)[:3]
     return toe_wrench(torques(statics, points, joints, tension), theta, lengths)

@@ -36,6 +36,13 @@ BIAS_TOLERANCE = 1e-9
 
 CLASSES = ("non-drivable", "CF", "CS", "CP", "UF", "US", "UP")
 
+#: Largest tendon count for which sub-bias forces and separations are computed
+#: (every support and every partition is tried: 2^L and Bell(L) of them).
+MAX_DECOMPOSITION_TENDONS = 10
+
+#: Largest Jacobian entry accepted.
+MAX_ENTRY = 1e6
+
 
 def as_jacobian(value, name: str, columns: int | None = None) -> np.ndarray:
     """A finite 2-D float array (rows = tendons) from nested lists, or a clear error."""
@@ -43,6 +50,8 @@ def as_jacobian(value, name: str, columns: int | None = None) -> np.ndarray:
         return np.zeros((0, 0 if columns is None else columns))
     if isinstance(value, np.ndarray):
         array = value
+    elif not isinstance(value, (list, tuple)):
+        raise InvalidInputError(f"{name} must be a list of rows, got {value!r}")
     else:
         rows = list(value)
         if rows and not all(isinstance(row, (list, tuple, np.ndarray)) for row in rows):
@@ -61,6 +70,8 @@ def as_jacobian(value, name: str, columns: int | None = None) -> np.ndarray:
         raise InvalidInputError(f"{name} must be a matrix (rows = tendons), got {array.ndim} dimension(s)")
     if not np.all(np.isfinite(array)):
         raise InvalidInputError(f"{name} has a non-finite entry")
+    if array.size and np.abs(array).max() > MAX_ENTRY:
+        raise InvalidInputError(f"{name} has an entry beyond ±{MAX_ENTRY:g} (a moment arm in m, or a pulley ratio)")
     if columns is not None and array.shape[0] and array.shape[1] != columns:
         raise InvalidInputError(f"{name} has {array.shape[1]} columns where the other Jacobian has {columns}")
     return array
@@ -233,6 +244,8 @@ def extreme_rays(jacobian) -> list[np.ndarray]:
     """
     j = np.asarray(jacobian, dtype=float)
     tendons = j.shape[0]
+    if tendons > MAX_DECOMPOSITION_TENDONS:
+        raise InvalidInputError(f"sub-bias forces are computed for at most {MAX_DECOMPOSITION_TENDONS} tendons, got {tendons}")
     rays = []
     for size in range(1, tendons + 1):
         for support in combinations(range(tendons), size):
