@@ -12,6 +12,7 @@ parts:
       - file: tdm_classification
       - file: tdm_design
       - file: tdm_atlas
+      - file: fingers
   - caption: Using the book
     chapters:
       - file: reexecute

@@ -110,3 +110,12 @@ def test_atlas_json(capsys):
 def test_atlas_refuses_large_sizes(capsys):
     code, _, err = run(capsys, "atlas", "--max-joints", "4")
     assert code == 2 and err.startswith("error: ")
+
+
+@pytest.mark.parametrize("design", ["a", "b", "c", "index"])
+def test_finger_json(capsys, design):
+    code, out, _ = run(capsys, "finger", "--design", design, "--json")
+    assert code == 0
+    result = json.loads(out)
+    assert {"active", "passive", "class", "bias_force_basis", "tensions"} <= set(result)
+    assert all({"alpha_deg", "active_n", "passive_n"} <= set(row) for row in result["tensions"])

@@ -166,6 +166,51 @@ def _atlas(args) -> None:
         )
 
 
+def _finger(args) -> None:
+    from repro.fingers import gripper_designs, index_bias_basis, index_finger, tensions_over_bend
+
+    if args.design == "index":
+        finger = index_finger()
+        basis = [ray.tolist() for ray in index_bias_basis()[0]]
+    else:
+        finger = gripper_designs()[args.design]
+        basis = [ray.tolist() for ray in finger.mechanism.sub_bias_forces]
+    summary = finger.mechanism.summary()
+    angles = range(0, 91, 15)
+    if args.design == "index":
+        # The index finger bends its flexion joints together: q = (0, α, α, α).
+        rows = []
+        for alpha in angles:
+            q = np.array([0.0, *np.radians([alpha] * 3)])
+            rows.append(
+                {"alpha_deg": float(alpha), "active_n": finger.hold(q).tolist(), "passive_n": finger.passive_tensions(q).tolist()}
+            )
+    else:
+        rows = tensions_over_bend(finger, angles)
+    payload = {
+        "design": args.design,
+        "active": finger.active.tolist(),
+        "passive": finger.passive.tolist(),
+        "class": summary["class"],
+        "separable": summary["separable"],
+        "decoupled": summary["decoupled"],
+        "bias_force_basis": basis,
+        "tensions": rows,
+    }
+    if args.json:
+        _print_json(payload)
+        return
+    print(f"design {args.design}: class {payload['class']}, separable {payload['separable']}, decoupled {payload['decoupled']}")
+    print("active Jacobian [m]:", np.round(finger.active, 6).tolist())
+    print("passive Jacobian [m]:", np.round(finger.passive, 6).tolist())
+    print("bias-force basis:", [np.round(b, 4).tolist() for b in basis])
+    for row in rows:
+        print(
+            f"  alpha {row['alpha_deg']:5.1f} deg  active {np.round(row['active_n'], 3).tolist()} N"
+            f"  passive {np.round(row['passive_n'], 3).tolist()} N"
+        )
+
+
 def _print_json(payload: dict) -> None:
     print(json.dumps(payload, indent=2, allow_nan=False))
 
@@ -200,6 +245,11 @@ def build_parser() -> argparse.ArgumentParser:
     classify.add_argument("--passive", default=None, help="passive tendon Jacobian as JSON rows")
     classify.add_argument("--json", action="store_true")
     classify.set_defaults(run=_classify)
+
+    finger = commands.add_parser("finger", help="a finger design of Ozawa 2014 §VI")
+    finger.add_argument("--design", choices=("a", "b", "c", "index"), required=True)
+    finger.add_argument("--json", action="store_true")
+    finger.set_defaults(run=_finger)
 
     atlas = commands.add_parser("atlas", help="count every {-1,0,1} mechanism by class")
     atlas.add_argument("--max-joints", type=int, default=3)

@@ -88,6 +88,13 @@ SCHEMAS: dict[str, dict[str, Column]] = {
         "alternatives": Column(int, 1, 1000),
         "confidence": Column(str),
     },
+    "ozawa2014_finger_parameters.csv": {"name": Column(str), "value": Column(float, 0, 1), "unit": Column(str)},
+    "ozawa2014_fingers_printed.csv": {
+        "equation": Column(str),
+        "design": Column(str),
+        "part": Column(str),
+        "matrix": Column(str),
+    },
     "ozawa2014_table5.csv": {
         "actuation": Column(str),
         "class": Column(str),
@@ -252,4 +259,41 @@ def ozawa_printed_tables() -> pd.DataFrame:
         biases.append(bias)
     frame["matrix"] = matrices
     frame["bias_force"] = biases
+    return frame
+
+
+def ozawa_finger_radii() -> dict[str, float]:
+    """The index finger's pulley radii r and R (m) from data/ozawa2014_finger_parameters.csv."""
+    frame = load("ozawa2014_finger_parameters.csv")
+    values = dict(zip(frame["name"], frame["value"]))
+    if set(values) != {"r", "R"} or set(frame["unit"]) != {"m"}:
+        raise DataFileError("ozawa2014_finger_parameters.csv must give r and R in m")
+    return values
+
+
+def _symbolic_entry(text: str, radii: dict[str, float], where: str) -> float:
+    import re
+
+    match = re.fullmatch(r"\s*(-?)(\d*\.?\d*)\s*([rR]?)\s*", text)
+    if not match or (not match.group(2) and not match.group(3)):
+        raise DataFileError(f"{where}: {text!r} is neither a number nor a multiple of r or R")
+    sign, number, symbol = match.groups()
+    value = float(number) if number else 1.0
+    if symbol:
+        value *= radii[symbol]
+    return -value if sign else value
+
+
+def ozawa_printed_fingers() -> pd.DataFrame:
+    """The printed finger matrices of §VI with r and R replaced by their values (m)."""
+    radii = ozawa_finger_radii()
+    frame = load("ozawa2014_fingers_printed.csv")
+    path = DATA_DIR / "ozawa2014_fingers_printed.csv"
+    first = len(frame.attrs["provenance"]) + 2
+    matrices = []
+    for line, row in enumerate(frame.itertuples(index=False), start=first):
+        where = f"{path}, line {line}, column 'matrix'"
+        cells = _json_cell(row.matrix, where)
+        matrices.append(np.array([[_symbolic_entry(str(c), radii, where) for c in r] for r in cells]))
+    frame["matrix"] = matrices
     return frame

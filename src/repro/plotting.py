@@ -361,3 +361,62 @@ def figure_atlas(rows) -> Figure:
     axes[1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
     fig.tight_layout()
     return fig
+
+
+def figure_routing(active, passive, title: str = "") -> Figure:
+    """A schematic of a tendon routing drawn from its Jacobian.
+
+    Joints are pulleys on a line, base on the left.  Each tendon is a horizontal
+    track: where its entry for a joint is nonzero it passes that pulley above
+    (positive) or below (negative), the size of the entry setting how far from the
+    joint's centre; it starts at the base and ends at its last joint.  Active
+    tendons are solid, passive ones dashed.
+    """
+    active = np.atleast_2d(np.asarray(active, dtype=float)) if np.size(active) else np.zeros((0, 0))
+    passive = np.atleast_2d(np.asarray(passive, dtype=float)) if np.size(passive) else np.zeros((0, 0))
+    joints = max(active.shape[1] if active.size else 0, passive.shape[1] if passive.size else 0)
+    rows = [(r, True) for r in active] + [(r, False) for r in passive]
+    scale = max(1e-12, max(np.abs(r).max() for r, _ in rows))
+    fig, ax = plt.subplots(figsize=(1.6 + 1.3 * joints, 0.9 + 0.35 * len(rows)))
+    for j in range(joints):
+        ax.add_patch(plt.Circle((j + 1, 0), 0.12, fc="white", ec=LINK_COLOUR, lw=1.5, zorder=3))
+        ax.annotate(f"q{j + 1}", (j + 1, -0.02), ha="center", va="center", fontsize=7, zorder=4)
+    ax.plot([0.2, joints + 0.6], [0, 0], color="0.85", lw=6, zorder=0)
+    for index, (row, is_active) in enumerate(rows):
+        nonzero = np.flatnonzero(np.abs(row) > 1e-12)
+        if nonzero.size == 0:
+            continue
+        offset = 0.16 + 0.05 * index
+        xs, ys = [0.3], [np.sign(row[nonzero[0]]) * offset]
+        for j in range(nonzero[-1] + 1):
+            if abs(row[j]) > 1e-12:
+                xs.append(j + 1)
+                ys.append(np.sign(row[j]) * (offset + 0.15 * abs(row[j]) / scale))
+        colour = WIRE_COLOUR if is_active else "#2980b9"
+        ax.plot(xs, ys, "-" if is_active else "--", color=colour, lw=1.4)
+        ax.plot(xs[-1], ys[-1], "o", color=colour, ms=3)
+        ax.annotate(f"{'a' if is_active else 'p'}{index + 1}", (0.12, ys[0]), fontsize=7, va="center", color=colour)
+    ax.set_xlim(0, joints + 0.8)
+    ax.set_ylim(-0.6, 0.6)
+    ax.axis("off")
+    ax.set_title(title, fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+def figure_gripper_tensions(rows_by_design: dict) -> Figure:
+    """Active tendon tensions holding a common bend α, for the three gripper designs."""
+    fig, ax = plt.subplots(figsize=(6, 3.8))
+    styles = {"a": ("#c0392b", "-"), "b": ("#2980b9", "--"), "c": ("#27ae60", ":")}
+    for name, rows in rows_by_design.items():
+        alpha = [r["alpha_deg"] for r in rows]
+        tensions = np.array([r["active_n"] for r in rows])
+        colour, style = styles.get(name, ("k", "-"))
+        for k in range(tensions.shape[1]):
+            ax.plot(alpha, tensions[:, k], style, color=colour, lw=1.6, label=f"design ({name}), tendon {k + 1}")
+    ax.set_xlabel("common bend α [deg]")
+    ax.set_ylabel("active tendon tension [N]")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig

@@ -236,6 +236,24 @@ def atlas_entry() -> Entry:
     )
 
 
+def finger_entry() -> Entry:
+    """§VI's matrices, designed by the procedure and compared with the printed ones."""
+    from repro.fingers import printed_comparison
+
+    rows = printed_comparison()
+    differing = [f"Eq. {r['equation']} (×{r['printed_over_computed']:g})" for r in rows if not r["equal"]]
+    return Entry(
+        "Ozawa et al. 2014",
+        "§VI, the gripper and index-finger Jacobians (Eqs. 46–62) and their statics",
+        DIFFERS if differing else REPRODUCED,
+        f"{sum(r['equal'] for r in rows)} of {len(rows)} printed Jacobians equal the design procedure's; differs: "
+        + (", ".join(differing) or "none")
+        + "; tensions of Eqs. 47–49 and 53 reproduced; the printed bias-force basis has R and r exchanged",
+        "fingers",
+        "",
+    )
+
+
 def ozawa_entries() -> list[Entry]:
     """Status of Ozawa et al. 2014's items (Tables I–V, Examples, §VI)."""
     from repro.ozawa import audit, regenerated_tables, statement_checks

@@ -1,0 +1,316 @@
+"""Ozawa §VI: the three-joint adaptive grippers (Fig. 7 a–c) and the index finger (Figs. 8–9),
+designed with the procedure of §V and analysed quasi-statically.
+
+Every Jacobian here is computed as P̄ W̄ T̄ (Eq. 27), never typed in; the printed
+matrices are read from ``data/ozawa2014_fingers_printed.csv`` and only compared.
+
+Quasi-static model (Ozawa Eqs. 5–6 with joint springs): active tendons are
+servo-controlled, ``f_a = K_a (J_a q + u)`` with ``u`` the actuator command
+(R_a θ); passive tendons are springs with tension ``f_e = f_e0 + K_e J_e q`` (f_e0
+the pretension at q = 0); torsion springs add ``−K_s q``.  Joint torques balance:
+``−J_aᵀ f_a − J_eᵀ f_e − K_s q + τ_ext = 0``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from repro.data import ozawa_finger_radii, ozawa_printed_fingers
+from repro.errors import InvalidInputError
+from repro.tdm import Mechanism, canonical_w, design_product, extreme_rays, is_cstm, is_tstm, series_property
+
+#: Gripper parameters chosen for the book (the paper gives none): joint pulley
+#: radius 5 mm, torsion springs 0.02 N·m/rad (design a), passive tendons 500 N/m
+#: with 5 N pretension per unit of their bias force (b, c), actuator servos
+#: 2000 N/m, and no tendon below 1 N.
+PULLEY_RADIUS = 0.005
+TORSION_STIFFNESS = 0.02
+PASSIVE_STIFFNESS = 500.0
+PASSIVE_PRETENSION = 5.0
+SERVO_STIFFNESS = 2000.0
+MIN_TENSION = 1.0
+
+#: Transmission matrices of §VI-A (Eqs. 43, 50).
+T_COMMON = np.array([[0.5, 0.5, 0.5]])
+T_CONSTRAINT = np.array([[0.0, 1.0, -1.0], [1.0, -1.0, 0.0]])
+
+
+@dataclass(frozen=True, eq=False)
+class Finger:
+    """A designed finger: Jacobians (m), stiffnesses and pretensions (see the module docstring)."""
+
+    name: str
+    active: np.ndarray
+    passive: np.ndarray
+    torsion: np.ndarray
+    passive_stiffness: np.ndarray
+    pretension: np.ndarray
+    servo: float = SERVO_STIFFNESS
+    notes: dict = field(default_factory=dict)
+
+    @property
+    def joints(self) -> int:
+        return self.active.shape[1]
+
+    @property
+    def mechanism(self) -> Mechanism:
+        return Mechanism(self.active, self.passive)
+
+    def stiffness(self) -> np.ndarray:
+        """Joint stiffness of the passive elements, ``J_eᵀ K_e J_e + K_s`` (N·m/rad)."""
+        return self.passive.T @ np.diag(self.passive_stiffness) @ self.passive + np.diag(self.torsion)
+
+    def passive_tensions(self, q) -> np.ndarray:
+        return self.pretension + self.passive_stiffness * (self.passive @ np.asarray(q, dtype=float))
+
+    def hold(self, q) -> np.ndarray:
+        """Active tensions (N) that hold posture ``q`` with no external load, the smallest
+        with every tension ≥ MIN_TENSION; raises if no tensions hold it."""
+        q = np.asarray(q, dtype=float)
+        # −J_aᵀ f_a must balance the passive tendons and the torsion springs.
+        demand = self.passive.T @ self.passive_tensions(q) + self.torsion * q
+        tensions, *_ = np.linalg.lstsq(-self.active.T, demand, rcond=None)
+        if np.abs(-self.active.T @ tensions - demand).max() > 1e-9 * max(1.0, np.abs(demand).max()):
+            raise InvalidInputError(f"{self.name}: no active tensions hold the posture {np.round(q, 4).tolist()}")
+        rays = [r for r in extreme_rays(self.active) if r.sum() > 0]
+        if rays:
+            null = np.sum(rays, axis=0)
+            shift = max(0.0, float(np.max((MIN_TENSION - tensions)[null > 0] / null[null > 0])))
+            tensions = tensions + shift * null
+        return tensions
+
+    def command_for(self, q) -> np.ndarray:
+        """The actuator command u that makes the servos pull with :meth:`hold` at ``q``."""
+        q = np.asarray(q, dtype=float)
+        return self.hold(q) / self.servo - self.active @ q
+
+    def equilibrium(self, command, external=None) -> np.ndarray:
+        """Joint angles at which the torques balance for an actuator command (and external torques)."""
+        command = np.asarray(command, dtype=float)
+        external = np.zeros(self.joints) if external is None else np.asarray(external, dtype=float)
+        stiffness = self.servo * self.active.T @ self.active + self.stiffness()
+        load = -self.servo * self.active.T @ command - self.passive.T @ self.pretension + external
+        return np.linalg.solve(stiffness, load)
+
+    def perturbed(self, **changes) -> "Finger":
+        return replace(self, **changes)
+
+
+def gripper_designs(radius: float = PULLEY_RADIUS) -> dict[str, Finger]:
+    """Designs (a), (b), (c) of Fig. 7, computed with the procedure of §V (Eqs. 43–55).
+
+    The active part is the UF-TDM P̄₁W̄₁T̄₁ with W̄₁ = [1; −1] (Eq. 44).  Eq. (46) prints
+    it as ±(1, 1, 1), which is P̄₁ = 2I, not the I the text states; the book takes
+    P̄₁ = 2ρI so that every joint pulley has the radius ρ, and P̄₂ = ρI.
+    """
+    w1 = canonical_w(1, 2)
+    active = design_product(2 * radius * np.eye(2), w1, T_COMMON)
+    w_b = canonical_w(2, 4)
+    w_c = canonical_w(2, 3, a=[0.5, 1.0])
+    passive_b = design_product(radius * np.eye(4), w_b, T_CONSTRAINT)
+    passive_c = design_product(radius * np.eye(3), w_c, T_CONSTRAINT)
+    zeros3 = np.zeros(3)
+
+    def balanced(j):
+        rays = extreme_rays(j)
+        bias = np.sum(rays, axis=0)
+        return PASSIVE_PRETENSION * bias / bias.max()
+
+    return {
+        "a": Finger("a", active, np.zeros((0, 3)), np.full(3, TORSION_STIFFNESS), np.zeros(0), np.zeros(0),
+                    notes={"W1": w1, "T": np.vstack((T_COMMON, np.eye(3)))}),
+        "b": Finger("b", active, passive_b, zeros3, np.full(4, PASSIVE_STIFFNESS), balanced(passive_b),
+                    notes={"W2": w_b, "T2": T_CONSTRAINT}),
+        "c": Finger("c", active, passive_c, zeros3, np.full(3, PASSIVE_STIFFNESS), balanced(passive_c),
+                    notes={"W2": w_c, "T2": T_CONSTRAINT}),
+    }  # fmt: skip
+
+
+def tensions_over_bend(finger: Finger, angles_deg) -> list[dict]:
+    """Active and passive tensions holding the common bend q1 = q2 = q3 = α."""
+    rows = []
+    for alpha in angles_deg:
+        q = np.full(finger.joints, np.radians(alpha))
+        rows.append(
+            {
+                "alpha_deg": float(alpha),
+                "active_n": finger.hold(q).tolist(),
+                "passive_n": finger.passive_tensions(q).tolist(),
+            }
+        )
+    return rows
+
+
+def eq49_tensions(alpha_rad, torsion: float, radius: float, bias: float) -> np.ndarray:
+    """Ozawa Eq. (49) with the radius made explicit: f = −(kα/2ρ)(1, −1) + f_b (1, 1)."""
+    return -torsion * alpha_rad / (2 * radius) * np.array([1.0, -1.0]) + bias
+
+
+def constraint_error(finger: Finger, q) -> float:
+    """How far a posture is from q1 = q2 = … (rad): the largest minus the smallest angle."""
+    q = np.asarray(q, dtype=float)
+    return float(q.max() - q.min())
+
+
+# ---------------------------------------------------------------- the index finger (§VI-B)
+
+
+def index_matrices() -> dict[str, np.ndarray]:
+    """T̄, W̄, P̄ of Eqs. 56–58 and 61, and the Jacobians (59), (60), (62) they give."""
+    radii = ozawa_finger_radii()
+    r, big = radii["r"], radii["R"]
+    t1 = np.array([[-1.0, 1.0, 0.0, 0.0], [-1.0, -1.0, 0.0, 0.0], [1.0, 1.0, 1.0, 1.0]])
+    t2 = np.array([[0.0, 0.0, 1.0, -1.0]])
+    t1_de = np.array([[1.0, 0.0, 0.0, 0.0], [0.0, 1.0, 0.0, 0.0], [0.0, 1.0, 1.0, 1.0]])
+    w1 = canonical_w(3, 4, a=[1.0, 1.0, 1.0])
+    w2 = canonical_w(1, 2)
+    p1 = np.diag([big, big, r, r])
+    p2 = np.diag([r, r])
+    return {
+        "T1": t1, "T2": t2, "T1_de": t1_de, "W1": w1, "W2": w2, "P1": p1, "P2": p2,
+        "J59": design_product(p1, w1, t1), "J60": design_product(p2, w2, t2), "J62": design_product(p1, w1, t1_de),
+    }  # fmt: skip
+
+
+def printed_comparison() -> list[dict]:
+    """Each computed §VI matrix beside the printed one."""
+    printed = ozawa_printed_fingers().set_index("equation")
+    grippers = gripper_designs(radius=1.0)
+    index = index_matrices()
+    computed = {
+        "46": (grippers["a"].active / 2.0, "P̄₁W̄₁T̄₁ with P̄₁ = I (as the text says)"),
+        "52": (grippers["b"].passive, "P̄₂W̄₂T̄₂, W̄₂ = [I; −I]"),
+        "55": (grippers["c"].passive, "P̄₂W̄₂T̄₂, W̄₂ of Eq. 54"),
+        "59": (index["J59"], "P̄₁W̄₁T̄₁"),
+        "60": (index["J60"], "P̄₂W̄₂T̄₂"),
+        "62": (index["J62"], "P̄₁W̄₁T̄₁^de"),
+    }
+    rows = []
+    for equation, (matrix, how) in computed.items():
+        target = printed.loc[equation, "matrix"]
+        same = matrix.shape == target.shape and np.allclose(matrix, target, atol=1e-12)
+        ratio = None
+        if not same and matrix.shape == target.shape:
+            nonzero = np.abs(matrix) > 1e-12
+            ratios = target[nonzero] / matrix[nonzero]
+            if np.allclose(ratios, ratios[0]) and np.allclose(target[~nonzero], 0):
+                ratio = float(ratios[0])
+        rows.append({"equation": equation, "computed_as": how, "equal": bool(same), "printed_over_computed": ratio})
+    return rows
+
+
+def index_bias_basis() -> tuple[list[np.ndarray], np.ndarray]:
+    """The sub-bias forces of the index finger [J59; J60] (computed) and the printed basis."""
+    index = index_matrices()
+    jacobian = np.vstack((index["J59"], index["J60"]))
+    printed = ozawa_printed_fingers().set_index("equation").loc["bias", "matrix"]
+    return extreme_rays(jacobian), printed
+
+
+SHEATH = "a sheath to the first joint each skipped tendon reaches, if the actuators are in the base"
+
+
+def routing_notes() -> list[dict]:
+    """Series properties of the index finger's Jacobians and what they mean for routing."""
+    index = index_matrices()
+    rows = []
+    for name in ("J59", "J60", "J62"):
+        matrix = index[name]
+        property_ = series_property(matrix)
+        skip = [i + 1 for i, row in enumerate(matrix) if abs(row[0]) < 1e-12]
+        rows.append(
+            {
+                "jacobian": name,
+                "series property": property_,
+                "TSTM": is_tstm(matrix),
+                "CSTM": is_cstm(matrix),
+                "tendons skipping joint 1": skip,
+                "routing": "pulleys from the base" if property_ == "TSTM" else
+                (SHEATH if skip else "pulleys"),
+            }
+        )  # fmt: skip
+    return rows
+
+
+def robustness(alpha_deg: float = 45.0, spread: float = 0.2) -> list[dict]:
+    """What each gripper does to q1 = q2 = q3 when its parameters are off.
+
+    The actuator command is the one that holds α with the nominal parameters; then
+    torsion springs (a) or passive-tendon stiffnesses (b, c) are made unequal by
+    ±``spread``, or (b, c) one passive pretension is ``spread`` too high.  Returns
+    the resulting joint angles and the constraint error max q − min q (deg).
+    """
+    q = np.full(3, np.radians(alpha_deg))
+    factors = np.array([1.0 - spread, 1.0, 1.0 + spread])
+    rows = []
+    for name, finger in gripper_designs().items():
+        command = finger.command_for(q)
+        cases = {"nominal": finger}
+        if name == "a":
+            cases[f"torsion springs ×{factors.round(2).tolist()}"] = finger.perturbed(torsion=finger.torsion * factors)
+        else:
+            stiffness = finger.passive_stiffness * np.resize(factors, finger.passive_stiffness.shape)
+            cases[f"passive stiffness ×{np.resize(factors, stiffness.shape).round(2).tolist()}"] = finger.perturbed(
+                passive_stiffness=stiffness
+            )
+            wrong = finger.pretension.copy()
+            wrong[0] *= 1.0 + spread
+            cases[f"pretension of tendon 1 ×{1 + spread:g}"] = finger.perturbed(pretension=wrong)
+        for label, variant in cases.items():
+            result = variant.equilibrium(command)
+            rows.append({"design": name, "case": label, "q_deg": np.degrees(result).round(3).tolist(),
+                         "constraint_error_deg": float(np.degrees(constraint_error(variant, result)))})  # fmt: skip
+    return rows
+
+
+#: Index finger link lengths (m) for the fingertip load (not in the paper; a
+#: human-sized finger): proximal, middle and distal phalanges.
+PHALANGES = (0.045, 0.025, 0.020)
+
+
+def index_finger(passive_stiffness: float = PASSIVE_STIFFNESS) -> Finger:
+    """The index finger of §VI-B (Eqs. 59, 60) with elastic passive tendons."""
+    index = index_matrices()
+    passive = index["J60"]
+    bias = np.sum(extreme_rays(passive), axis=0)
+    return Finger("index", index["J59"], passive, np.zeros(4), np.full(2, passive_stiffness),
+                  PASSIVE_PRETENSION * bias / bias.max())  # fmt: skip
+
+
+def fingertip_torques(q, force: float) -> np.ndarray:
+    """Joint torques of a fingertip force of ``force`` N pushing the tip back, perpendicular
+    to the distal phalanx, in the flexion plane of joints 2–4 (joint 1 is abduction)."""
+    angles = np.cumsum(np.asarray(q, dtype=float)[1:])
+    points = np.vstack(
+        ([0.0, 0.0], np.cumsum(np.array(PHALANGES)[:, None] * np.column_stack((np.cos(angles), np.sin(angles))), axis=0))
+    )
+    direction = -np.array([-np.sin(angles[-1]), np.cos(angles[-1])])  # against flexion at the tip
+    torques = [0.0]
+    for joint in range(3):
+        arm = points[-1] - points[joint]
+        torques.append(float(arm[0] * direction[1] - arm[1] * direction[0]) * force)
+    return np.array(torques)
+
+
+def index_contact(forces, bend_deg: float = 30.0, passive_stiffness: float = PASSIVE_STIFFNESS) -> list[dict]:
+    """PIP (q3) and DIP (q4) against a fingertip force, the actuators holding the command that
+    bends the free finger to q = (0, bend, bend, bend) (Fig. 9 b → c).
+
+    Solved as a fixed point (the torques depend on the posture through the lever arms).
+    """
+    finger = index_finger(passive_stiffness)
+    q0 = np.array([0.0, *np.radians([bend_deg] * 3)])
+    command = finger.command_for(q0)
+    rows = []
+    for force in forces:
+        q = q0.copy()
+        for _ in range(200):
+            updated = finger.equilibrium(command, fingertip_torques(q, force))
+            if np.abs(updated - q).max() < 1e-12:
+                break
+            q = updated
+        rows.append({"force_n": float(force), "mp_deg": float(np.degrees(q[1])), "pip_deg": float(np.degrees(q[2])),
+                     "dip_deg": float(np.degrees(q[3]))})  # fmt: skip
+    return rows

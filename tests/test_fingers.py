@@ -1,0 +1,57 @@
+import numpy as np
+import pytest
+
+from repro import fingers
+
+
+def test_designed_matrices_against_the_printed_ones():
+    rows = {r["equation"]: r for r in fingers.printed_comparison()}
+    assert all(rows[e]["equal"] for e in ("52", "55", "59", "60", "62"))
+    assert not rows["46"]["equal"] and rows["46"]["printed_over_computed"] == pytest.approx(2.0)
+
+
+def test_classes_of_the_grippers():
+    designs = fingers.gripper_designs()
+    assert designs["a"].mechanism.classification == "UF"
+    for name in "bc":
+        mech = designs[name].mechanism
+        assert mech.classification == "CS" and mech.decoupled
+
+
+@pytest.mark.parametrize("name", ["a", "b", "c"])
+def test_command_for_a_bend_gives_that_bend(name):
+    finger = fingers.gripper_designs()[name]
+    q = np.full(3, np.radians(40))
+    assert np.allclose(finger.equilibrium(finger.command_for(q)), q, atol=1e-12)
+    tensions = finger.hold(q)
+    assert tensions.min() >= fingers.MIN_TENSION - 1e-12
+
+
+def test_eq49_and_eq53():
+    designs = fingers.gripper_designs()
+    alpha = np.radians(60)
+    held = designs["a"].hold(np.full(3, alpha))
+    bias = held.mean()
+    assert np.allclose(held, fingers.eq49_tensions(alpha, fingers.TORSION_STIFFNESS, fingers.PULLEY_RADIUS, bias))
+    for name in "bc":
+        rows = fingers.tensions_over_bend(designs[name], [0, 30, 90])
+        assert np.allclose([r["active_n"] for r in rows], rows[0]["active_n"])
+
+
+def test_robustness_outcomes():
+    rows = {(r["design"], r["case"].split(" ")[0]): r["constraint_error_deg"] for r in fingers.robustness(45, 0.2)}
+    assert rows[("a", "torsion")] > 1.0
+    assert rows[("b", "passive")] < 1e-9 and rows[("c", "passive")] < 1e-9
+    assert rows[("b", "pretension")] > 1.0 and rows[("c", "pretension")] > 1.0
+
+
+def test_index_finger_bias_basis_and_contact():
+    rays, printed = fingers.index_bias_basis()
+    index = fingers.index_matrices()
+    jacobian = np.vstack((index["J59"], index["J60"]))
+    assert max(np.abs(jacobian.T @ r).max() for r in rays) < 1e-9
+    assert np.abs(jacobian.T @ printed).max() > 1e-6  # the printed basis does not satisfy its definition
+    contact = fingers.index_contact([0.0, 1.0])
+    free, loaded = contact
+    assert free["pip_deg"] == pytest.approx(free["dip_deg"])
+    assert (loaded["pip_deg"] - free["pip_deg"]) * (loaded["dip_deg"] - free["dip_deg"]) < 0  # opposite directions
