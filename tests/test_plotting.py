@@ -1,6 +1,5 @@
 import hashlib
 
-import matplotlib.pyplot as plt
 import pytest
 from matplotlib.figure import Figure
 
@@ -11,7 +10,6 @@ from repro.plotting import FIGURES, save
 def test_figures_are_figures_and_deterministic(tmp_path, name):
     fig = FIGURES[name]()
     assert isinstance(fig, Figure)
-    plt.close(fig)
     digests = []
     for attempt in range(2):
         path = tmp_path / f"{attempt}.png"

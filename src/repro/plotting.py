@@ -8,16 +8,24 @@ flat on the ground that is the world as the robot stands in it.
 from __future__ import annotations
 
 import matplotlib
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from matplotlib.patches import Circle
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
-import numpy as np  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
+from repro.data import load, takuma_parameters
+from repro.design import Design, construct
+from repro.monopod import MonopodParameters, joint_positions, sigma0_to_sigma_k
+from repro.takuma import table1
 
-from repro.data import load, takuma_parameters  # noqa: E402
-from repro.design import Design, construct  # noqa: E402
-from repro.monopod import MonopodParameters, joint_positions, sigma0_to_sigma_k  # noqa: E402
-from repro.takuma import table1  # noqa: E402
+
+def _subplots(*args, **kwargs):
+    """A new Figure and its axes, outside pyplot: no global figure state, and a
+    notebook shows a figure only when a cell returns it."""
+    subplot_kw = {k: kwargs.pop(k) for k in ("sharey", "sharex") if k in kwargs}
+    fig = Figure(**kwargs)
+    FigureCanvasAgg(fig)
+    return fig, fig.subplots(*args, **subplot_kw)
 
 WIRE_COLOUR = "#c0392b"
 LINK_COLOUR = "#2c3e50"
@@ -71,7 +79,7 @@ def figure_construction(params: MonopodParameters | None = None, fy: float = -7.
     """Fig. 3: the circles Ci and the tangent lines ti of one construction."""
     params = takuma_parameters() if params is None else params
     design = construct(params, (0.0, fy), statics=statics)
-    fig, ax = plt.subplots(figsize=(4.5, 5.5))
+    fig, ax = _subplots(figsize=(4.5, 5.5))
     draw_design(ax, design, params)
     ax.set_title(f"Construction, $F_y$ = {fy:g} N, {statics} statics", fontsize=10)
     fig.tight_layout()
@@ -82,7 +90,7 @@ def figure_force_panels(params: MonopodParameters | None = None, statics: str = 
     """Fig. 6 a–c: the construction for the vertical forces of the paper's Fig. 6."""
     params = takuma_parameters() if params is None else params
     panels = load("takuma2020_fig6.csv")
-    fig, axes = plt.subplots(1, len(panels), figsize=(11, 5), sharey=True)
+    fig, axes = _subplots(1, len(panels), figsize=(11, 5), sharey=True)
     for ax, (_, panel) in zip(axes, panels.iterrows()):
         # Fig. 6 shows every force, so the link margin is lifted here; the chapter reports the gaps.
         draw_design(ax, construct(params, (0.0, panel["fy_n"]), statics=statics, margin=np.inf), params)
@@ -97,7 +105,7 @@ def figure_p1_family(params: MonopodParameters | None = None, fy: float = -6.8, 
     params = takuma_parameters() if params is None else params
     reference = construct(params, (0.0, fy), statics=statics)
     s0 = float((reference.points[1] - reference.points[0]) @ reference.t1.direction)
-    fig, ax = plt.subplots(figsize=(4.5, 5.5))
+    fig, ax = _subplots(figsize=(4.5, 5.5))
     draw_design(ax, reference, params)
     theta, lengths = reference.theta, params.lengths
     for s in np.linspace(0.5 * s0, 1.5 * s0, count):
@@ -116,7 +124,7 @@ def figure_p1_family(params: MonopodParameters | None = None, fy: float = -6.8, 
 def figure_table1(params: MonopodParameters | None = None) -> Figure:
     """Table 1: radii recomputed from Eq. (5) with the stated parameters against the printed ones."""
     frame = table1(params)
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, ax = _subplots(figsize=(6, 4))
     for i, colour in enumerate(CIRCLE_COLOURS, start=1):
         ax.plot(frame["fy_n"], frame[f"c{i}_mm"], "-", color=colour, label=f"$C_{i}$ recomputed")
         ax.plot(frame["fy_n"], frame[f"c{i}_paper_mm"], "o", color=colour, mfc="none", label=f"$C_{i}$ printed")
@@ -143,7 +151,6 @@ FIGURES = {
 def save(fig: Figure, path) -> None:
     """Write ``fig`` as a PNG without the metadata that would change between runs."""
     fig.savefig(path, dpi=120, metadata={"Software": None})
-    plt.close(fig)
 
 
 # ---------------------------------------------------------------- jumps
@@ -161,11 +168,11 @@ def _until_apex(trajectory):
 
 def figure_jump_frames(trajectories: dict) -> Figure:
     """Stick figures of each jump from firing to the apex, with the centre-of-mass path."""
-    fig, axes = plt.subplots(1, len(trajectories), figsize=(4 * len(trajectories), 4.8), sharey=True)
+    fig, axes = _subplots(1, len(trajectories), figsize=(4 * len(trajectories), 4.8), sharey=True)
     for ax, (name, trajectory) in zip(np.atleast_1d(axes), trajectories.items()):
         last = _until_apex(trajectory)
         frames = trajectory.frames[:last]
-        colours = plt.cm.viridis(np.linspace(0, 1, max(len(frames), 2)))
+        colours = matplotlib.colormaps['viridis'](np.linspace(0, 1, max(len(frames), 2)))
         for frame, colour in zip(frames, colours):
             chain = np.array(frame)
             ax.plot(chain[:, 0], chain[:, 1], "-o", color=colour, lw=1.2, ms=2.5)
@@ -194,7 +201,7 @@ def jump_gif(trajectory, path, title: str = "") -> None:
     com = np.asarray(trajectory.com)
     last = min(len(trajectory.frames), _until_apex(trajectory) + 8)
     for index in range(last):
-        fig, ax = plt.subplots(figsize=(3.2, 3.6), dpi=80)
+        fig, ax = _subplots(figsize=(3.2, 3.6), dpi=80)
         chain = np.array(trajectory.frames[index])
         ax.plot(chain[:, 0], chain[:, 1], "-o", color=LINK_COLOUR, lw=2, ms=3)
         upto = int(np.searchsorted(trajectory.time, trajectory.frame_times[index])) + 1
@@ -212,8 +219,7 @@ def jump_gif(trajectory, path, title: str = "") -> None:
                 colors=32, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE
             )
         )
-        plt.close(fig)
-    images[0].save(path, save_all=True, append_images=images[1:], duration=80, loop=0, optimize=False)
+        images[0].save(path, save_all=True, append_images=images[1:], duration=80, loop=0, optimize=False)
 
 
 def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None) -> Figure:
@@ -225,7 +231,7 @@ def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None) -> F
     def grid(column):
         return frame.pivot(index="yk_m", columns="xk_m", values=column).reindex(index=ys, columns=xs).to_numpy()
 
-    fig, axes = plt.subplots(1, 2, figsize=(10.5, 4.6), sharey=True)
+    fig, axes = _subplots(1, 2, figsize=(10.5, 4.6), sharey=True)
     panels = (
         ("push_angle_deg", "push direction from vertical [deg]", "coolwarm", (-40, 40)),
         ("apex_rise_m", "apex rise [m]", "viridis", None),
@@ -264,7 +270,7 @@ def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None) -> F
 def figure_robustness(frame) -> Figure:
     """Push direction of each routing under one-at-a-time parameter changes."""
     parameters = list(dict.fromkeys(frame["parameter"]))
-    fig, axes = plt.subplots(1, len(parameters), figsize=(3.0 * len(parameters), 3.4), sharey=True)
+    fig, axes = _subplots(1, len(parameters), figsize=(3.0 * len(parameters), 3.4), sharey=True)
     for ax, parameter in zip(np.atleast_1d(axes), parameters):
         part = frame[frame["parameter"] == parameter]
         for name, group in part.groupby("routing", sort=False):
@@ -307,7 +313,7 @@ def computed_figures(out) -> list:
 
 def figure_decision_tree() -> Figure:
     """Ozawa Fig. 5 / Table IV as a decision tree: bias force, rank J_j, rank J_a."""
-    fig, ax = plt.subplots(figsize=(9, 4.2))
+    fig, ax = _subplots(figsize=(9, 4.2))
     ax.axis("off")
     boxes = {
         "start": (0.5, 0.92, "tendon transmission\n(J_a, J_e)"),
@@ -346,7 +352,7 @@ def figure_atlas(rows) -> Figure:
     from repro.tdm import CLASSES
 
     colours = dict(zip(CLASSES, ("#bdc3c7", "#2980b9", "#27ae60", "#8e44ad", "#e67e22", "#c0392b", "#f1c40f")))
-    fig, axes = plt.subplots(1, 2, figsize=(10, 3.8), sharey=True)
+    fig, axes = _subplots(1, 2, figsize=(10, 3.8), sharey=True)
     for ax, universe in zip(axes, ("all", "admissible")):
         part = [r for r in rows if r["universe"] == universe]
         labels = [f"N={r['joints']}\nL={r['tendons']}" for r in part]
@@ -377,9 +383,9 @@ def figure_routing(active, passive, title: str = "") -> Figure:
     joints = max(active.shape[1] if active.size else 0, passive.shape[1] if passive.size else 0)
     rows = [(r, True) for r in active] + [(r, False) for r in passive]
     scale = max(1e-12, max(np.abs(r).max() for r, _ in rows))
-    fig, ax = plt.subplots(figsize=(1.6 + 1.3 * joints, 0.9 + 0.35 * len(rows)))
+    fig, ax = _subplots(figsize=(1.6 + 1.3 * joints, 0.9 + 0.35 * len(rows)))
     for j in range(joints):
-        ax.add_patch(plt.Circle((j + 1, 0), 0.12, fc="white", ec=LINK_COLOUR, lw=1.5, zorder=3))
+        ax.add_patch(Circle((j + 1, 0), 0.12, fc="white", ec=LINK_COLOUR, lw=1.5, zorder=3))
         ax.annotate(f"q{j + 1}", (j + 1, -0.02), ha="center", va="center", fontsize=7, zorder=4)
     ax.plot([0.2, joints + 0.6], [0, 0], color="0.85", lw=6, zorder=0)
     for index, (row, is_active) in enumerate(rows):
@@ -406,7 +412,7 @@ def figure_routing(active, passive, title: str = "") -> Figure:
 
 def figure_gripper_tensions(rows_by_design: dict) -> Figure:
     """Active tendon tensions holding a common bend α, for the three gripper designs."""
-    fig, ax = plt.subplots(figsize=(6, 3.8))
+    fig, ax = _subplots(figsize=(6, 3.8))
     styles = {"a": ("#c0392b", "-"), "b": ("#2980b9", "--"), "c": ("#27ae60", ":")}
     for name, rows in rows_by_design.items():
         alpha = [r["alpha_deg"] for r in rows]
