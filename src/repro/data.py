@@ -223,12 +223,6 @@ def takuma_parameters(path: Path | str | None = None) -> MonopodParameters:
     )
 
 
-def check_relative_errors(frame: pd.DataFrame, desired: str, measured: str, error: str) -> np.ndarray:
-    """The paper's relative errors recomputed from its own desired and measured
-    columns, in percent (to compare with ``error``)."""
-    return 100 * np.abs(frame[measured] - frame[desired]) / np.abs(frame[desired])
-
-
 def _json_cell(text: str, where: str):
     import json
 

@@ -165,10 +165,6 @@ class Trajectory:
     frame_times: list = field(default_factory=list)
 
 
-def _connect() -> int:
-    return pybullet.connect(pybullet.DIRECT)
-
-
 class Monopod:
     """A PyBullet world with the monopod standing at the jumping posture.
 
@@ -197,7 +193,7 @@ class Monopod:
         if points.shape != (4, 2) or not np.all(np.isfinite(points)):
             raise InvalidInputError(f"routing points must be a finite 4×2 array, got shape {points.shape}")
         self.locals = [tuple(map(float, p)) for p in pulley_locals(params, points, theta)]
-        self.client = _connect()
+        self.client = pybullet.connect(pybullet.DIRECT)
         try:
             self._build(theta)
         except Exception:

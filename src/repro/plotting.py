@@ -27,6 +27,7 @@ def _subplots(*args, **kwargs):
     FigureCanvasAgg(fig)
     return fig, fig.subplots(*args, **subplot_kw)
 
+
 WIRE_COLOUR = "#c0392b"
 LINK_COLOUR = "#2c3e50"
 CIRCLE_COLOURS = ("#2980b9", "#27ae60", "#8e44ad")
@@ -172,7 +173,7 @@ def figure_jump_frames(trajectories: dict) -> Figure:
     for ax, (name, trajectory) in zip(np.atleast_1d(axes), trajectories.items()):
         last = _until_apex(trajectory)
         frames = trajectory.frames[:last]
-        colours = matplotlib.colormaps['viridis'](np.linspace(0, 1, max(len(frames), 2)))
+        colours = matplotlib.colormaps["viridis"](np.linspace(0, 1, max(len(frames), 2)))
         for frame, colour in zip(frames, colours):
             chain = np.array(frame)
             ax.plot(chain[:, 0], chain[:, 1], "-o", color=colour, lw=1.2, ms=2.5)
