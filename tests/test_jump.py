@@ -107,3 +107,22 @@ def test_no_tension_no_jump(params):
     with Monopod(params, points, actuator=Actuator(tension=1e-6)) as robot:
         result = metrics(robot.run(), robot.total_mass)
     assert not result.lifted_off
+
+
+def test_a_reused_world_gives_the_fresh_worlds_run(params):
+    """Worlds are reused within a process; a run must not depend on what ran before."""
+    import repro.jump as jump
+
+    designed = routing_points(params, (-0.01, 0.09), (-0.03, 0.23))
+    other = routing_points(params, (-0.01, 0.06), (-0.03, 0.23))
+    for client, _ in jump._IDLE_WORLDS:
+        pybullet.disconnect(client)
+    jump._IDLE_WORLDS.clear()
+    fresh = simulate_jump(params, designed)[1]
+    assert jump._IDLE_WORLDS  # the world went back to the pool
+    simulate_jump(params, other, settings=Settings(timestep=5e-4))
+    from repro.jump import force_plate
+
+    force_plate(params, other, settings=Settings(duration=0.05))
+    again = simulate_jump(params, designed)[1]
+    assert again.com == fresh.com and again.tension == fresh.tension and again.knee == fresh.knee

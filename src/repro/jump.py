@@ -165,6 +165,36 @@ class Trajectory:
     frame_times: list = field(default_factory=list)
 
 
+#: Idle PyBullet clients of this process with their ground body, reused by the
+#: next :class:`Monopod` (connecting and creating the ground plane cost about as
+#: much as a whole jump).  A closed robot is removed from its world before the
+#: world goes back here; the tests check that a run in a reused world is bit for
+#: bit the run in a fresh one.
+_IDLE_WORLDS: list[tuple[int, int]] = []
+_MAX_IDLE_WORLDS = 2
+
+
+def _take_world() -> tuple[int, int]:
+    if _IDLE_WORLDS:
+        return _IDLE_WORLDS.pop()
+    client = pybullet.connect(pybullet.DIRECT)
+    plane = pybullet.createCollisionShape(pybullet.GEOM_PLANE, physicsClientId=client)
+    return client, pybullet.createMultiBody(0, plane, physicsClientId=client)
+
+
+def _return_world(client: int, ground: int, robot: int | None) -> None:
+    try:
+        if robot is not None:
+            pybullet.removeBody(robot, physicsClientId=client)
+    except pybullet.error:
+        pybullet.disconnect(client)
+        return
+    if len(_IDLE_WORLDS) < _MAX_IDLE_WORLDS:
+        _IDLE_WORLDS.append((client, ground))
+    else:
+        pybullet.disconnect(client)
+
+
 class Monopod:
     """A PyBullet world with the monopod standing at the jumping posture.
 
@@ -193,16 +223,20 @@ class Monopod:
         if points.shape != (4, 2) or not np.all(np.isfinite(points)):
             raise InvalidInputError(f"routing points must be a finite 4×2 array, got shape {points.shape}")
         self.locals = [tuple(map(float, p)) for p in pulley_locals(params, points, theta)]
-        self.client = pybullet.connect(pybullet.DIRECT)
+        self.client, self.ground = _take_world()
+        self.robot = None
+        self.weld = None
         try:
             self._build(theta)
         except Exception:
-            pybullet.disconnect(self.client)
+            self.close()
             raise
 
     def close(self) -> None:
         if self.client is not None:
-            pybullet.disconnect(self.client)
+            if self.weld is not None:
+                pybullet.removeConstraint(self.weld, physicsClientId=self.client)
+            _return_world(self.client, self.ground, self.robot)
             self.client = None
 
     def __enter__(self):
@@ -222,8 +256,6 @@ class Monopod:
             physicsClientId=c,
         )
         pybullet.setGravity(0, 0, -self.settings.gravity, physicsClientId=c)
-        plane = pybullet.createCollisionShape(pybullet.GEOM_PLANE, physicsClientId=c)
-        self.ground = pybullet.createMultiBody(0, plane, physicsClientId=c)
         pybullet.changeDynamics(self.ground, -1, lateralFriction=self.body.friction, restitution=0.0, physicsClientId=c)
         with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as handle:
             handle.write(urdf(self.params, self.body))
