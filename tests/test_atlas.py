@@ -28,9 +28,8 @@ def test_totals_are_every_labelled_pair(full_atlas):
             assert total == distinct * 2**tendons
 
 
-def test_pair_weights_sum_to_every_labelled_pair():
-    # Over all (S, S_a) for the rows {a, b} (N = 1, L = 2, without the zero row) …
-    # checked through the totals above; here the smallest case by hand.
+def test_pair_weights_of_the_smallest_cases_by_hand():
+    # Their sums over all row sets are checked through the totals above.
     assert pair_weight(2, 1, 1) == 3  # rows (s, s): active sets {1}, {2}, {1, 2}
     assert pair_weight(2, 1, 0) == 1
     assert pair_weight(2, 2, 1) == 2

@@ -18,7 +18,7 @@ from repro.design import construct
 from repro.jump import Actuator, Settings, force_plate, simulate_jump
 from repro.robot import BodyParameters
 from repro.statics import forward_force
-from repro.takuma import printed_routings, routing_points, table_coordinates
+from repro.takuma import design_near_printed, printed_routings, routing_points, table_coordinates
 
 #: A push counts as vertical when the ground-reaction impulse is within this
 #: angle (deg) of vertical.
@@ -96,9 +96,6 @@ def timestep_convergence(params=None, steps=(1e-3, 5e-4, 2.5e-4, 1e-4)) -> pd.Da
 def force_plate_table(params=None) -> pd.DataFrame:
     """Every routing of Tables 2–3 on the virtual force plate, beside both statics and the measurement."""
     params = takuma_parameters() if params is None else params
-    measured = {("Table 2", i + 1): (np.nan, fy) for i, fy in enumerate(load("takuma2020_table2.csv").measured_fy_n)}
-    for _, row in load("takuma2020_table3.csv").iterrows():
-        measured[("Table 3", int(row.number))] = (row.measured_fx_n, row.measured_fy_n)
     rows = []
     for _, row in printed_routings().iterrows():
         points = routing_points(params, row.knee, row.hip)
@@ -106,14 +103,13 @@ def force_plate_table(params=None) -> pd.DataFrame:
         resting = force_plate(params, points, mount="resting")
         paper = forward_force(points, params.jump_posture, params.lengths, params.tension, "paper")
         wire = forward_force(points, params.jump_posture, params.lengths, params.tension, "wire")
-        fx_measured, fy_measured = measured[(row.table, row.row)]
         rows.append(
             {
                 "table": row.table,
                 "row": row.row,
                 "desired_fy_n": row.desired_fy_n,
-                "measured_fx_n": fx_measured,
-                "measured_fy_n": fy_measured,
+                "measured_fx_n": row.measured_fx_n,
+                "measured_fy_n": row.measured_fy_n,
                 "paper_fx_n": paper.fx,
                 "paper_fy_n": paper.fy,
                 "wire_fx_n": wire.fx,
@@ -193,16 +189,12 @@ def design_knees(params=None) -> dict[str, np.ndarray]:
     """The knee pulley (printed frame) that the construction gives, with the paper's
     designed hip pulley fixed, for the desired jump force under each statics."""
     params = takuma_parameters() if params is None else params
-    jumps = load("takuma2020_jumps.csv").set_index("trial")
-    row = jumps.loc["successful"]
-    hip_0 = routing_points(params, (row.xk_m, row.yk_m), (row.xh_m, row.yh_m))[1]
-    knees = {}
-    for model in ("paper", "wire"):
-        probe = construct(params, (0.0, row.desired_fy_n), statics=model, margin=np.inf)
-        s = float((hip_0 - probe.t1.point) @ probe.t1.direction)
-        design = construct(params, (0.0, row.desired_fy_n), statics=model, p1_along_t1=s, margin=np.inf)
-        knees[model] = table_coordinates(params, design.points)[0]
-    return knees
+    row = load("takuma2020_jumps.csv").set_index("trial").loc["successful"]
+    knee, hip = (row.xk_m, row.yk_m), (row.xh_m, row.yh_m)
+    return {
+        model: table_coordinates(params, design_near_printed(params, (0.0, row.desired_fy_n), knee, hip, model).points)[0]
+        for model in ("paper", "wire")
+    }
 
 
 def robustness_summary(frame: pd.DataFrame) -> pd.DataFrame:

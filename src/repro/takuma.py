@@ -239,24 +239,15 @@ def force_table(params: MonopodParameters | None = None, reading: str = TABLE_RE
     """
     params = takuma_parameters() if params is None else params
     rows = []
-    for label, frame in (("Table 2", load("takuma2020_table2.csv")), ("Table 3", load("takuma2020_table3.csv"))):
-        for index, row in frame.iterrows():
-            entry = {
-                "table": label,
-                "row": int(row["number"]) if "number" in row else index + 1,
-                "desired_fx_n": float(row.get("desired_fx_n", 0.0)),
-                "desired_fy_n": float(row["desired_fy_n"]),
-                "measured_fx_n": float(row["measured_fx_n"]) if "measured_fx_n" in row else np.nan,
-                "measured_fy_n": float(row["measured_fy_n"]),
-            }
-            knee, hip = (row["xk_m"], row["yk_m"]), (row["xh_m"], row["yh_m"])
-            for statics in STATICS:
-                wrench = printed_force(params, knee, hip, statics, reading=reading)
-                entry[f"{statics}_fx_n"] = wrench.fx
-                entry[f"{statics}_fy_n"] = wrench.fy
-                entry[f"{statics}_moment_nm"] = wrench.moment
-                entry[f"{statics}_cop_mm"] = wrench.cop * 1e3
-            rows.append(entry)
+    for _, row in printed_routings().iterrows():
+        entry = {key: row[key] for key in ("table", "row", "desired_fx_n", "desired_fy_n", "measured_fx_n", "measured_fy_n")}
+        for statics in STATICS:
+            wrench = printed_force(params, row["knee"], row["hip"], statics, reading=reading)
+            entry[f"{statics}_fx_n"] = wrench.fx
+            entry[f"{statics}_fy_n"] = wrench.fy
+            entry[f"{statics}_moment_nm"] = wrench.moment
+            entry[f"{statics}_cop_mm"] = wrench.cop * 1e3
+        rows.append(entry)
     return pd.DataFrame(rows)
 
 
@@ -324,7 +315,8 @@ def xi_hypotheses(frame: pd.DataFrame | None = None) -> pd.DataFrame:
 
 
 def printed_routings() -> pd.DataFrame:
-    """Every routing of Tables 2 and 3 in one frame: table, row, desired force, positions."""
+    """Every routing of Tables 2 and 3 in one frame: table, row, desired and measured
+    force (Table 2 measures no Fx: NaN), positions."""
     rows = []
     for label, frame in (("Table 2", load("takuma2020_table2.csv")), ("Table 3", load("takuma2020_table3.csv"))):
         for index, row in frame.iterrows():
@@ -334,6 +326,8 @@ def printed_routings() -> pd.DataFrame:
                     "row": int(row["number"]) if "number" in row else index + 1,
                     "desired_fx_n": float(row["desired_fx_n"]) if "desired_fx_n" in row else 0.0,
                     "desired_fy_n": float(row["desired_fy_n"]),
+                    "measured_fx_n": float(row["measured_fx_n"]) if "measured_fx_n" in row else np.nan,
+                    "measured_fy_n": float(row["measured_fy_n"]),
                     "knee": np.array([row["xk_m"], row["yk_m"]]),
                     "hip": np.array([row["xh_m"], row["yh_m"]]),
                 }
