@@ -55,3 +55,27 @@ def test_index_finger_bias_basis_and_contact():
     free, loaded = contact
     assert free["pip_deg"] == pytest.approx(free["dip_deg"])
     assert (loaded["pip_deg"] - free["pip_deg"]) * (loaded["dip_deg"] - free["dip_deg"]) < 0  # opposite directions
+
+
+def test_unilateral_equilibrium_slackens_only_tendons_that_would_push():
+    finger = fingers.gripper_designs()["b"]
+    command = finger.command_for(np.full(3, np.radians(30)))
+    assert np.allclose(finger.equilibrium(command, unilateral=True), finger.equilibrium(command))
+    external = np.array([-0.2, -0.2, -0.2])  # pushes the finger open: the flexor side carries it
+    q = finger.equilibrium(command, external, unilateral=True)
+    stretch = finger.servo * (finger.active @ q + command)
+    assert (stretch < 0).sum() == 1  # one tendon slack: its tension is max(0, stretch) = 0
+    active = np.maximum(stretch, 0.0)
+    passive = np.maximum(finger.passive_tensions(q), 0.0)
+    balance = -finger.active.T @ active - finger.passive.T @ passive - finger.torsion * q + external
+    assert np.abs(balance).max() < 1e-12
+    linear = finger.equilibrium(command, external)
+    assert (finger.servo * (finger.active @ linear + command)).min() < 0.0  # the linear model would push
+
+
+def test_slack_force_is_where_the_first_tendon_goes_slack():
+    force = fingers.slack_force(1.0)
+    assert 0.3 < force < 0.5
+    below = fingers.index_contact([0.9 * force], min_tension=1.0)[0]
+    assert below["min_active_n"] > 0.0
+    assert fingers.slack_force(10.0) > 2.0

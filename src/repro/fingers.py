@@ -65,9 +65,9 @@ class Finger:
     def passive_tensions(self, q) -> np.ndarray:
         return self.pretension + self.passive_stiffness * (self.passive @ np.asarray(q, dtype=float))
 
-    def hold(self, q) -> np.ndarray:
+    def hold(self, q, min_tension: float = MIN_TENSION) -> np.ndarray:
         """Active tensions (N) that hold posture ``q`` with no external load, the smallest
-        with every tension ≥ MIN_TENSION; raises if no tensions hold it."""
+        with every tension ≥ ``min_tension``; raises if no tensions hold it."""
         q = np.asarray(q, dtype=float)
         # −J_aᵀ f_a must balance the passive tendons and the torsion springs.
         demand = self.passive.T @ self.passive_tensions(q) + self.torsion * q
@@ -77,22 +77,46 @@ class Finger:
         rays = [r for r in extreme_rays(self.active) if r.sum() > 0]
         if rays:
             null = np.sum(rays, axis=0)
-            shift = max(0.0, float(np.max((MIN_TENSION - tensions)[null > 0] / null[null > 0])))
+            shift = max(0.0, float(np.max((min_tension - tensions)[null > 0] / null[null > 0])))
             tensions = tensions + shift * null
         return tensions
 
-    def command_for(self, q) -> np.ndarray:
+    def command_for(self, q, min_tension: float = MIN_TENSION) -> np.ndarray:
         """The actuator command u that makes the servos pull with :meth:`hold` at ``q``."""
         q = np.asarray(q, dtype=float)
-        return self.hold(q) / self.servo - self.active @ q
+        return self.hold(q, min_tension) / self.servo - self.active @ q
 
-    def equilibrium(self, command, external=None) -> np.ndarray:
-        """Joint angles at which the torques balance for an actuator command (and external torques)."""
+    def equilibrium(self, command, external=None, *, unilateral: bool = False) -> np.ndarray:
+        """Joint angles at which the torques balance for an actuator command (and external torques).
+
+        With ``unilateral`` a tendon whose tension would be negative goes slack
+        (contributes nothing), as a real tendon and the simulation do; the set of
+        slack tendons is found by iterating until it repeats.  Without it, every
+        tendon is a linear spring (the paper's linear model).
+        """
         command = np.asarray(command, dtype=float)
         external = np.zeros(self.joints) if external is None else np.asarray(external, dtype=float)
-        stiffness = self.servo * self.active.T @ self.active + self.stiffness()
-        load = -self.servo * self.active.T @ command - self.passive.T @ self.pretension + external
-        return np.linalg.solve(stiffness, load)
+        jacobian = np.vstack((self.active, self.passive))
+        gains = np.concatenate((np.full(len(self.active), self.servo), self.passive_stiffness))
+        offsets = np.concatenate((self.servo * command, self.pretension))
+        taut = np.ones(len(jacobian), dtype=bool)
+        seen = set()
+        while True:
+            j, k, b = jacobian[taut], gains[taut], offsets[taut]
+            stiffness = j.T @ (k[:, None] * j) + np.diag(self.torsion)
+            if np.linalg.matrix_rank(stiffness) < self.joints:
+                slack = np.flatnonzero(~taut).tolist()
+                raise InvalidInputError(f"{self.name}: with tendons {slack} slack nothing holds the finger")
+            q = np.linalg.solve(stiffness, -j.T @ b + external)
+            if not unilateral:
+                return q
+            seen.add(taut.tobytes())
+            updated = offsets + gains * (jacobian @ q) > 0
+            if np.array_equal(updated, taut):
+                return q
+            if updated.tobytes() in seen:
+                raise InvalidInputError(f"{self.name}: the slack tendons cycle, no unilateral equilibrium found")
+            taut = updated
 
     def perturbed(self, **changes) -> "Finger":
         return replace(self, **changes)
@@ -294,23 +318,61 @@ def fingertip_torques(q, force: float) -> np.ndarray:
     return np.array(torques)
 
 
-def index_contact(forces, bend_deg: float = 30.0, passive_stiffness: float = PASSIVE_STIFFNESS) -> list[dict]:
-    """PIP (q3) and DIP (q4) against a fingertip force, the actuators holding the command that
-    bends the free finger to q = (0, bend, bend, bend) (Fig. 9 b → c).
+#: Smallest active tension (N) of the index finger's Fig. 9 study: with the 1 N of
+#: the grippers, a fingertip force above about 0.4 N slackens a tendon and soon
+#: nothing holds the finger (:func:`slack_force`); 10 N keeps every tendon taut up to 2 N.
+INDEX_MIN_TENSION = 10.0
 
-    Solved as a fixed point (the torques depend on the posture through the lever arms).
-    """
+
+def _contact_posture(finger: Finger, command, q0, force: float) -> np.ndarray:
+    """Fixed point of the unilateral equilibrium under a fingertip force (the torques
+    depend on the posture through the lever arms); damped so that it converges."""
+    q = q0.copy()
+    for _ in range(1000):
+        updated = finger.equilibrium(command, fingertip_torques(q, force), unilateral=True)
+        if np.abs(updated - q).max() < 1e-12:
+            return updated
+        q = 0.5 * (q + updated)
+    raise InvalidInputError(f"no equilibrium found under a fingertip force of {force} N")
+
+
+def index_contact(forces, bend_deg: float = 30.0, passive_stiffness: float = PASSIVE_STIFFNESS,
+                  min_tension: float = INDEX_MIN_TENSION) -> list[dict]:  # fmt: skip
+    """PIP (q3) and DIP (q4) against a fingertip force, the actuators holding the command that
+    bends the free finger to q = (0, bend, bend, bend) with every tendon at least
+    ``min_tension`` (Fig. 9 b → c).  Tendons are unilateral."""
     finger = index_finger(passive_stiffness)
     q0 = np.array([0.0, *np.radians([bend_deg] * 3)])
-    command = finger.command_for(q0)
+    command = finger.command_for(q0, min_tension)
     rows = []
     for force in forces:
-        q = q0.copy()
-        for _ in range(200):
-            updated = finger.equilibrium(command, fingertip_torques(q, force))
-            if np.abs(updated - q).max() < 1e-12:
-                break
-            q = updated
+        q = _contact_posture(finger, command, q0, float(force))
         rows.append({"force_n": float(force), "mp_deg": float(np.degrees(q[1])), "pip_deg": float(np.degrees(q[2])),
-                     "dip_deg": float(np.degrees(q[3]))})  # fmt: skip
+                     "dip_deg": float(np.degrees(q[3])),
+                     "min_active_n": float((finger.servo * (finger.active @ q + command)).min())})  # fmt: skip
     return rows
+
+
+def slack_force(min_tension: float, bend_deg: float = 30.0, passive_stiffness: float = PASSIVE_STIFFNESS) -> float:
+    """The fingertip force (N) at which the first active tendon of the index finger goes
+    slack, for the bend command with every tendon at ``min_tension``; by bisection."""
+    finger = index_finger(passive_stiffness)
+    q0 = np.array([0.0, *np.radians([bend_deg] * 3)])
+    command = finger.command_for(q0, min_tension)
+
+    def slack(force):
+        try:
+            q = _contact_posture(finger, command, q0, force)
+        except InvalidInputError:
+            return True
+        return bool((finger.servo * (finger.active @ q + command)).min() <= 0)
+
+    low, high = 0.0, 1.0
+    while not slack(high):
+        low, high = high, 2 * high
+        if high > 1e3:
+            raise InvalidInputError("no tendon goes slack below 1 kN")
+    for _ in range(40):
+        middle = 0.5 * (low + high)
+        low, high = (low, middle) if slack(middle) else (middle, high)
+    return 0.5 * (low + high)

@@ -11,7 +11,7 @@ import matplotlib
 import numpy as np
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
-from matplotlib.patches import Circle
+from matplotlib.patches import Circle, Polygon
 
 from repro.data import load, takuma_parameters
 from repro.design import Design, construct
@@ -22,7 +22,7 @@ from repro.takuma import table1
 def _subplots(*args, **kwargs):
     """A new Figure and its axes, outside pyplot: no global figure state, and a
     notebook shows a figure only when a cell returns it."""
-    subplot_kw = {k: kwargs.pop(k) for k in ("sharey", "sharex") if k in kwargs}
+    subplot_kw = {k: kwargs.pop(k) for k in ("sharey", "sharex", "squeeze") if k in kwargs}
     fig = Figure(**kwargs)
     FigureCanvasAgg(fig)
     return fig, fig.subplots(*args, **subplot_kw)
@@ -290,6 +290,7 @@ def computed_figures(out) -> list:
     """Write the figures that need a simulation or a sweep (the jumps, their
     animations, the map, the robustness study, the atlas) into ``out``; returns the paths."""
     from repro.atlas import atlas
+    from repro.finger_sim import GRASP_CYLINDER, Body, grasp_table, index_fingertip
     from repro.jump_study import design_knees, outcome_map, robustness, trajectories
 
     written = []
@@ -305,7 +306,11 @@ def computed_figures(out) -> list:
     save(figure_outcome_map(outcome_map(progress=False), design_knees(), printed), out / "jump_outcome_map.png")
     save(figure_robustness(robustness(progress=False)), out / "jump_robustness.png")
     save(figure_atlas(atlas(3)), out / "tdm_atlas.png")
-    written += [out / "jump_outcome_map.png", out / "jump_robustness.png", out / "tdm_atlas.png"]
+    _, grasps = grasp_table()
+    save(figure_finger_grasp(grasps, GRASP_CYLINDER, thickness=Body().thickness), out / "finger_grasp.png")
+    save(figure_index_fingertip(index_fingertip()[0]), out / "index_fingertip.png")
+    written += [out / name for name in ("jump_outcome_map.png", "jump_robustness.png", "tdm_atlas.png", "finger_grasp.png",
+                                        "index_fingertip.png")]
     return written
 
 
@@ -425,5 +430,66 @@ def figure_gripper_tensions(rows_by_design: dict) -> Figure:
     ax.set_ylabel("active tendon tension [N]")
     ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+FINGER_STYLES = {"a": "#c0392b", "b": "#2980b9", "c": "#27ae60"}
+
+
+def figure_finger_grasp(runs: dict, cylinder, snapshots=(0.0, 0.1, 0.2, 0.3, 1.0), thickness: float = 0.010) -> Figure:
+    """The grippers closing on a cylinder in PyBullet: the phalanges (``thickness`` m
+    thick) at a few times (top row, x–y plane in mm, lighter = earlier) and the
+    tendon tensions over time."""
+    fig, axes = _subplots(2, len(runs), figsize=(3.2 * len(runs), 6.0), squeeze=False)
+    for column, (name, run) in enumerate(runs.items()):
+        ax = axes[0, column]
+        ax.add_patch(Circle((cylinder.x * 1e3, cylinder.y * 1e3), cylinder.radius * 1e3, fc="0.85", ec="0.4"))
+        times = np.asarray(run.time)
+        for shade, moment in zip(np.linspace(0.8, 0.0, len(snapshots)), snapshots):
+            chain = np.asarray(run.chain[int(np.argmin(np.abs(times - moment)))]) * 1e3
+            for start, end in zip(chain[:-1], chain[1:]):
+                if np.allclose(start, end):
+                    continue
+                normal = np.array([-(end - start)[1], (end - start)[0]]) / np.linalg.norm(end - start) * thickness * 5e2
+                corners = [start + normal, end + normal, end - normal, start - normal]
+                ax.add_patch(Polygon(corners, closed=True, fc="none", ec=str(shade), lw=1.0))
+            ax.plot(chain[:, 0], chain[:, 1], "o", color=str(shade), ms=2.5, label=f"{moment:.1f} s")
+        ax.set_aspect("equal")
+        ax.set_xlim(-10, 75)
+        ax.set_ylim(-25, 60)
+        ax.set_title(f"design ({name})", fontsize=9)
+        ax.set_xlabel("x [mm]", fontsize=8)
+        ax.tick_params(labelsize=7)
+        ax = axes[1, column]
+        active, passive = np.asarray(run.active), np.asarray(run.passive)
+        for k in range(active.shape[1]):
+            ax.plot(times, active[:, k], "-", color=FINGER_STYLES.get(name, "k"), lw=1.4 - 0.5 * k, label=f"active {k + 1}")
+        for k in range(passive.shape[1] if passive.ndim == 2 else 0):
+            ax.plot(times, passive[:, k], "--", lw=1.0, label=f"passive {k + 1}")
+        ax.set_xlabel("time [s]", fontsize=8)
+        ax.tick_params(labelsize=7)
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=6)
+    axes[0, 0].set_ylabel("y [mm]", fontsize=8)
+    axes[0, 0].legend(fontsize=6, loc="lower left")
+    axes[1, 0].set_ylabel("tension [N]", fontsize=8)
+    fig.tight_layout()
+    return fig
+
+
+def figure_index_fingertip(rows) -> Figure:
+    """Fig. 9 (b → c): MP, PIP and DIP against a fingertip force, quasi-static (lines)
+    and PyBullet (markers)."""
+    fig, ax = _subplots(figsize=(5.5, 3.6))
+    force = [r["force_n"] for r in rows]
+    for joint, colour in (("mp", "#7f8c8d"), ("pip", "#c0392b"), ("dip", "#2980b9")):
+        ax.plot(force, [r[f"{joint}_qs_deg"] for r in rows], "-", color=colour, label=f"{joint.upper()}, quasi-static")
+        simulated = [r[f"{joint}_sim_deg"] for r in rows]
+        ax.plot(force, simulated, "o", color=colour, ms=5, mfc="none", label=f"{joint.upper()}, PyBullet")
+    ax.set_xlabel("fingertip force against flexion [N]")
+    ax.set_ylabel("joint angle [deg]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7, ncol=2)
     fig.tight_layout()
     return fig

@@ -254,6 +254,44 @@ def finger_entry() -> Entry:
     )
 
 
+def finger_simulation_entry() -> Entry:
+    """§VI's behaviours in PyBullet against the quasi-static model.  Agreement: every
+    simulated rest posture within 0.1° of the statics; and the behaviours the paper
+    claims (q1 = q2 = q3 kept or broken, the grasp adapting, PIP and DIP together in
+    free motion and opposite under a fingertip force) visible in the simulation."""
+    from repro.finger_sim import free_bend_table, grasp_table, index_fingertip, index_free_motion, robustness_table
+
+    tolerance = 0.1
+    free = free_bend_table()
+    robust = robustness_table()
+    grasp, _ = grasp_table()
+    motion = index_free_motion()
+    tip, _ = index_fingertip()
+    worst = max(
+        max(r["posture_error_deg"] for r in free),
+        max(r["difference_deg"] for r in robust),
+        max(r["quasi_static_error_deg"] for r in grasp),
+        motion["error_deg"],
+        max(r["difference_deg"] for r in tip),
+    )
+    torsion = next(r for r in robust if r["case"].startswith("torsion"))
+    adaptive = all(None not in r["first_contact_s"] for r in grasp)
+    opposite = (tip[-1]["pip_sim_deg"] - tip[0]["pip_sim_deg"]) * (tip[-1]["dip_sim_deg"] - tip[0]["dip_sim_deg"]) < 0
+    agrees = worst < tolerance and adaptive and opposite and abs(motion["pip_minus_dip_deg"]) < tolerance
+    return Entry(
+        "Ozawa et al. 2014",
+        "§VI, the grippers and the index finger in PyBullet",
+        REPRODUCED if agrees else DIFFERS,
+        f"every simulated rest posture within {worst:.2f}° of the statics; unequal springs break (a)'s constraint by "
+        f"{torsion['constraint_error_sim_deg']:.1f}°; all three grippers close on a cylinder phalanx by phalanx "
+        f"({'yes' if adaptive else 'NO'}); index PIP−DIP in free motion {abs(motion['pip_minus_dip_deg']):.3f}°, under a "
+        f"2 N fingertip force PIP {tip[-1]['pip_sim_deg'] - tip[0]['pip_sim_deg']:+.1f}°, "
+        f"DIP {tip[-1]['dip_sim_deg'] - tip[0]['dip_sim_deg']:+.1f}°",
+        "fingers",
+        "ozawa-gripper-sim",
+    )
+
+
 def ozawa_entries() -> list[Entry]:
     """Status of Ozawa et al. 2014's items (Tables I–V, Examples, §VI)."""
     from repro.ozawa import audit, regenerated_tables, statement_checks
@@ -316,15 +354,9 @@ def ozawa_entries() -> list[Entry]:
             "tdm_design",
             "",
         ),
-        Entry(
-            paper,
-            "§VI, the finger designs and their simulation",
-            NOT_YET,
-            "the subject of a later chapter (issue 5)",
-            "tdm_design",
-            "",
-        ),
-        Entry(paper, "Atlas of mechanisms by class (beyond the paper)", NOT_YET, "not yet computed (issue 4)", "tdm_design", ""),
+        finger_entry(),
+        finger_simulation_entry(),
+        atlas_entry(),
     ]
 
 
