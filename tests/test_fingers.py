@@ -79,3 +79,37 @@ def test_slack_force_is_where_the_first_tendon_goes_slack():
     below = fingers.index_contact([0.9 * force], min_tension=1.0)[0]
     assert below["min_active_n"] > 0.0
     assert fingers.slack_force(10.0) > 2.0
+
+
+def test_pin_crossing_length_arm_and_curvature_are_consistent():
+    radius, distance = 0.005, 0.008
+    angles = np.radians(np.linspace(-60, 80, 15))
+    h = 1e-6
+    length, arm, bend = fingers.pin_crossing(angles, radius, distance)
+    plus, minus = fingers.pin_crossing(angles + h, radius, distance), fingers.pin_crossing(angles - h, radius, distance)
+    assert arm == pytest.approx((plus[0] - minus[0]) / (2 * h), abs=1e-9)
+    assert bend == pytest.approx((plus[1] - minus[1]) / (2 * h), abs=1e-8)
+    straight = fingers.pin_crossing(0.0, radius, distance)
+    assert straight[1] == pytest.approx(radius) and straight[2] == pytest.approx(-distance / 2)
+
+
+def test_pin_stiffness_is_minus_the_torque_derivative():
+    finger = fingers.gripper_designs()["c"]
+    command = finger.command_for(np.full(3, np.radians(30)))
+    q = np.radians([20.0, 30.0, 40.0])
+    stiffness, _ = fingers.pin_stiffness(finger, q, command, 0.005)
+    h = 1e-6
+
+    def torque(posture):
+        return fingers.pin_stiffness(finger, posture, command, 0.005)[1]
+
+    numeric = np.column_stack([-(torque(q + h * e) - torque(q - h * e)) / (2 * h) for e in np.eye(3)])
+    assert stiffness == pytest.approx(numeric, abs=1e-9)
+
+
+def test_bare_pins_destabilise_the_passive_tendon_grippers():
+    rows = {(r["design"], r["alpha_deg"], r["pin_distance_mm"]): r for r in fingers.pin_table()}
+    assert rows[("a", 0.0, 5.0)]["smallest_stiffness_pins"] > 0
+    assert rows[("b", 0.0, 5.0)]["smallest_stiffness_pins"] < 0 < rows[("b", 0.0, 5.0)]["smallest_stiffness_pulleys"]
+    assert rows[("c", 45.0, 5.0)]["smallest_stiffness_pins"] < 0
+    assert all(r["unbalanced_torque_nm"] < 1e-12 for r in rows.values() if r["alpha_deg"] == 0.0)

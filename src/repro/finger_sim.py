@@ -166,13 +166,14 @@ def _rotate(quaternion, vector):
 @dataclass
 class Run:
     """What a run records (SI units): times; joint angles; active and passive tensions;
-    joint torques of the contacts (obstacle and fingertip load); joint positions in
+    the actuator command; joint torques of the contacts (obstacle and fingertip load); joint positions in
     the x–y plane for drawings; the phalanges touching the obstacle at each record."""
 
     time: list = field(default_factory=list)
     q: list = field(default_factory=list)
     active: list = field(default_factory=list)
     passive: list = field(default_factory=list)
+    command: list = field(default_factory=list)
     contact_torque: list = field(default_factory=list)
     chain: list = field(default_factory=list)
     contacts: list = field(default_factory=list)
@@ -182,7 +183,8 @@ class Run:
         return self.contacts[-1] if self.contacts else []
 
     def arrays(self) -> dict:
-        return {name: np.asarray(getattr(self, name)) for name in ("time", "q", "active", "passive", "contact_torque")}
+        names = ("time", "q", "active", "passive", "command", "contact_torque")
+        return {name: np.asarray(getattr(self, name)) for name in names}
 
 
 class FingerWorld:
@@ -355,6 +357,7 @@ class FingerWorld:
                 run.q.append(q)
                 run.active.append(active)
                 run.passive.append(passive)
+                run.command.append(u)
                 run.contact_torque.append(torque)
                 run.contacts.append(touching)
                 run.chain.append([(o[0], o[1]) for o, _, _ in frames] + [tuple(self.tip(frames)[:2])])
@@ -406,17 +409,22 @@ def bend(finger: Finger, target_deg, *, cylinder: Cylinder | None = None, body: 
 
 def free_bend_table(angles_deg=(30.0, 60.0, 90.0)) -> list[dict]:
     """Each gripper bent in free space: the simulated rest posture and active tensions
-    beside the quasi-static ones (:meth:`Finger.hold`)."""
+    beside the quasi-static ones (:meth:`Finger.hold`), and where the two part: the
+    largest lag of the moving finger behind the equilibrium of the command of the
+    moment (``lag_deg``) and the largest max q − min q while it moves
+    (``moving_constraint_error_deg``), dynamics that the statics leaves out."""
     rows = []
     for name, finger in gripper_designs().items():
         for alpha in angles_deg:
             run = bend(finger, alpha).arrays()
             q, active = run["q"][-1], run["active"][-1]
             held = finger.hold(np.full(3, np.radians(alpha)))
+            lag = max(np.abs(qk - finger.equilibrium(u)).max() for qk, u in zip(run["q"], run["command"]))
             rows.append({"design": name, "alpha_deg": float(alpha), "q_sim_deg": np.degrees(q).round(3).tolist(),
                          "posture_error_deg": float(np.degrees(np.abs(q - np.radians(alpha)).max())),
                          "active_sim_n": active.round(3).tolist(), "active_quasi_static_n": held.round(3).tolist(),
-                         "tension_error_n": float(np.abs(active - held).max())})  # fmt: skip
+                         "tension_error_n": float(np.abs(active - held).max()), "lag_deg": float(np.degrees(lag)),
+                         "moving_constraint_error_deg": float(np.degrees(np.ptp(run["q"], axis=1).max()))})  # fmt: skip
     return rows
 
 

@@ -376,3 +376,107 @@ def slack_force(min_tension: float, bend_deg: float = 30.0, passive_stiffness: f
         middle = 0.5 * (low + high)
         low, high = (low, middle) if slack(middle) else (middle, high)
     return 0.5 * (low + high)
+
+
+# ---------------------------------------------------------------- pins instead of pulleys
+
+
+def pin_crossing(angle, radius: float, pin_distance: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Length (m), moment arm (m) and the arm's derivative (m/rad) of a tendon crossing
+    a joint between two bare pins, one on each link, ``pin_distance`` from the joint
+    along the link and ``radius`` off its axis on the tendon's side; ``angle`` (rad)
+    > 0 bends the joint so that the tendon's side becomes convex.
+
+    The pins lie on a circle of radius R = √(d² + r²) about the joint, β₀ = π − 2
+    atan(r/d) apart when straight, so the length is 2R sin((β₀ + angle)/2), the arm
+    (its derivative) R cos((β₀ + angle)/2) and the arm's derivative
+    −(R/2) sin((β₀ + angle)/2), which is −d/2 when straight.  A pulley of radius r
+    has the arm r at every angle and a zero derivative.
+    """
+    if not (np.isfinite(radius) and radius >= 0 and np.isfinite(pin_distance) and pin_distance > 0):
+        raise InvalidInputError(f"pin radius must be ≥ 0 and pin distance > 0, got {radius}, {pin_distance}")
+    angle = np.asarray(angle, dtype=float)
+    reach = np.hypot(radius, pin_distance)
+    half = (np.pi - 2.0 * np.arctan2(radius, pin_distance) + angle) / 2.0
+    return 2.0 * reach * np.sin(half), reach * np.cos(half), -0.5 * reach * np.sin(half)
+
+
+def pin_tendons(jacobian, q, pin_distance: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Tendons routed over bare pins instead of the pulleys that the constant
+    ``jacobian`` (rows = tendons) describes: each entry's magnitude is its pins'
+    offset, its sign the side.  Returns the length changes from q = 0 (m), the
+    posture-dependent Jacobian ∂L/∂q (m) and its diagonal derivative ∂²L/∂q_k²
+    (m/rad), one row per tendon.  A tendon crosses every joint from its first to its
+    last nonzero entry (a zero in between runs through the joint's axis)."""
+    jacobian = np.atleast_2d(np.asarray(jacobian, dtype=float))
+    q = np.asarray(q, dtype=float)
+    change = np.zeros(len(jacobian))
+    local = np.zeros_like(jacobian)
+    curvature = np.zeros_like(jacobian)
+    for i, row in enumerate(jacobian):
+        crossed = np.flatnonzero(np.abs(row) > 0)
+        if crossed.size == 0:
+            continue
+        for k in range(crossed[0], crossed[-1] + 1):
+            side = 1.0 if row[k] >= 0 else -1.0
+            length, arm, bend = pin_crossing(side * q[k], abs(row[k]), pin_distance)
+            change[i] += length - pin_crossing(0.0, abs(row[k]), pin_distance)[0]
+            local[i, k] = side * arm
+            curvature[i, k] = bend
+    return change, local, curvature
+
+
+def pin_stiffness(finger: Finger, q, command, pin_distance: float) -> tuple[np.ndarray, np.ndarray]:
+    """Joint stiffness (N·m/rad) and unbalanced torque (N·m) of ``finger`` at posture q
+    under an actuator command, its tendons over bare pins, unilateral.
+
+    K = Σ k_i J_iᵀJ_i + Σ f_i diag(∂²L_i/∂q²) + K_s: the second sum is the
+    geometric stiffness of a tensioned tendon whose arm changes with the angle
+    (−f d/2 per crossing when straight); pulleys do not have it.
+    """
+    command = np.asarray(command, dtype=float)
+    q = np.asarray(q, dtype=float)
+    stiffness = np.diag(finger.torsion).astype(float)
+    torque = -finger.torsion * q
+    parts = [(finger.active, np.full(len(finger.active), finger.servo), finger.servo * command)]
+    if len(finger.passive):
+        parts.append((finger.passive, finger.passive_stiffness, finger.pretension))
+    for matrix, gains, offsets in parts:
+        change, local, curvature = pin_tendons(matrix, q, pin_distance)
+        tensions = offsets + gains * change
+        taut = tensions > 0
+        stiffness += local[taut].T @ (gains[taut, None] * local[taut]) + np.diag(tensions[taut] @ curvature[taut])
+        torque -= local[taut].T @ tensions[taut]
+    return stiffness, torque
+
+
+def pin_table(angles_deg=(0.0, 45.0), pin_distances=(0.0025, 0.005, 0.010)) -> list[dict]:
+    """Bare pins instead of pulleys, for each gripper: the smallest eigenvalue of the
+    joint stiffness at the common bend α under the command that holds α with
+    pulleys, beside the pulley finger's; and the torque that the pins leave
+    unbalanced there (zero with pulleys).  A negative eigenvalue: the posture is
+    unstable, the finger falls away from q1 = q2 = q3."""
+    rows = []
+    for name, finger in gripper_designs().items():
+        pulley = np.linalg.eigvalsh(finger.servo * finger.active.T @ finger.active + finger.stiffness()).min()
+        for alpha in angles_deg:
+            q = np.full(3, np.radians(alpha))
+            command = finger.command_for(q)
+            for distance in pin_distances:
+                stiffness, torque = pin_stiffness(finger, q, command, distance)
+                rows.append({"design": name, "alpha_deg": float(alpha), "pin_distance_mm": distance * 1e3,
+                             "smallest_stiffness_pulleys": float(pulley),
+                             "smallest_stiffness_pins": float(np.linalg.eigvalsh(stiffness).min()),
+                             "unbalanced_torque_nm": float(np.abs(torque).max())})  # fmt: skip
+    return rows
+
+
+def pin_arm_table(angles_deg=(-60.0, -30.0, 0.0, 30.0, 60.0, 90.0), pin_distances=(0.0025, 0.005, 0.010),
+                  radius: float = PULLEY_RADIUS) -> list[dict]:  # fmt: skip
+    """Moment arm of a bare-pin crossing over the pulley radius, against the joint angle
+    (> 0: the tendon's side convex), for a few pin distances."""
+    rows = []
+    for distance in pin_distances:
+        arms = pin_crossing(np.radians(angles_deg), radius, distance)[1] / radius
+        rows.append({"pin_distance_mm": distance * 1e3, **{f"{a:+.0f}°": float(v) for a, v in zip(angles_deg, arms)}})
+    return rows
