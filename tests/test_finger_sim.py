@@ -97,3 +97,14 @@ def test_bad_input_is_refused():
     with fs.FingerWorld(fingers.gripper_designs()["a"]) as world:
         with pytest.raises(InvalidInputError, match="3 finite numbers"):
             world.reset([0.0, np.nan, 0.0])
+
+
+def test_a_blocked_fingertip_makes_pip_and_dip_move_conversely():
+    rows, _ = fs.index_fingertip_contact((30.0, 40.0, 50.0))
+    free, *blocked = rows
+    assert not free["touching"] and all(r["touching"] for r in blocked)
+    pip = [r["pip_deg"] for r in rows]
+    dip = [r["dip_deg"] for r in rows]
+    assert pip == sorted(pip, reverse=True) and dip == sorted(dip)  # PIP extends while DIP flexes
+    assert all(r["quasi_static_error_deg"] < 0.05 for r in rows)
+    assert min(r["min_active_n"] for r in rows) > 0.0

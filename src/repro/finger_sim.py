@@ -483,7 +483,7 @@ def grasp_table(target_deg: float = 90.0, cylinder: Cylinder = GRASP_CYLINDER) -
         rows.append({"design": name, "q_deg": np.degrees(q).round(2).tolist(),
                      "first_contact_s": [None if t is None else round(t, 3) for t in first_contacts(run, 3)],
                      "active_n": data["active"][-1].round(2).tolist(), "passive_n": data["passive"][-1].round(2).tolist(),
-                     "contact_torque_nm": torque.round(4).tolist(),
+                     "contact_torque_nm": (torque.round(4) + 0.0).tolist(),
                      "quasi_static_error_deg": float(np.degrees(np.abs(predicted - q).max()))})  # fmt: skip
         runs[name] = run
     return rows, runs
@@ -531,4 +531,53 @@ def index_fingertip(forces=(0.0, 0.5, 1.0, 1.5, 2.0), bend_deg: float = 30.0,
                      "abduction_sim_deg": float(q[0]),
                      "difference_deg": float(max(abs(q[1] - expected["mp_deg"]), abs(q[2] - expected["pip_deg"]),
                                                  abs(q[3] - expected["dip_deg"])))})  # fmt: skip
+    return rows, run
+
+
+def fingertip_obstacle(bend_deg: float = 30.0, radius: float = 0.010, gap: float = 5e-4, body: Body | None = None) -> Cylinder:
+    """A cylinder just in front of the index fingertip's pad (``gap`` m away, 4 mm back
+    from the tip) at the posture (0, bend, bend, bend): what the fingertip of Fig. 9(c)
+    meets when the finger flexes further."""
+    body = Body() if body is None else body
+    angles = np.cumsum(np.radians([bend_deg] * 3))
+    tip = np.sum(np.array(body.lengths)[:, None] * np.column_stack((np.cos(angles), np.sin(angles))), axis=0)
+    along = np.array([np.cos(angles[-1]), np.sin(angles[-1])])
+    palm = np.array([-along[1], along[0]])
+    centre = tip - 0.004 * along + palm * (radius + body.thickness / 2 + gap)
+    return Cylinder(float(centre[0]), float(centre[1]), radius)
+
+
+def index_fingertip_contact(targets_deg=(30.0, 35.0, 40.0, 50.0, 60.0), bend_deg: float = 30.0,
+                            min_tension: float = INDEX_MIN_TENSION) -> tuple[list[dict], Run]:  # fmt: skip
+    """Fig. 9(c) with a real contact: the index finger bent freely to (0, bend, bend, bend)
+    next to an obstacle that its fingertip then meets, while the command keeps asking
+    for a common bend of each target in turn (ramped over 0.5 s, held 1 s).  Rows:
+    the rest posture at each target and the check that it is the unilateral
+    quasi-static equilibrium under the contact torques measured in the simulation."""
+    finger = index_finger()
+    commands = [finger.command_for(np.array([0.0, *np.radians([t] * 3)]), min_tension) for t in targets_deg]
+    start = finger.command_for(np.zeros(4), min_tension)
+    first = RAMP_TIME + HOLD_TIME
+    level = RAMP_TIME + 1.0
+
+    def command(t):
+        if t < first:
+            return ramp(start, commands[0], RAMP_TIME)(t)
+        k = min(int((t - first) / level), len(commands) - 2)
+        return ramp(commands[k], commands[k + 1], RAMP_TIME)(t - first - k * level)
+
+    with FingerWorld(finger, cylinder=fingertip_obstacle(bend_deg)) as world:
+        world.reset(np.zeros(4))
+        run = world.run(command, first + level * (len(commands) - 1))
+    data = run.arrays()
+    rows = []
+    for k, target in enumerate(targets_deg):
+        # The end of the free bend (k = 0) or of target k's hold.
+        index = int(np.searchsorted(data["time"], first + level * k - 1e-9)) - 1
+        q, torque = data["q"][index], data["contact_torque"][index]
+        predicted = finger.equilibrium(commands[k], torque, unilateral=True)
+        rows.append({"commanded_deg": float(target), "mp_deg": float(np.degrees(q[1])), "pip_deg": float(np.degrees(q[2])),
+                     "dip_deg": float(np.degrees(q[3])), "touching": bool(run.contacts[index]),
+                     "contact_torque_nm": (torque.round(4) + 0.0).tolist(), "min_active_n": float(data["active"][index].min()),
+                     "quasi_static_error_deg": float(np.degrees(np.abs(predicted - q).max()))})  # fmt: skip
     return rows, run

@@ -259,7 +259,14 @@ def finger_simulation_entry() -> Entry:
     simulated rest posture within 0.1° of the statics; and the behaviours the paper
     claims (q1 = q2 = q3 kept or broken, the grasp adapting, PIP and DIP together in
     free motion and opposite under a fingertip force) visible in the simulation."""
-    from repro.finger_sim import free_bend_table, grasp_table, index_fingertip, index_free_motion, robustness_table
+    from repro.finger_sim import (
+        free_bend_table,
+        grasp_table,
+        index_fingertip,
+        index_fingertip_contact,
+        index_free_motion,
+        robustness_table,
+    )
 
     tolerance = 0.1
     free = free_bend_table()
@@ -267,7 +274,9 @@ def finger_simulation_entry() -> Entry:
     grasp, _ = grasp_table()
     motion = index_free_motion()
     tip, _ = index_fingertip()
+    blocked, _ = index_fingertip_contact()
     worst = max(
+        max(r["quasi_static_error_deg"] for r in blocked),
         max(r["posture_error_deg"] for r in free),
         max(r["difference_deg"] for r in robust),
         max(r["quasi_static_error_deg"] for r in grasp),
@@ -277,6 +286,7 @@ def finger_simulation_entry() -> Entry:
     torsion = next(r for r in robust if r["case"].startswith("torsion"))
     adaptive = all(None not in r["first_contact_s"] for r in grasp)
     opposite = (tip[-1]["pip_sim_deg"] - tip[0]["pip_sim_deg"]) * (tip[-1]["dip_sim_deg"] - tip[0]["dip_sim_deg"]) < 0
+    opposite &= (blocked[-1]["pip_deg"] - blocked[0]["pip_deg"]) * (blocked[-1]["dip_deg"] - blocked[0]["dip_deg"]) < 0
     agrees = worst < tolerance and adaptive and opposite and abs(motion["pip_minus_dip_deg"]) < tolerance
     return Entry(
         "Ozawa et al. 2014",
@@ -286,7 +296,8 @@ def finger_simulation_entry() -> Entry:
         f"{torsion['constraint_error_sim_deg']:.1f}°; all three grippers close on a cylinder phalanx by phalanx "
         f"({'yes' if adaptive else 'NO'}); index PIP−DIP in free motion {abs(motion['pip_minus_dip_deg']):.3f}°, under a "
         f"2 N fingertip force PIP {tip[-1]['pip_sim_deg'] - tip[0]['pip_sim_deg']:+.1f}°, "
-        f"DIP {tip[-1]['dip_sim_deg'] - tip[0]['dip_sim_deg']:+.1f}°",
+        f"DIP {tip[-1]['dip_sim_deg'] - tip[0]['dip_sim_deg']:+.1f}°; fingertip blocked by an object, PIP "
+        f"{blocked[-1]['pip_deg'] - blocked[0]['pip_deg']:+.1f}°, DIP {blocked[-1]['dip_deg'] - blocked[0]['dip_deg']:+.1f}°",
         "fingers",
         "ozawa-gripper-sim",
     )
