@@ -108,3 +108,36 @@ def test_a_blocked_fingertip_makes_pip_and_dip_move_conversely():
     assert pip == sorted(pip, reverse=True) and dip == sorted(dip)  # PIP extends while DIP flexes
     assert all(r["quasi_static_error_deg"] < 0.05 for r in rows)
     assert min(r["min_active_n"] for r in rows) > 0.0
+
+
+@pytest.mark.parametrize("name", ["a", "b", "c"])
+def test_pin_routing_in_pybullet_is_the_pin_statics(name):
+    finger = fingers.gripper_designs()[name]
+    q, distance = np.radians([20.0, -15.0, 35.0]), 0.005
+    tensions = np.array([2.0, 3.0] + [1.5] * len(finger.passive))
+    with fs.FingerWorld(finger, pins=distance) as world:
+        world.reset(q)
+        _, _, points = world.pin_tensions(world.frames(), np.zeros(2))
+        stretch = np.array([np.linalg.norm(np.diff(np.array(p), axis=0), axis=1).sum() for p in points]) - world._rest
+        world.apply_pin_tendons(points, tensions)
+        pybullet.setJointMotorControlArray(world.robot, world.joints, pybullet.TORQUE_CONTROL, forces=[0.0] * 3,
+                                           physicsClientId=world.client)  # fmt: skip
+        mass = np.array(pybullet.calculateMassMatrix(world.robot, list(map(float, q)), physicsClientId=world.client))
+        pybullet.stepSimulation(physicsClientId=world.client)
+        _, qdot = world.joint_state()
+    tendons = np.vstack((finger.active, finger.passive))
+    change, jacobian, _ = fingers.pin_tendons(tendons, q, distance)
+    assert stretch == pytest.approx(change, abs=1e-8)
+    assert mass @ (qdot / world.settings.timestep) == pytest.approx(-jacobian.T @ tensions, rel=1e-5, abs=1e-9)
+
+
+def test_with_pins_the_grippers_rest_off_the_command_or_run_into_their_pins():
+    rows = {(r["design"], r["pin_distance_mm"], r["alpha_deg"]): r for r in fs.pin_bend_table((0.0025,), (30.0, 45.0))}
+    a = rows[("a", 2.5, 30.0)]
+    assert a["at_rest"] and a["constraint_error_deg"] < 0.01 and a["smallest_stiffness"] > 0
+    assert a["unbalanced_torque_nm"] < 1e-6 and abs(a["q_sim_deg"][0] - 30.0) > 0.3  # a pin equilibrium, not the command's
+    b = rows[("b", 2.5, 30.0)]
+    assert b["at_rest"] and b["constraint_error_deg"] > 5.0 and b["unbalanced_torque_nm"] < 1e-6
+    for row in rows.values():
+        if not row["at_rest"]:
+            assert row["pin_spread_min_deg"] < 1.0  # it ran until a pin pair closed

@@ -193,10 +193,16 @@ class FingerWorld:
     ``finger`` gives the Jacobians, stiffnesses and pretensions
     (:class:`repro.fingers.Finger`); its joints are the three flexion joints of the
     gripper (3 joints) or abduction + three flexion joints (4 joints).
+
+    ``pins`` (m, grippers only) replaces every pulley by a bare pin pair, one pin on
+    each link ``pins`` from the joint and |J_ik| off the link's axis on the side of
+    the entry's sign (:func:`repro.fingers.pin_tendons` is its statics).  The tendon
+    is then a straight path through its pins, its tension following from the path's
+    length; each segment pulls its two pins towards each other, as the monopod's wire.
     """
 
     def __init__(self, finger: Finger, *, body: Body | None = None, cylinder: Cylinder | None = None,
-                 settings: Settings | None = None):  # fmt: skip
+                 settings: Settings | None = None, pins: float | None = None):  # fmt: skip
         self.finger = finger
         self.body = Body() if body is None else body
         self.settings = Settings() if settings is None else settings
@@ -209,7 +215,73 @@ class FingerWorld:
         except Exception:
             self.close()
             raise
-        self._tendons = [self._grooves(row) for row in np.vstack((finger.active, finger.passive))]
+        rows = np.vstack((finger.active, finger.passive))
+        self._tendons = [self._grooves(row) for row in rows]
+        self.pins = pins
+        if pins is not None:
+            if not self.flexion_only or not (np.isfinite(pins) and pins > 0):
+                raise InvalidInputError(f"pins need a gripper (3 flexion joints) and a positive distance, got {pins}")
+            self._paths = [self._pin_path(row, pins) for row in rows]
+            self._rest = [self._straight_length(path) for path in self._paths]
+
+    def _pin_path(self, row, distance: float) -> list[tuple[int, float, float]]:
+        """(link, x, y) in the link's frame of every pin a tendon passes, base (−1) to tip."""
+        crossed = np.flatnonzero(np.abs(row) > 0)
+        path = []
+        for k in range(crossed[0], crossed[-1] + 1):
+            offset = -math.copysign(abs(float(row[k])), row[k]) if row[k] else 0.0
+            proximal_length = self.body.lengths[k - 1] if k > 0 else 0.0
+            path += [(k - 1, proximal_length - distance, offset), (k, distance, offset)]
+        return path
+
+    def _straight_length(self, path) -> float:
+        starts = np.concatenate(([0.0], np.cumsum(self.body.lengths)))
+        points = np.array([(starts[max(link, 0)] + x, y) for link, x, y in path])
+        return float(np.linalg.norm(np.diff(points, axis=0), axis=1).sum())
+
+    def _pin_points(self, frames, path) -> list:
+        points = []
+        for link, x, y in path:
+            if link < 0:
+                points.append((x, y, 0.0))
+                continue
+            (ox, oy, oz), (ax, ay, az), (ex, ey, ez) = frames[link]
+            nx, ny, nz = ay * ez - az * ey, az * ex - ax * ez, ax * ey - ay * ex
+            points.append((ox + x * ex + y * nx, oy + x * ey + y * ny, oz + x * ez + y * nz))
+        return points
+
+    def pin_tensions(self, frames, command) -> tuple[np.ndarray, np.ndarray, list]:
+        """Tensions from the pin paths' lengths (active servos, passive springs, both
+        unilateral), and the paths' world points."""
+        finger = self.finger
+        points = [self._pin_points(frames, path) for path in self._paths]
+        lengths = []
+        for world in points:
+            length = 0.0
+            for (x0, y0, z0), (x1, y1, z1) in zip(world[:-1], world[1:]):
+                length += math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2 + (z1 - z0) ** 2)
+            lengths.append(length)
+        stretch = np.array(lengths) - self._rest
+        count = len(finger.active)
+        active = np.maximum(0.0, finger.servo * (stretch[:count] + command))
+        passive = np.maximum(0.0, finger.pretension + finger.passive_stiffness * stretch[count:])
+        return active, passive, points
+
+    def apply_pin_tendons(self, points, tensions) -> None:
+        """Each straight segment pulls its two pins towards each other with the tension."""
+        apply = pybullet.applyExternalForce
+        for path, world, tension in zip(self._paths, points, tensions):
+            if tension <= 0.0:
+                continue
+            for i in range(len(world) - 1):
+                (x0, y0, z0), (x1, y1, z1) = world[i], world[i + 1]
+                scale = tension / math.sqrt((x1 - x0) ** 2 + (y1 - y0) ** 2 + (z1 - z0) ** 2)
+                force = ((x1 - x0) * scale, (y1 - y0) * scale, (z1 - z0) * scale)
+                if path[i][0] >= 0:
+                    apply(self.robot, path[i][0], force, world[i], pybullet.WORLD_FRAME, physicsClientId=self.client)
+                if path[i + 1][0] >= 0:
+                    apply(self.robot, path[i + 1][0], (-force[0], -force[1], -force[2]), world[i + 1], pybullet.WORLD_FRAME,
+                          physicsClientId=self.client)  # fmt: skip
 
     def _build(self, cylinder) -> None:
         c = self.client
@@ -348,7 +420,10 @@ class FingerWorld:
             q, qdot = self.joint_state()
             frames = self.frames()
             u = np.asarray(command(time), dtype=float)
-            active, passive = self.tensions(q, u)
+            if self.pins is None:
+                active, passive = self.tensions(q, u)
+            else:
+                active, passive, points = self.pin_tensions(frames, u)
             if k % settings.record_every == 0 or k == steps:
                 magnitude = None if tip_force is None else tip_force(time)
                 load = None if magnitude is None else magnitude * self.tip_normal(frames)
@@ -363,7 +438,10 @@ class FingerWorld:
                 run.chain.append([(o[0], o[1]) for o, _, _ in frames] + [tuple(self.tip(frames)[:2])])
             if k == steps:
                 break
-            self.apply_tendons(frames, np.concatenate((active, passive)))
+            if self.pins is None:
+                self.apply_tendons(frames, np.concatenate((active, passive)))
+            else:
+                self.apply_pin_tendons(points, np.concatenate((active, passive)))
             if tip_force is not None:
                 magnitude = tip_force(time)
                 if magnitude:
@@ -581,3 +659,41 @@ def index_fingertip_contact(targets_deg=(30.0, 35.0, 40.0, 50.0, 60.0), bend_deg
                      "contact_torque_nm": (torque.round(4) + 0.0).tolist(), "min_active_n": float(data["active"][index].min()),
                      "quasi_static_error_deg": float(np.degrees(np.abs(predicted - q).max()))})  # fmt: skip
     return rows, run
+
+
+#: A run counts as at rest when no joint moves faster than this at its end (rad/s).
+REST_SPEED = 1e-3
+
+
+def pin_bend_table(pin_distances=(0.0025, 0.005), angles_deg=(30.0, 45.0)) -> list[dict]:
+    """The grippers with bare pins instead of pulleys, in PyBullet, under the command that
+    holds a common bend α with pulleys (ramped 0.5 s, held 1 s).  Rows: where the
+    finger ends, how far from q1 = q2 = q3, whether it is at rest, and — from the pin
+    statics (:func:`repro.fingers.pin_stiffness`) at that posture — the unbalanced
+    torque and the smallest joint stiffness: a finger at rest must sit where both
+    say it is a stable equilibrium; and the smallest and largest angle between the
+    pins of a crossing (:func:`repro.fingers.pin_spreads`; 0°: the pins meet, 180°:
+    the tendon runs through the joint's axis), where a finger that ran away stops."""
+    from repro.fingers import pin_spreads, pin_stiffness
+
+    rows = []
+    for name, finger in gripper_designs().items():
+        for distance in pin_distances:
+            for alpha in angles_deg:
+                start = finger.command_for(np.zeros(3))
+                end = finger.command_for(np.full(3, np.radians(alpha)))
+                with FingerWorld(finger, pins=distance) as world:
+                    world.reset(np.zeros(3))
+                    run = world.run(ramp(start, end, RAMP_TIME), RAMP_TIME + 1.0)
+                data = run.arrays()
+                q = data["q"][-1]
+                speed = float(np.abs(data["q"][-1] - data["q"][-2]).max() / (data["time"][-1] - data["time"][-2]))
+                stiffness, torque = pin_stiffness(finger, q, end, distance)
+                tendons = np.vstack((finger.active, finger.passive))
+                spreads = np.degrees(pin_spreads(tendons, q, distance))
+                rows.append({"design": name, "pin_distance_mm": distance * 1e3, "alpha_deg": float(alpha),
+                             "q_sim_deg": np.degrees(q).round(2).tolist(), "constraint_error_deg": float(np.degrees(np.ptp(q))),
+                             "at_rest": speed < REST_SPEED, "unbalanced_torque_nm": float(np.abs(torque).max()),
+                             "smallest_stiffness": float(np.linalg.eigvalsh(stiffness).min()),
+                             "pin_spread_min_deg": float(spreads.min()), "pin_spread_max_deg": float(spreads.max())})  # fmt: skip
+    return rows

@@ -426,6 +426,21 @@ def pin_tendons(jacobian, q, pin_distance: float) -> tuple[np.ndarray, np.ndarra
     return change, local, curvature
 
 
+def pin_spreads(jacobian, q, pin_distance: float) -> np.ndarray:
+    """Angle (rad) between the two pins of every crossing, seen from its joint (β₀ + the
+    convex bend): 0 when the pins meet, π when the tendon runs through the joint's
+    axis (its arm changes sign there)."""
+    jacobian = np.atleast_2d(np.asarray(jacobian, dtype=float))
+    q = np.asarray(q, dtype=float)
+    spreads = []
+    for row in jacobian:
+        crossed = np.flatnonzero(np.abs(row) > 0)
+        for k in range(crossed[0], crossed[-1] + 1) if crossed.size else ():
+            side = 1.0 if row[k] >= 0 else -1.0
+            spreads.append(np.pi - 2.0 * np.arctan2(abs(row[k]), pin_distance) + side * q[k])
+    return np.array(spreads)
+
+
 def pin_stiffness(finger: Finger, q, command, pin_distance: float) -> tuple[np.ndarray, np.ndarray]:
     """Joint stiffness (N·m/rad) and unbalanced torque (N·m) of ``finger`` at posture q
     under an actuator command, its tendons over bare pins, unilateral.
