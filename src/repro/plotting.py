@@ -196,8 +196,6 @@ def figure_jump_frames(trajectories: dict) -> Figure:
 
 def jump_gif(trajectory, path, title: str = "") -> None:
     """Write an animation of one jump (firing to apex and a little after) as a GIF."""
-    from PIL import Image
-
     images = []
     com = np.asarray(trajectory.com)
     last = min(len(trajectory.frames), _until_apex(trajectory) + 8)
@@ -215,12 +213,21 @@ def jump_gif(trajectory, path, title: str = "") -> None:
         ax.tick_params(labelsize=6)
         fig.tight_layout()
         fig.canvas.draw()
-        images.append(
-            Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[:, :, :3]).quantize(
-                colors=32, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE
-            )
-        )
-        images[0].save(path, save_all=True, append_images=images[1:], duration=80, loop=0, optimize=False)
+        images.append(_gif_frame(fig))
+    _save_gif(images, path, 80)
+
+
+def _gif_frame(fig):
+    from PIL import Image
+
+    fig.canvas.draw()
+    return Image.fromarray(np.asarray(fig.canvas.buffer_rgba())[:, :, :3]).quantize(
+        colors=32, method=Image.Quantize.MEDIANCUT, dither=Image.Dither.NONE
+    )
+
+
+def _save_gif(images, path, duration_ms: int) -> None:
+    images[0].save(path, save_all=True, append_images=images[1:], duration=duration_ms, loop=0, optimize=False)
 
 
 def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None) -> Figure:
@@ -308,9 +315,10 @@ def computed_figures(out) -> list:
     save(figure_atlas(atlas(3)), out / "tdm_atlas.png")
     _, grasps = grasp_table()
     save(figure_finger_grasp(grasps, GRASP_CYLINDER, thickness=Body().thickness), out / "finger_grasp.png")
+    grasp_gif(grasps, GRASP_CYLINDER, out / "finger_grasp.gif", thickness=Body().thickness)
     save(figure_index_fingertip(index_fingertip()[0]), out / "index_fingertip.png")
     written += [out / name for name in ("jump_outcome_map.png", "jump_robustness.png", "tdm_atlas.png", "finger_grasp.png",
-                                        "index_fingertip.png")]
+                                        "finger_grasp.gif", "index_fingertip.png")]
     return written
 
 
@@ -437,6 +445,37 @@ def figure_gripper_tensions(rows_by_design: dict) -> Figure:
 FINGER_STYLES = {"a": "#c0392b", "b": "#2980b9", "c": "#27ae60"}
 
 
+def _draw_phalanges(ax, chain, thickness: float, colour) -> None:
+    """Phalanges as outlined boxes between consecutive joints (chain in mm)."""
+    for start, end in zip(chain[:-1], chain[1:]):
+        if np.allclose(start, end):
+            continue
+        normal = np.array([-(end - start)[1], (end - start)[0]]) / np.linalg.norm(end - start) * thickness * 5e2
+        ax.add_patch(Polygon([start + normal, end + normal, end - normal, start - normal], closed=True, fc="none",
+                             ec=colour, lw=1.0))  # fmt: skip
+
+
+def grasp_gif(runs: dict, cylinder, path, thickness: float = 0.010, until: float = 0.45, every: float = 0.01) -> None:
+    """Write an animation of the grippers closing on the cylinder (side by side) as a GIF."""
+    images = []
+    first = next(iter(runs.values()))
+    for moment in np.arange(0.0, until + 1e-9, every):
+        fig, axes = _subplots(1, len(runs), figsize=(2.4 * len(runs), 2.6), dpi=80, squeeze=False)
+        for ax, (name, run) in zip(axes[0], runs.items()):
+            index = int(np.argmin(np.abs(np.asarray(run.time) - moment)))
+            ax.add_patch(Circle((cylinder.x * 1e3, cylinder.y * 1e3), cylinder.radius * 1e3, fc="0.85", ec="0.4"))
+            _draw_phalanges(ax, np.asarray(run.chain[index]) * 1e3, thickness, LINK_COLOUR)
+            ax.set_xlim(-10, 75)
+            ax.set_ylim(-20, 60)
+            ax.set_aspect("equal")
+            ax.set_title(f"({name}) flexor {run.active[index][-1]:.1f} N", fontsize=8)
+            ax.tick_params(labelsize=6)
+        fig.suptitle(f"t = {first.time[index] * 1e3:.0f} ms", fontsize=8)
+        fig.tight_layout()
+        images.append(_gif_frame(fig))
+    _save_gif(images, path, 100)
+
+
 def figure_finger_grasp(runs: dict, cylinder, snapshots=(0.0, 0.1, 0.2, 0.3, 1.0), thickness: float = 0.010) -> Figure:
     """The grippers closing on a cylinder in PyBullet: the phalanges (``thickness`` m
     thick) at a few times (top row, x–y plane in mm, lighter = earlier) and the
@@ -448,12 +487,7 @@ def figure_finger_grasp(runs: dict, cylinder, snapshots=(0.0, 0.1, 0.2, 0.3, 1.0
         times = np.asarray(run.time)
         for shade, moment in zip(np.linspace(0.8, 0.0, len(snapshots)), snapshots):
             chain = np.asarray(run.chain[int(np.argmin(np.abs(times - moment)))]) * 1e3
-            for start, end in zip(chain[:-1], chain[1:]):
-                if np.allclose(start, end):
-                    continue
-                normal = np.array([-(end - start)[1], (end - start)[0]]) / np.linalg.norm(end - start) * thickness * 5e2
-                corners = [start + normal, end + normal, end - normal, start - normal]
-                ax.add_patch(Polygon(corners, closed=True, fc="none", ec=str(shade), lw=1.0))
+            _draw_phalanges(ax, chain, thickness, str(shade))
             ax.plot(chain[:, 0], chain[:, 1], "o", color=str(shade), ms=2.5, label=f"{moment:.1f} s")
         ax.set_aspect("equal")
         ax.set_xlim(-10, 75)
