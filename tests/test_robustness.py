@@ -12,11 +12,12 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from conftest import ROBUSTNESS_COUNTS
-from repro import cli, design, geometry, statics, takuma, tdm
+from repro import cli, design, fingers, geometry, statics, takuma, tdm
 from repro.data import read_table, takuma_parameters
 from repro.errors import ReproError
 
 PARAMS = takuma_parameters()
+GRIPPER = fingers.gripper_designs()["b"]
 EXAMPLES = 1300
 ROBUST = settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list(HealthCheck))
 
@@ -156,3 +157,15 @@ def test_corrupted_data_file(text, line):
         except ReproError:
             return
         assert all(math.isfinite(v) for v in frame.select_dtypes("number").to_numpy().ravel())
+
+
+@ROBUST
+@given(anything, st.one_of(st.none(), anything), st.booleans())
+def test_finger_equilibrium(command, external, unilateral):
+    call("fingers.Finger.equilibrium", GRIPPER.equilibrium, command, external, unilateral=unilateral)
+
+
+@ROBUST
+@given(st.one_of(anything, st.lists(extreme, max_size=4)), extreme, extreme)
+def test_pin_crossing(angle, radius, distance):
+    call("fingers.pin_crossing", fingers.pin_crossing, angle, radius, distance)

@@ -32,6 +32,28 @@ PASSIVE_PRETENSION = 5.0
 SERVO_STIFFNESS = 2000.0
 MIN_TENSION = 1.0
 
+#: Largest magnitude accepted for a joint angle (rad), command (m), torque (N·m) or
+#: tension (N): beyond it products overflow long before they mean anything.
+MAX_VALUE = 1e6
+
+
+def _vector(value, size: int, name: str) -> np.ndarray:
+    """``value`` as a finite float vector of ``size`` entries, or a clear error."""
+    try:
+        array = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInputError(f"{name} must be {size} numbers, got {value!r}") from None
+    if array.shape != (size,):
+        raise InvalidInputError(f"{name} must be {size} numbers, got shape {array.shape}")
+    if not np.all(np.isfinite(array)) or np.abs(array).max(initial=0.0) > MAX_VALUE:
+        raise InvalidInputError(f"{name} must be finite and at most {MAX_VALUE:g} in magnitude, got {array.tolist()}")
+    return array
+
+
+def _scalar(value, name: str) -> float:
+    return float(_vector([value] if np.ndim(value) == 0 else value, 1, name)[0])
+
+
 #: Transmission matrices of §VI-A (Eqs. 43, 50).
 T_COMMON = np.array([[0.5, 0.5, 0.5]])
 T_CONSTRAINT = np.array([[0.0, 1.0, -1.0], [1.0, -1.0, 0.0]])
@@ -63,12 +85,13 @@ class Finger:
         return self.passive.T @ np.diag(self.passive_stiffness) @ self.passive + np.diag(self.torsion)
 
     def passive_tensions(self, q) -> np.ndarray:
-        return self.pretension + self.passive_stiffness * (self.passive @ np.asarray(q, dtype=float))
+        return self.pretension + self.passive_stiffness * (self.passive @ _vector(q, self.joints, "q"))
 
     def hold(self, q, min_tension: float = MIN_TENSION) -> np.ndarray:
         """Active tensions (N) that hold posture ``q`` with no external load, the smallest
         with every tension ≥ ``min_tension``; raises if no tensions hold it."""
-        q = np.asarray(q, dtype=float)
+        q = _vector(q, self.joints, "q")
+        min_tension = _scalar(min_tension, "min_tension")
         # −J_aᵀ f_a must balance the passive tendons and the torsion springs.
         demand = self.passive.T @ self.passive_tensions(q) + self.torsion * q
         tensions, *_ = np.linalg.lstsq(-self.active.T, demand, rcond=None)
@@ -83,7 +106,7 @@ class Finger:
 
     def command_for(self, q, min_tension: float = MIN_TENSION) -> np.ndarray:
         """The actuator command u that makes the servos pull with :meth:`hold` at ``q``."""
-        q = np.asarray(q, dtype=float)
+        q = _vector(q, self.joints, "q")
         return self.hold(q, min_tension) / self.servo - self.active @ q
 
     def equilibrium(self, command, external=None, *, unilateral: bool = False) -> np.ndarray:
@@ -94,8 +117,8 @@ class Finger:
         slack tendons is found by iterating until it repeats.  Without it, every
         tendon is a linear spring (the paper's linear model).
         """
-        command = np.asarray(command, dtype=float)
-        external = np.zeros(self.joints) if external is None else np.asarray(external, dtype=float)
+        command = _vector(command, len(self.active), "command")
+        external = np.zeros(self.joints) if external is None else _vector(external, self.joints, "external torques")
         jacobian = np.vstack((self.active, self.passive))
         gains = np.concatenate((np.full(len(self.active), self.servo), self.passive_stiffness))
         offsets = np.concatenate((self.servo * command, self.pretension))
@@ -393,9 +416,15 @@ def pin_crossing(angle, radius: float, pin_distance: float) -> tuple[np.ndarray,
     −(R/2) sin((β₀ + angle)/2), which is −d/2 when straight.  A pulley of radius r
     has the arm r at every angle and a zero derivative.
     """
-    if not (np.isfinite(radius) and radius >= 0 and np.isfinite(pin_distance) and pin_distance > 0):
+    radius, pin_distance = _scalar(radius, "pin radius"), _scalar(pin_distance, "pin distance")
+    if radius < 0 or pin_distance <= 0:
         raise InvalidInputError(f"pin radius must be ≥ 0 and pin distance > 0, got {radius}, {pin_distance}")
-    angle = np.asarray(angle, dtype=float)
+    try:
+        angle = np.asarray(angle, dtype=float)
+    except (TypeError, ValueError):
+        raise InvalidInputError(f"angle must be a number or an array of numbers, got {angle!r}") from None
+    if not np.all(np.isfinite(angle)) or np.abs(angle).max(initial=0.0) > MAX_VALUE:
+        raise InvalidInputError(f"angles must be finite and at most {MAX_VALUE:g} rad in magnitude")
     reach = np.hypot(radius, pin_distance)
     half = (np.pi - 2.0 * np.arctan2(radius, pin_distance) + angle) / 2.0
     return 2.0 * reach * np.sin(half), reach * np.cos(half), -0.5 * reach * np.sin(half)
