@@ -2,6 +2,7 @@ import csv
 import io
 import json
 
+import numpy as np
 import pytest
 
 from repro.cli import main
@@ -119,3 +120,13 @@ def test_finger_json(capsys, design):
     result = json.loads(out)
     assert {"active", "passive", "class", "bias_force_basis", "tensions"} <= set(result)
     assert all({"alpha_deg", "active_n", "passive_n"} <= set(row) for row in result["tensions"])
+
+
+def test_finger_simulate(capsys):
+    code, out, _ = run(capsys, "finger", "--design", "b", "--json", "--simulate")
+    assert code == 0
+    rows = json.loads(out)["simulated"]
+    assert [r["alpha_deg"] for r in rows] == [30.0, 60.0, 90.0]
+    for row in rows:
+        assert {"alpha_deg", "q_deg", "active_n", "passive_n"} <= set(row)
+        assert np.allclose(row["q_deg"], row["alpha_deg"], atol=0.05)  # at rest where the statics says

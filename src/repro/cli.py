@@ -197,6 +197,8 @@ def _finger(args) -> None:
         "bias_force_basis": basis,
         "tensions": rows,
     }
+    if args.simulate:
+        payload["simulated"] = _simulated_bends(finger, args.design == "index")
     if args.json:
         _print_json(payload)
         return
@@ -209,6 +211,26 @@ def _finger(args) -> None:
             f"  alpha {row['alpha_deg']:5.1f} deg  active {np.round(row['active_n'], 3).tolist()} N"
             f"  passive {np.round(row['passive_n'], 3).tolist()} N"
         )
+    for row in payload.get("simulated", []):
+        print(
+            f"  PyBullet, commanded {row['alpha_deg']:5.1f} deg: rests at {(np.round(row['q_deg'], 3) + 0.0).tolist()} deg,"
+            f"  active {np.round(row['active_n'], 3).tolist()} N"
+        )
+
+
+def _simulated_bends(finger, index: bool) -> list[dict]:
+    """Free bends of the finger in PyBullet (repro.finger_sim.bend): the rest posture
+    and the tensions at the end, for common bends of 30, 60 and 90°."""
+    from repro.finger_sim import bend
+    from repro.fingers import INDEX_MIN_TENSION, MIN_TENSION
+
+    rows = []
+    for alpha in (30.0, 60.0, 90.0):
+        target = [0.0, alpha, alpha, alpha] if index else alpha
+        run = bend(finger, target, min_tension=INDEX_MIN_TENSION if index else MIN_TENSION).arrays()
+        rows.append({"alpha_deg": alpha, "q_deg": np.degrees(run["q"][-1]).tolist(), "active_n": run["active"][-1].tolist(),
+                     "passive_n": run["passive"][-1].tolist()})  # fmt: skip
+    return rows
 
 
 def _print_json(payload: dict) -> None:
@@ -249,6 +271,7 @@ def build_parser() -> argparse.ArgumentParser:
     finger = commands.add_parser("finger", help="a finger design of Ozawa 2014 §VI")
     finger.add_argument("--design", choices=("a", "b", "c", "index"), required=True)
     finger.add_argument("--json", action="store_true")
+    finger.add_argument("--simulate", action="store_true", help="also bend the finger in PyBullet (30, 60, 90 deg)")
     finger.set_defaults(run=_finger)
 
     atlas = commands.add_parser("atlas", help="count every {-1,0,1} mechanism by class")
