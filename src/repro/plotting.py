@@ -383,14 +383,15 @@ def figure_atlas(rows) -> Figure:
     return fig
 
 
-def figure_routing(active, passive, title: str = "") -> Figure:
+def figure_routing(active, passive, title: str = "", springs=None) -> Figure:
     """A schematic of a tendon routing drawn from its Jacobian.
 
     Joints are pulleys on a line, base on the left.  Each tendon is a horizontal
     track: where its entry for a joint is nonzero it passes that pulley above
     (positive) or below (negative), the size of the entry setting how far from the
     joint's centre; it starts at the base and ends at its last joint.  Active
-    tendons are solid, passive ones dashed.
+    tendons are solid, passive ones dashed.  ``springs`` (one stiffness per joint)
+    marks the joints that carry a torsion spring with a coil.
     """
     active = np.atleast_2d(np.asarray(active, dtype=float)) if np.size(active) else np.zeros((0, 0))
     passive = np.atleast_2d(np.asarray(passive, dtype=float)) if np.size(passive) else np.zeros((0, 0))
@@ -402,6 +403,11 @@ def figure_routing(active, passive, title: str = "") -> Figure:
         ax.add_patch(Circle((j + 1, 0), 0.12, fc="white", ec=LINK_COLOUR, lw=1.5, zorder=3))
         ax.annotate(f"q{j + 1}", (j + 1, -0.02), ha="center", va="center", fontsize=7, zorder=4)
     ax.plot([0.2, joints + 0.6], [0, 0], color="0.85", lw=6, zorder=0)
+    for j, stiffness in enumerate(springs if springs is not None else []):
+        if stiffness > 0:
+            turns = np.linspace(0, 6 * np.pi, 60)
+            ax.plot(j + 1 + 0.05 * np.sin(turns), -0.14 - 0.08 * turns / turns[-1], color="#8e44ad", lw=1)
+            ax.annotate("k_s", (j + 1.08, -0.18), fontsize=6, color="#8e44ad", va="center")
     for index, (row, is_active) in enumerate(rows):
         nonzero = np.flatnonzero(np.abs(row) > 1e-12)
         if nonzero.size == 0:
