@@ -5,6 +5,10 @@ The book build (``make book``) executes every chapter again into
 included (nbval skips those), is identical to the committed one, so that two
 executions of the book give the same outputs.  Prints a summary; exits non-zero
 on the first chapter that differs, naming the cell.
+
+Consecutive stream outputs of the same stream are joined before comparing: how
+a kernel splits one cell's printing into chunks depends on timing (a print
+after a slow computation arrives as a chunk of its own), not on the content.
 """
 
 from __future__ import annotations
@@ -26,6 +30,12 @@ def outputs(path: Path) -> list:
         kept = []
         for output in cell.get("outputs", []):
             output = {k: v for k, v in output.items() if k not in ("execution_count", "metadata")}
+            if output.get("output_type") == "stream":
+                text = "".join(output["text"]) if isinstance(output["text"], list) else output["text"]
+                if kept and kept[-1].get("output_type") == "stream" and kept[-1]["name"] == output["name"]:
+                    kept[-1]["text"] += text
+                    continue
+                output = {**output, "text": text}
             kept.append(output)
         cells.append(kept)
     return cells
