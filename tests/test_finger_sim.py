@@ -141,3 +141,11 @@ def test_with_pins_the_grippers_rest_off_the_command_or_run_into_their_pins():
     for row in rows.values():
         if not row["at_rest"]:
             assert row["pin_spread_min_deg"] < 1.0  # it ran until a pin pair closed
+
+
+def test_fingertip_grasp_fails_for_the_uf_tdm_alone_and_holds_for_the_cs_grippers():
+    rows = {r["finger"]: r for r in fs.fingertip_press_table(30.0, (45.0,))}
+    alone = rows["UF-4 alone"]
+    assert 2 in alone["ever_touched"] and not alone["fingertip_grasp"]  # it touched the object, then slid off
+    assert rows["b"]["fingertip_grasp"] and rows["c"]["fingertip_grasp"]
+    assert rows["b"]["tip_force_n"] > 0.1

@@ -113,3 +113,25 @@ def test_bare_pins_destabilise_the_passive_tendon_grippers():
     assert rows[("b", 0.0, 5.0)]["smallest_stiffness_pins"] < 0 < rows[("b", 0.0, 5.0)]["smallest_stiffness_pulleys"]
     assert rows[("c", 45.0, 5.0)]["smallest_stiffness_pins"] < 0
     assert all(r["unbalanced_torque_nm"] < 1e-12 for r in rows.values() if r["alpha_deg"] == 0.0)
+
+
+def test_tip_jacobian_against_finite_differences():
+    q, h = np.radians([10.0, 20.0, 30.0]), 1e-7
+
+    def tip(angles):
+        cumulative = np.cumsum(angles)
+        lengths = np.array(fingers.PHALANGES)
+        return np.array([np.sum(lengths * np.cos(cumulative)), np.sum(lengths * np.sin(cumulative))])
+
+    numeric = np.column_stack([(tip(q + h * e) - tip(q - h * e)) / (2 * h) for e in np.eye(3)])
+    assert fingers.tip_jacobian(q) == pytest.approx(numeric, abs=1e-9)
+
+
+def test_only_the_uf_tdm_alone_has_no_fingertip_stiffness():
+    rows = {r["finger"]: r for r in fingers.fingertip_table(30.0)}
+    alone = rows["UF-4 alone"]
+    assert alone["tendon class"] == "UF" and alone["joint_stiffness_rank"] == 1
+    assert alone["smallest_tip_stiffness_n_per_m"] == 0.0
+    for name in "bc":
+        assert rows[name]["tendon class"] == "CS" and rows[name]["joint_stiffness_rank"] == 3
+        assert rows[name]["smallest_tip_stiffness_n_per_m"] > 1.0

@@ -697,3 +697,31 @@ def pin_bend_table(pin_distances=(0.0025, 0.005), angles_deg=(30.0, 45.0)) -> li
                              "smallest_stiffness": float(np.linalg.eigvalsh(stiffness).min()),
                              "pin_spread_min_deg": float(spreads.min()), "pin_spread_max_deg": float(spreads.max())})  # fmt: skip
     return rows
+
+
+def fingertip_press_table(bend_deg: float = 30.0, targets_deg=(45.0, 60.0)) -> list[dict]:
+    """§III-B in PyBullet: each finger (the UF-TDM alone, and the grippers) starts at rest
+    at the common bend ``bend_deg`` with a cylinder just in front of its fingertip pad
+    (:func:`fingertip_obstacle`), and the command then asks for each target bend
+    (ramped 0.5 s, held 1 s; a fresh run per target).  A fingertip grasp holds if the
+    finger comes to rest pressing the object with its distal phalanx alone."""
+    from repro.fingers import uf_alone
+
+    rows = []
+    for target in targets_deg:
+        for finger in (uf_alone(), *gripper_designs().values()):
+            q0 = np.full(3, np.radians(bend_deg))
+            start, end = finger.command_for(q0), finger.command_for(np.full(3, np.radians(target)))
+            with FingerWorld(finger, cylinder=fingertip_obstacle(bend_deg)) as world:
+                world.reset(q0)
+                run = world.run(ramp(start, end, RAMP_TIME), RAMP_TIME + 1.0)
+                contacts = pybullet.getContactPoints(world.robot, world.obstacle, physicsClientId=world.client)
+                normal = float(sum(c[9] for c in contacts))
+            data = run.arrays()
+            speed = float(np.abs(data["q"][-1] - data["q"][-2]).max() / (data["time"][-1] - data["time"][-2]))
+            touched = sorted({link for step in run.contacts for link in step})
+            rows.append({"target_deg": float(target), "finger": finger.name, "q_deg": np.degrees(data["q"][-1]).round(2).tolist(),
+                         "touching_at_end": run.touching, "ever_touched": touched, "at_rest": speed < REST_SPEED,
+                         "tip_force_n": normal,
+                         "fingertip_grasp": bool(run.touching == [2] and speed < REST_SPEED and normal > 0)})  # fmt: skip
+    return rows

@@ -341,6 +341,58 @@ def fingertip_torques(q, force: float) -> np.ndarray:
     return np.array(torques)
 
 
+# ------------------------------------------------------- fingertip grasps (§III-B)
+
+
+def tip_jacobian(q) -> np.ndarray:
+    """2×3 Jacobian of the fingertip (x, y) of a planar three-phalanx finger (PHALANGES)
+    with respect to its flexion angles."""
+    angles = np.cumsum(_vector(q, 3, "q"))
+    lengths = np.array(PHALANGES)
+    jacobian = np.zeros((2, 3))
+    for joint in range(3):
+        jacobian[0, joint] = -np.sum(lengths[joint:] * np.sin(angles[joint:]))
+        jacobian[1, joint] = np.sum(lengths[joint:] * np.cos(angles[joint:]))
+    return jacobian
+
+
+def fingertip_stiffness(finger: Finger, q) -> dict:
+    """How a gripper resists a force on its fingertip alone, at posture q (small motions).
+
+    Joint stiffness K = k_a J_aᵀJ_a + J_eᵀK_eJ_e + K_s (servos, passive tendons,
+    springs); the fingertip's stiffness is (J K⁻¹ Jᵀ)⁻¹.  When K is singular and a
+    joint motion it does not resist moves the tip, the fingertip has no stiffness
+    in that direction: its shape is undetermined and a force there folds it.
+    """
+    stiffness = finger.servo * finger.active.T @ finger.active + finger.stiffness()
+    values, vectors = np.linalg.eigh(stiffness)
+    rank = int(np.sum(values > 1e-12 * max(1.0, values.max())))
+    tip = tip_jacobian(q)
+    free = vectors[:, values <= 1e-12 * max(1.0, values.max())]
+    if free.size and np.abs(tip @ free).max() > 1e-12:
+        smallest = 0.0
+    else:
+        smallest = float(np.linalg.eigvalsh(np.linalg.inv(tip @ np.linalg.solve(stiffness, tip.T))).min())
+    return {"joint_stiffness_rank": rank, "smallest_tip_stiffness_n_per_m": smallest}
+
+
+def uf_alone() -> Finger:
+    """Design (a)'s tendons without its torsion springs: the UF-TDM (UF-4) alone."""
+    return gripper_designs()["a"].perturbed(name="UF-4 alone", torsion=np.zeros(3))
+
+
+def fingertip_table(alpha_deg: float = 30.0) -> list[dict]:
+    """§III-B, "UF-TDMs cannot grasp an object with a fingertip, while CS-TDMs can",
+    at the common bend α: class, joint-stiffness rank and fingertip stiffness of the
+    UF-TDM alone and of the three grippers."""
+    q = np.full(3, np.radians(alpha_deg))
+    rows = []
+    for finger in (uf_alone(), *gripper_designs().values()):
+        rows.append({"finger": finger.name, "tendon class": finger.mechanism.classification,
+                     "torsion springs": bool(np.any(finger.torsion > 0)), **fingertip_stiffness(finger, q)})  # fmt: skip
+    return rows
+
+
 #: Smallest active tension (N) of the index finger's Fig. 9 study: with the 1 N of
 #: the grippers, a fingertip force above about 0.4 N slackens a tendon and soon
 #: nothing holds the finger (:func:`slack_force`); 10 N keeps every tendon taut up to 2 N.
