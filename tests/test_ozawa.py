@@ -26,6 +26,7 @@ def test_statement_checks_find_the_known_slips():
     assert not checks.loc["Fig. 7(b) combines (CF-1) and (UF-4)", "holds"]
     assert checks.loc["J3 is a TSTM", "holds"]
     assert np.all(checks.loc[checks.index.str.match(r"J[1-4] "), "holds"])
+    assert checks.loc["UF-TDMs cannot grasp an object with a fingertip, while CS-TDMs can", "holds"]
 
 
 def test_reconstruction_file_is_the_search_output():

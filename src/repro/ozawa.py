@@ -446,6 +446,19 @@ def statement_checks() -> pd.DataFrame:
         "(CF-4) combines (CF-2) and (UF-2)",
         rows_as_set(_printed(frame, "CF-4")) == rows_as_set(_printed(frame, "CF-2")) | rows_as_set(_printed(frame, "UF-2")),
     )
+    from repro.fingers import fingertip_table
+
+    tips = {row["finger"]: row for row in fingertip_table(30.0)}
+    add(
+        "§III-B",
+        "UF-TDMs cannot grasp an object with a fingertip, while CS-TDMs can",
+        tips["UF-4 alone"]["smallest_tip_stiffness_n_per_m"] == 0.0
+        and all(tips[name]["smallest_tip_stiffness_n_per_m"] > 0 for name in "bc"),
+        "on the §VI grippers at a 30° bend: fingertip stiffness of the UF-TDM alone "
+        f"{tips['UF-4 alone']['smallest_tip_stiffness_n_per_m']:g} N/m, of the CS-TDMs (b), (c) "
+        f"{tips['b']['smallest_tip_stiffness_n_per_m']:.1f} and {tips['c']['smallest_tip_stiffness_n_per_m']:.1f} N/m "
+        "(chapter Ozawa's fingers, also in PyBullet)",
+    )
     return pd.DataFrame(checks)
 
 

@@ -349,7 +349,7 @@ def ozawa_entries() -> list[Entry]:
         ),
         Entry(
             paper,
-            "Statements of the text (Examples 4.1–5.2, §VI)",
+            "Statements of the text (§III-B, Examples 4.1–5.2, §VI)",
             DIFFERS if len(failed) else REPRODUCED,
             f"{int(checks.holds.sum())} of {len(checks)} computable statements hold; failing: "
             + "; ".join(f"{r.where} {r.statement}" for r in failed.itertuples()),
