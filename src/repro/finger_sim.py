@@ -30,8 +30,6 @@ Conventions: the finger lies along +x at q = 0; flexion joints turn about +z
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -47,7 +45,7 @@ from repro.fingers import (
     index_finger,
     robustness,
 )
-from repro.quiet import pybullet
+from repro.quiet import load_urdf, pybullet
 
 
 @dataclass(frozen=True)
@@ -292,13 +290,7 @@ class FingerWorld:
             physicsClientId=c,
         )
         pybullet.setGravity(0, 0, 0, physicsClientId=c)
-        with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as handle:
-            handle.write(urdf(self.body, self.flexion_only))
-            path = handle.name
-        try:
-            self.robot = pybullet.loadURDF(path, useFixedBase=True, flags=pybullet.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
-        finally:
-            os.unlink(path)
+        self.robot = load_urdf(urdf(self.body, self.flexion_only), c)
         self.joints = list(range(pybullet.getNumJoints(self.robot, physicsClientId=c)))
         for j in self.joints:
             pybullet.changeDynamics(self.robot, j, linearDamping=0.0, angularDamping=0.0, maxJointVelocity=1000.0,

@@ -18,15 +18,13 @@ air is supplied and the boards are released together; the run then lasts
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from repro.errors import InvalidInputError
 from repro.monopod import MonopodParameters
-from repro.quiet import pybullet
+from repro.quiet import load_urdf, pybullet
 from repro.robot import BodyParameters, heel_length, pulley_locals, urdf
 from repro.statics import check_tension
 
@@ -257,13 +255,7 @@ class Monopod:
         )
         pybullet.setGravity(0, 0, -self.settings.gravity, physicsClientId=c)
         pybullet.changeDynamics(self.ground, -1, lateralFriction=self.body.friction, restitution=0.0, physicsClientId=c)
-        with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as handle:
-            handle.write(urdf(self.params, self.body))
-            path = handle.name
-        try:
-            self.robot = pybullet.loadURDF(path, useFixedBase=True, flags=pybullet.URDF_USE_INERTIA_FROM_FILE, physicsClientId=c)
-        finally:
-            os.unlink(path)
+        self.robot = load_urdf(urdf(self.params, self.body), c)
         for link in range(pybullet.getNumJoints(self.robot, physicsClientId=c)):
             pybullet.changeDynamics(
                 self.robot, link, linearDamping=0.0, angularDamping=0.0, maxJointVelocity=1000.0,

@@ -24,3 +24,20 @@ def _import_quietly():
 
 
 pybullet = _import_quietly()
+
+
+def load_urdf(text: str, client: int) -> int:
+    """Load a URDF given as text into ``client`` as a fixed-base body and return its id.
+
+    ``URDF_USE_INERTIA_FROM_FILE``: without it PyBullet recomputes the inertias
+    from the collision shapes and ignores the file's.
+    """
+    import tempfile
+
+    with tempfile.NamedTemporaryFile("w", suffix=".urdf", delete=False) as handle:
+        handle.write(text)
+        path = handle.name
+    try:
+        return pybullet.loadURDF(path, useFixedBase=True, flags=pybullet.URDF_USE_INERTIA_FROM_FILE, physicsClientId=client)
+    finally:
+        os.unlink(path)
