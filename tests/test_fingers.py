@@ -63,14 +63,14 @@ def test_unilateral_equilibrium_slackens_only_tendons_that_would_push():
     assert np.allclose(finger.equilibrium(command, unilateral=True), finger.equilibrium(command))
     external = np.array([-0.2, -0.2, -0.2])  # pushes the finger open: the flexor side carries it
     q = finger.equilibrium(command, external, unilateral=True)
-    stretch = finger.servo * (finger.active @ q + command)
+    stretch = finger.active_tensions(q, command)
     assert (stretch < 0).sum() == 1  # one tendon slack: its tension is max(0, stretch) = 0
     active = np.maximum(stretch, 0.0)
     passive = np.maximum(finger.passive_tensions(q), 0.0)
     balance = -finger.active.T @ active - finger.passive.T @ passive - finger.torsion * q + external
     assert np.abs(balance).max() < 1e-12
     linear = finger.equilibrium(command, external)
-    assert (finger.servo * (finger.active @ linear + command)).min() < 0.0  # the linear model would push
+    assert finger.active_tensions(linear, command).min() < 0.0  # the linear model would push
 
 
 def test_slack_force_is_where_the_first_tendon_goes_slack():

@@ -44,6 +44,7 @@ from repro.fingers import (
     index_contact,
     index_finger,
     robustness,
+    robustness_cases,
 )
 from repro.quiet import load_urdf, pybullet
 
@@ -339,14 +340,7 @@ class FingerWorld:
 
     def tensions(self, q, command) -> tuple[np.ndarray, np.ndarray]:
         """Active tensions ``max(0, K_a (J_a q + u))`` and passive ``max(0, f_e0 + K_e J_e q)``."""
-        finger = self.finger
-        active = np.maximum(0.0, finger.servo * (finger.active @ q + command))
-        passive = (
-            np.maximum(0.0, finger.pretension + finger.passive_stiffness * (finger.passive @ q))
-            if len(finger.passive)
-            else np.zeros(0)
-        )
-        return active, passive
+        return np.maximum(0.0, self.finger.active_tensions(q, command)), np.maximum(0.0, self.finger.passive_tensions(q))
 
     def apply_tendons(self, frames, tensions) -> None:
         """Each tendon's tension as force pairs at its pulley grooves (see the module docstring)."""
@@ -502,23 +496,9 @@ def robustness_table(alpha_deg: float = 45.0, spread: float = 0.2) -> list[dict]
     """The cases of :func:`repro.fingers.robustness` simulated: the perturbed finger under
     the nominal finger's command, its rest posture beside the quasi-static one."""
     quasi_static = {(r["design"], r["case"]): r for r in robustness(alpha_deg, spread)}
-    designs = gripper_designs()
-    factors = np.array([1.0 - spread, 1.0, 1.0 + spread])
     rows = []
-    for (name, case), row in quasi_static.items():
-        nominal = designs[name]
-        if case == "nominal":
-            variant = nominal
-        elif case.startswith("torsion"):
-            variant = nominal.perturbed(torsion=nominal.torsion * factors)
-        elif case.startswith("passive"):
-            variant = nominal.perturbed(
-                passive_stiffness=nominal.passive_stiffness * np.resize(factors, nominal.passive_stiffness.shape)
-            )
-        else:
-            wrong = nominal.pretension.copy()
-            wrong[0] *= 1.0 + spread
-            variant = nominal.perturbed(pretension=wrong)
+    for name, case, nominal, variant in robustness_cases(spread):
+        row = quasi_static[(name, case)]
         q = bend(variant, alpha_deg, model=nominal).arrays()["q"][-1]
         rows.append({"design": name, "case": case, "q_sim_deg": np.degrees(q).round(3).tolist(),
                      "q_quasi_static_deg": row["q_deg"],

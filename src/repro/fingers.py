@@ -84,6 +84,11 @@ class Finger:
         """Joint stiffness of the passive elements, ``J_eᵀ K_e J_e + K_s`` (N·m/rad)."""
         return self.passive.T @ np.diag(self.passive_stiffness) @ self.passive + np.diag(self.torsion)
 
+    def active_tensions(self, q, command) -> np.ndarray:
+        """Servo tensions ``K_a (J_a q + u)`` (N) at posture q under command u; negative
+        where the linear model would make a tendon push (callers clip or test that)."""
+        return self.servo * (self.active @ _vector(q, self.joints, "q") + _vector(command, len(self.active), "command"))
+
     def passive_tensions(self, q) -> np.ndarray:
         return self.pretension + self.passive_stiffness * (self.passive @ _vector(q, self.joints, "q"))
 
@@ -281,34 +286,38 @@ def routing_notes() -> list[dict]:
     return rows
 
 
-def robustness(alpha_deg: float = 45.0, spread: float = 0.2) -> list[dict]:
-    """What each gripper does to q1 = q2 = q3 when its parameters are off.
-
-    The actuator command is the one that holds α with the nominal parameters; then
-    torsion springs (a) or passive-tendon stiffnesses (b, c) are made unequal by
-    ±``spread``, or (b, c) one passive pretension is ``spread`` too high.  Returns
-    the resulting joint angles and the constraint error max q − min q (deg).
-    """
-    q = np.full(3, np.radians(alpha_deg))
+def robustness_cases(spread: float = 0.2) -> list[tuple[str, str, Finger, Finger]]:
+    """(design, case, nominal finger, perturbed finger) of the robustness study: torsion
+    springs (a) or passive-tendon stiffnesses (b, c) made unequal by ±``spread``, or
+    (b, c) one passive pretension ``spread`` too high; each design's nominal case first."""
     factors = np.array([1.0 - spread, 1.0, 1.0 + spread])
-    rows = []
+    cases = []
     for name, finger in gripper_designs().items():
-        command = finger.command_for(q)
-        cases = {"nominal": finger}
+        cases.append((name, "nominal", finger, finger))
         if name == "a":
-            cases[f"torsion springs ×{factors.round(2).tolist()}"] = finger.perturbed(torsion=finger.torsion * factors)
+            label = f"torsion springs ×{factors.round(2).tolist()}"
+            cases.append((name, label, finger, finger.perturbed(torsion=finger.torsion * factors)))
         else:
-            stiffness = finger.passive_stiffness * np.resize(factors, finger.passive_stiffness.shape)
-            cases[f"passive stiffness ×{np.resize(factors, stiffness.shape).round(2).tolist()}"] = finger.perturbed(
-                passive_stiffness=stiffness
-            )
+            scale = np.resize(factors, finger.passive_stiffness.shape)
+            label = f"passive stiffness ×{scale.round(2).tolist()}"
+            cases.append((name, label, finger, finger.perturbed(passive_stiffness=finger.passive_stiffness * scale)))
             wrong = finger.pretension.copy()
             wrong[0] *= 1.0 + spread
-            cases[f"pretension of tendon 1 ×{1 + spread:g}"] = finger.perturbed(pretension=wrong)
-        for label, variant in cases.items():
-            result = variant.equilibrium(command)
-            rows.append({"design": name, "case": label, "q_deg": np.degrees(result).round(3).tolist(),
-                         "constraint_error_deg": float(np.degrees(constraint_error(variant, result)))})  # fmt: skip
+            cases.append((name, f"pretension of tendon 1 ×{1 + spread:g}", finger, finger.perturbed(pretension=wrong)))
+    return cases
+
+
+def robustness(alpha_deg: float = 45.0, spread: float = 0.2) -> list[dict]:
+    """What each gripper does to q1 = q2 = q3 when its parameters are off
+    (:func:`robustness_cases`), under the actuator command that holds α with the
+    nominal parameters.  Returns the resulting joint angles and the constraint
+    error max q − min q (deg)."""
+    q = np.full(3, np.radians(alpha_deg))
+    rows = []
+    for name, label, nominal, variant in robustness_cases(spread):
+        result = variant.equilibrium(nominal.command_for(q))
+        rows.append({"design": name, "case": label, "q_deg": np.degrees(result).round(3).tolist(),
+                     "constraint_error_deg": float(np.degrees(constraint_error(variant, result)))})  # fmt: skip
     return rows
 
 
@@ -424,7 +433,7 @@ def index_contact(forces, bend_deg: float = 30.0, passive_stiffness: float = PAS
         q = _contact_posture(finger, command, q0, float(force))
         rows.append({"force_n": float(force), "mp_deg": float(np.degrees(q[1])), "pip_deg": float(np.degrees(q[2])),
                      "dip_deg": float(np.degrees(q[3])),
-                     "min_active_n": float((finger.servo * (finger.active @ q + command)).min())})  # fmt: skip
+                     "min_active_n": float(finger.active_tensions(q, command).min())})  # fmt: skip
     return rows
 
 
@@ -440,7 +449,7 @@ def slack_force(min_tension: float, bend_deg: float = 30.0, passive_stiffness: f
             q = _contact_posture(finger, command, q0, force)
         except InvalidInputError:
             return True
-        return bool((finger.servo * (finger.active @ q + command)).min() <= 0)
+        return bool(finger.active_tensions(q, command).min() <= 0)
 
     low, high = 0.0, 1.0
     while not slack(high):
