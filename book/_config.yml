@@ -35,6 +35,7 @@ launch_buttons:
 sphinx:
   local_extensions:
     dedupe_scripts: _ext
+    book_equations: _ext
   extra_extensions:
     - sphinx_proof
     - sphinx-mathjax-offline
@@ -56,6 +57,9 @@ sphinx:
       - [py:class, "(numpy|pandas|matplotlib|sympy)(\\..+)?"]
       - [py:class, "(pathlib|argparse|collections\\.abc|typing)\\.[A-Za-z]+"]
     nb_execution_raise_on_error: true
+    # The book's own equations are (B1), (B2), ... (book/_ext/book_equations.py),
+    # so that they cannot be read as the papers' numbers.
+    math_eqref_format: "(B{number})"
     bibtex_reference_style: author_year
     html_show_copyright: false
     suppress_warnings: ["mystnb.unknown_mime_type"]

@@ -7,6 +7,7 @@ parts:
       - file: geometric_design
       - file: experiments
       - file: simulation
+      - file: engines
       - file: contradictions
   - caption: Ozawa, Kobayashi & Hashirii 2014, tendon-driven mechanisms
     chapters:
@@ -19,6 +20,8 @@ parts:
       - file: bridge
   - caption: Using the book
     chapters:
+      - file: own_robot
+      - file: notation
       - file: reexecute
       - file: benchmarks
       - file: api

@@ -5,6 +5,7 @@ import json
 import numpy as np
 import pytest
 
+from repro import cli
 from repro.cli import main
 
 
@@ -195,7 +196,7 @@ def test_every_form_of_bad_input_gives_one_line(capfd, argv):
 def test_the_tiny_tension_leaks_no_warning(capfd):
     # 5e-324 N made the design divide by zero: a RuntimeWarning on stderr before the error line.
     err = one_error_line(capfd, main(["design", "--fx", "0", "--fy", "-6", "--tension", "5e-324"]))
-    assert "too large for the tension" in err
+    assert "--tension: 5e-324 N is outside [1e-12, 50] N" in err
 
 
 def test_numbers_in_exponent_notation_are_read_back(capsys):
@@ -331,3 +332,18 @@ def test_readme_states_every_bound():
 def test_classify_states_its_joint_limit(capsys):
     code, _, err = run(capsys, "classify", "--active", json.dumps([[1.0] * 101, [-1.0] * 101]))
     assert code == 2 and "at most 100 joints" in err
+
+
+def test_the_engines_of_jump_are_the_simulations_engines():
+    from repro.takuma.mujoco_monopod import ENGINES
+
+    assert cli.ENGINES == ENGINES
+
+
+def test_jump_in_mujoco_prints_the_same_keys(capsys):
+    argv = ["jump", "--knee", "-0.01", "0.09", "--hip", "-0.03", "0.23", "--json"]
+    keys = []
+    for engine in cli.ENGINES:
+        assert cli.main([*argv, "--engine", engine]) == 0
+        keys.append(sorted(json.loads(capsys.readouterr().out)))
+    assert keys[0] == keys[1]

@@ -1,29 +1,238 @@
 import hashlib
+import inspect
 
+import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from matplotlib.figure import Figure
+from PIL import Image
 
-from repro.common.plotting import save
+import repro.figures
+import repro.ozawa.figures
+import repro.takuma.figures
+from repro.common.datafiles import DATA_DIR
+from repro.common.plotting import TEXT_WIDTH_IN, gif_frame, save, save_gif, small_texts, subplots, thousands
 from repro.figures import FIGURES
+from repro.ozawa.figures import coincident_groups, figure_atlas, figure_example_mechanisms, figure_routing
+from repro.takuma.figures import _pulleys_world, _until_apex, figure_jump_frames, ground_reaction, jump_gif
+from repro.takuma.simulation import GRAVITY, Trajectory
+
+#: Figure functions that only a chapter calls, with data the chapter computes (a
+#: registry entry would have to repeat that computation); every other figure_* of
+#: the two figure modules must be in the registry.
+CHAPTER_ONLY = {
+    "figure_routing": "the fingers chapter draws each finger design from its own matrices",
+    "figure_gripper_tensions": "the fingers chapter computes the tensions over the bend",
+    "figure_force_trace": "the simulation chapter runs the 5 s force traces of Fig. 8",
+}
+
+
+def _sharing(ax, which: str) -> list:
+    group = ax.get_shared_x_axes() if which == "x" else ax.get_shared_y_axes()
+    return group.get_siblings(ax)
+
+
+def unlabelled_axes(fig: Figure) -> list[str]:
+    """The visible axes of ``fig`` with no x or no y label (directly or on an axes that
+    shares that axis with it); a colorbar's label is on its long axis only."""
+    problems = []
+    for ax in fig.axes:
+        if not ax.axison or not ax.get_visible():
+            continue
+        colorbar = hasattr(ax, "_colorbar")
+        for which in ("x", "y"):
+            if colorbar and ((which == "x") == (ax.get_position().height > ax.get_position().width)):
+                continue
+            label = ax.get_xlabel if which == "x" else ax.get_ylabel
+            if not label() and not any((s.get_xlabel() if which == "x" else s.get_ylabel()) for s in _sharing(ax, which)):
+                problems.append(f"{ax.get_title() or ax}: no {which} label")
+    return problems
+
+
+def check_readable(fig: Figure) -> None:
+    assert isinstance(fig, Figure)
+    assert unlabelled_axes(fig) == []
+    assert small_texts(fig) == [], "text below 9 pt as displayed at the text width"
 
 
 @pytest.mark.parametrize("name", sorted(FIGURES))
-def test_figures_are_figures_and_deterministic(tmp_path, name):
+def test_registered_figures_are_readable_deterministic_and_committed(tmp_path, name):
+    """Each registered figure: labelled axes, legible at the text width, the same bytes
+    twice, and the bytes committed in figures/ (written only by `python -m repro figures`)."""
     fig = FIGURES[name]()
-    assert isinstance(fig, Figure)
+    check_readable(fig)
+    digests = []
+    for attempt, figure in enumerate((fig, FIGURES[name]())):
+        path = tmp_path / f"{attempt}.png"
+        save(figure, path)
+        digests.append(hashlib.sha256(path.read_bytes()).hexdigest())
+    assert digests[0] == digests[1]
+    committed = DATA_DIR.parent / "figures" / name
+    assert hashlib.sha256(committed.read_bytes()).hexdigest() == digests[0], name
+
+
+def test_the_registry_holds_every_figure_function():
+    registry = inspect.getsource(repro.figures)
+    for module in (repro.takuma.figures, repro.ozawa.figures):
+        for name, function in inspect.getmembers(module, inspect.isfunction):
+            if name.startswith("figure_") and function.__module__ == module.__name__:
+                assert name in registry or name in CHAPTER_ONLY, f"{module.__name__}.{name} is in no registry entry"
+    for name in CHAPTER_ONLY:
+        assert name not in registry, f"{name} is registered: remove it from CHAPTER_ONLY"
+
+
+def test_small_texts_finds_a_small_label_and_a_figure_too_wide():
+    fig, ax = subplots(figsize=(5, 3))
+    ax.set_xlabel("small", fontsize=8)
+    assert [text for text, _ in small_texts(fig)] == ["small"]
+    fig, ax = subplots(figsize=(2 * TEXT_WIDTH_IN, 3))
+    ax.set_xlabel("shrunk by half", fontsize=12)
+    assert ("shrunk by half", 6.0) in small_texts(fig)
+
+
+def test_thousands_separators():
+    assert thousands(18235874688) == "18,235,874,688"
+    assert thousands(24) == "24"
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.lists(st.integers(0, 3), min_size=1, max_size=8))
+def test_coincident_groups_keep_every_curve_once(keys):
+    series = [(f"curve {i}", np.full(4, float(k))) for i, k in enumerate(keys)]
+    groups = coincident_groups(series)
+    assert sorted(name for names, _ in groups for name in names) == sorted(name for name, _ in series)
+    assert len(groups) == len(set(keys))
+    for names, values in groups:
+        assert all(np.array_equal(dict(series)[name], values) for name in names)
+
+
+def test_the_example_grid_draws_all_23_mechanisms_of_tables_1_to_3():
+    from repro.ozawa.data import ozawa_printed_tables
+
+    fig = figure_example_mechanisms()
+    titles = [ax.get_title().split()[0].rstrip("*") for ax in fig.axes if ax.get_title()]
+    assert titles == list(ozawa_printed_tables()["mechanism"])
+    assert len(titles) == 23
+    assert len(fig.legends) == 1
+
+
+def test_a_routing_schematic_has_a_legend_and_marks_a_crossing():
+    fig = figure_routing([[1.0, -1.0]], [[-1.0, 0.0]], "crossing")
+    assert fig.axes[1].get_legend() is not None
+    check_readable(fig)
+    crossings = [line for line in fig.axes[0].lines if line.get_marker() == "x"]
+    assert len(crossings) == 1
+    assert crossings[0].get_xdata()[0] == pytest.approx(1.5)
+
+
+def test_the_atlas_marks_empty_classes_on_a_log_axis():
+    counts = {"non-drivable": 18235874688, "CF": 6, "CS": 0, "CP": 2, "UF": 0, "US": 0, "UP": 4}
+    rows = [{"joints": 1, "tendons": 2, "universe": universe, "counts": counts} for universe in ("all", "admissible")]
+    fig = figure_atlas(rows)
+    check_readable(fig)
+    assert all(ax.get_yscale() == "log" for ax in fig.axes)
+    assert sum(text.get_text() == "0" for text in fig.axes[0].texts) == 3
+    assert "10,000,000,000" in [label.get_text() for label in fig.axes[0].get_yticklabels()]
+
+
+def _trajectory(velocities, dt=1e-3, frame_every=10) -> Trajectory:
+    trajectory = Trajectory()
+    for k, velocity in enumerate(velocities):
+        trajectory.time.append(k * dt)
+        trajectory.com_velocity.append(tuple(velocity))
+        if k % frame_every == 0:
+            trajectory.frame_times.append(k * dt)
+    return trajectory
+
+
+def test_ground_reaction_is_the_weight_at_rest_and_zero_in_free_fall():
+    steps = 41
+    rest = ground_reaction(_trajectory(np.zeros((steps, 2))), total_mass=0.2)
+    assert rest == pytest.approx(np.tile([0.0, 0.2 * GRAVITY], (5, 1)))
+    falling = np.column_stack((np.full(steps, 0.3), -GRAVITY * 1e-3 * np.arange(steps)))
+    assert ground_reaction(_trajectory(falling), total_mass=0.2) == pytest.approx(np.zeros((5, 2)), abs=1e-9)
+
+
+@pytest.fixture(scope="module")
+def designed_jump():
+    from repro.takuma.data import takuma_parameters
+    from repro.takuma.experiments import jump_designs
+    from repro.takuma.simulation import simulate_jump
+
+    params = takuma_parameters()
+    points = jump_designs(params)["paper, designed"]
+    return params, points, simulate_jump(params, points)[1]
+
+
+def _link_coordinates(chain, pulleys) -> np.ndarray:
+    """Each pulley's distances from its link's two ends and the signed area it spans with
+    them: what a rigid link keeps at every posture, mirror images told apart."""
+    rows = []
+    for link, point in enumerate(pulleys):
+        start, end = chain[link], chain[link + 1]
+        along, offset = end - start, point - start
+        rows.append((np.hypot(*offset), np.hypot(*(point - end)), along[0] * offset[1] - along[1] * offset[0]))
+    return np.array(rows)
+
+
+def test_the_drawn_pulleys_ride_rigidly_on_their_links(designed_jump):
+    """The figure rebuilds P0…P3 from each recorded frame's links; on every frame each
+    pulley must sit where the routing put it on its link (the settling before firing
+    already moves the joints a little, so the posture itself is not the design's)."""
+    from repro.takuma.model import joint_positions, sigma0_to_sigma_k
+    from repro.takuma.robot import pulley_locals
+
+    params, points, trajectory = designed_jump
+    theta, lengths = params.jump_posture, params.lengths
+    model_chain = sigma0_to_sigma_k(np.vstack((np.zeros((1, 2)), joint_positions(theta, lengths))), theta, lengths)
+    expected = _link_coordinates(model_chain, sigma0_to_sigma_k(points, theta, lengths))
+    locals_ = pulley_locals(params, points, theta)
+    for frame in trajectory.frames[::5]:
+        drawn = _pulleys_world(frame, locals_, lengths)
+        assert _link_coordinates(np.asarray(frame), drawn) == pytest.approx(expected, abs=1e-6)
+
+
+def test_jump_frames_and_animation(tmp_path, designed_jump):
+    params, points, trajectory = designed_jump
+    fig = figure_jump_frames({"paper, designed": trajectory}, {"paper, designed": points}, params)
+    check_readable(fig)
+    ax = fig.axes[0]
+    (x0, x1), (z0, z1) = ax.get_xlim(), ax.get_ylim()
+    for line in ax.lines:  # the whole robot, its wire and the centre of mass stay in the frame
+        x, z = np.asarray(line.get_xdata(), dtype=float), np.asarray(line.get_ydata(), dtype=float)
+        if line.get_transform() == ax.transData and x.size:
+            assert x.min() >= x0 and x.max() <= x1 and z.min() >= z0 and z.max() <= z1
+    jump_gif(trajectory, tmp_path / "jump.gif", "paper, designed", routing=points, params=params)
+    with Image.open(tmp_path / "jump.gif") as image:
+        assert image.size[0] >= 480
+        assert image.n_frames == min(len(trajectory.frames), _until_apex(trajectory) + 8)
+
+
+def test_gifs_are_the_same_bytes_twice(tmp_path):
     digests = []
     for attempt in range(2):
-        path = tmp_path / f"{attempt}.png"
-        save(FIGURES[name](), path)
-        digests.append(hashlib.sha256(path.read_bytes()).hexdigest())
+        images = []
+        for shift in range(3):
+            fig, ax = subplots(figsize=(3, 2))
+            ax.plot([0, 1], [shift, 1 - shift], color="C1")
+            images.append(gif_frame(fig))
+        save_gif(images, tmp_path / f"{attempt}.gif", 80)
+        digests.append(hashlib.sha256((tmp_path / f"{attempt}.gif").read_bytes()).hexdigest())
     assert digests[0] == digests[1]
 
 
-def test_committed_figures_are_the_generated_ones(tmp_path):
-    """figures/ is written only by `python -m repro figures`: regenerating it changes no byte."""
-    from repro.common.datafiles import DATA_DIR
+def test_the_runs_with_contacts_are_the_chapter_runs():
+    from repro.takuma.experiments import trajectories
+    from repro.takuma.figures import trajectories_with_contacts
 
-    committed = DATA_DIR.parent / "figures"
-    for name, make in FIGURES.items():
-        save(make(), tmp_path / name)
-        assert (committed / name).read_bytes() == (tmp_path / name).read_bytes(), name
+    plain, probed = trajectories(), trajectories_with_contacts()
+    assert list(plain) == list(probed)
+    for name in plain:
+        assert np.array_equal(np.asarray(plain[name].frames), np.asarray(probed[name].frames))
+        assert np.array_equal(np.asarray(plain[name].com), np.asarray(probed[name].com))
+        assert len(probed[name].ground_force) == len(probed[name].time)
+        # Up to what the animations show, the contacts and Newton's law agree to within
+        # what the base joints' masses explain (0.58 N measured; the landings differ more).
+        shown = _until_apex(plain[name]) + 8
+        assert ground_reaction(probed[name])[:shown] == pytest.approx(ground_reaction(plain[name])[:shown], abs=0.7)

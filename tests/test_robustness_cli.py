@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 from repro import cli
 from repro.ozawa.atlas import atlas
-from repro.takuma.model import MAX_LENGTH, MAX_TENSION
+from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MIN_TENSION
 from tests.conftest import ROBUSTNESS_COUNTS
 
 FUZZ = settings(max_examples=1200, deadline=None, suppress_health_check=list(HealthCheck))
@@ -36,8 +36,8 @@ def stand_ins(tmp_path_factory):
 
     calls = {"jump": [], "figures": 0}
 
-    def fake_jump(params, points, *, actuator):
-        assert 0 < actuator.tension <= MAX_TENSION
+    def fake_jump(params, points, *, actuator, **options):  # options: the body, when the command line sets one
+        assert MIN_TENSION <= actuator.tension <= MAX_TENSION
         calls["jump"].append(points)
         return simulation.NO_LIFTOFF, None
 
@@ -202,5 +202,5 @@ def test_the_jump_never_simulates_bad_input(stand_ins, capsys, tension):
     before = len(stand_ins["jump"])
     code, _ = check(capsys, ["jump", "--knee", "-0.01", "0.09", "--hip", "-0.03", "0.23", "--tension", tension, "--json"])
     simulated = len(stand_ins["jump"]) > before
-    valid = cli.NUMBER.fullmatch(tension) is not None and math.isfinite(float(tension)) and 0 < float(tension) <= MAX_TENSION
+    valid = cli.NUMBER.fullmatch(tension) is not None and MIN_TENSION <= float(tension) <= MAX_TENSION
     assert simulated == valid == (code == 0), (tension, code)

@@ -1,5 +1,6 @@
 import inspect
 import json
+import re
 from html import escape
 from pathlib import Path
 
@@ -45,6 +46,16 @@ def test_the_findings_and_the_table_list_every_item_once(table):
     assert counts.to_numpy().sum() == len(table)
     for paper in counts.index:
         assert f"<b>{paper}.</b>" in findings
+
+
+def test_every_equation_is_named_with_its_paper_and_no_matrix_is_a_python_list(table):
+    """The book's notation: "Takuma Eq. (2)", "Ozawa Eq. (46)", never a bare "Eq. 2"
+    (the book's own equations are (B1), (B2), …); matrices as text, not nested lists."""
+    for row in table.itertuples():
+        for text in (row.item, row.finding):
+            bare = re.sub(r"(Takuma|Ozawa) Eqs?\. \(\d+\)((–|, | and )\(\d+\))*", "", text)
+            assert "Eq." not in bare and "Eqs." not in bare, text
+            assert "[[" not in text, text
 
 
 def test_every_link_points_to_a_chapter_and_label_that_exist(table):

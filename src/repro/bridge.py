@@ -3,7 +3,7 @@
 package, beside the command line and the status table.
 
 Ozawa writes a tendon's effect on the joints as ``τ = −Jᵀ f`` with ``J = ∂L/∂θ``
-(Ozawa Eq. 3); for Takuma's wire ``∂L/∂θ = −(R1, R2, R3)``, the moment arms of
+(Ozawa Eq. (3)); for Takuma's wire ``∂L/∂θ = −(ρ1, ρ2, ρ3)``, the moment arms of
 Takuma Eq. (3) (the first-principles statics of :func:`repro.takuma.statics.wire_torques`).
 """
 
@@ -27,7 +27,7 @@ def jump_routing(params: MonopodParameters | None = None) -> np.ndarray:
 
 
 def wire_mechanism(params: MonopodParameters | None = None, points=None) -> Mechanism:
-    """Takuma's wire as one active tendon of Ozawa's, ``J = ∂L/∂θ = −(R1, R2, R3)`` at
+    """Takuma's wire as one active tendon of Ozawa's, ``J = ∂L/∂θ = −(ρ1, ρ2, ρ3)`` at
     the jumping posture (``points`` default: :func:`jump_routing`)."""
     params = parameters_or_default(params)
     points = jump_routing(params) if points is None else points
@@ -37,7 +37,7 @@ def wire_mechanism(params: MonopodParameters | None = None, points=None) -> Mech
 
 def standing_mechanism(params: MonopodParameters | None = None, points=None) -> tuple[Mechanism, np.ndarray]:
     """The leg with its toe on the ground: the one motion ``n`` of the joints that keeps
-    the toe in place (the null space of Takuma Eq. 1's toe Jacobian, oriented so that
+    the toe in place (the null space of the toe Jacobian of Takuma Eq. (1), oriented so that
     the wire lengthens along it) and the wire as a one-joint tendon along it, ``J n``."""
     params = parameters_or_default(params)
     wire = wire_mechanism(params, points)
@@ -47,9 +47,9 @@ def standing_mechanism(params: MonopodParameters | None = None, points=None) -> 
 
 
 def full_design(params: MonopodParameters | None = None, points=None) -> Mechanism:
-    """What Ozawa's design method (§V, Eq. 27) gives for the same three joints when each
+    """What Ozawa's design method (§V, Ozawa Eq. (27)) gives for the same three joints when each
     must be controllable: four tendons, ``P̄ W̄ T̄`` with the canonical W̄ of three
-    degrees of freedom and four tendons, ``T̄ = I`` and pulleys ``P̄ = ρI`` of the size
-    of the wire's largest moment arm."""
+    degrees of freedom and four tendons, ``T̄ = I`` and pulleys ``P̄ = r I``, the radius r
+    the wire's largest moment arm."""
     radius = float(np.abs(wire_mechanism(params, points).active).max())
     return Mechanism.from_lists(design_product(radius * np.eye(4), canonical_w(3, 4, a=[1.0, 1.0, 1.0]), np.eye(3)).tolist())

@@ -7,20 +7,30 @@ from __future__ import annotations
 
 from repro.common.plotting import save
 from repro.ozawa.atlas import atlas
-from repro.ozawa.figures import figure_atlas, figure_decision_tree, figure_finger_grasp, figure_index_fingertip, grasp_gif
+from repro.ozawa.figures import (
+    figure_atlas,
+    figure_decision_tree,
+    figure_example_mechanisms,
+    figure_finger_grasp,
+    figure_index_fingertip,
+    grasp_gif,
+)
 from repro.ozawa.finger_experiments import grasp_table, index_fingertip
 from repro.ozawa.finger_simulation import GRASP_CYLINDER, Body
 from repro.takuma.data import load
-from repro.takuma.experiments import design_knees, outcome_map, robustness, trajectories
+from repro.takuma.experiments import design_knees, jump_designs, outcome_map, robustness
 from repro.takuma.figures import (
     figure_construction,
     figure_force_panels,
     figure_jump_frames,
+    figure_monopod,
     figure_outcome_map,
     figure_p1_family,
+    figure_predicted_measured,
     figure_robustness,
     figure_table1,
     jump_gif,
+    trajectories_with_contacts,
 )
 
 #: Every figure of ``python -m repro figures``: file name → function.
@@ -32,6 +42,9 @@ FIGURES = {
     "p1_family_wire.png": lambda: figure_p1_family(statics="wire"),
     "table1_radii.png": figure_table1,
     "ozawa_fig5_decision_tree.png": lambda: figure_decision_tree(),
+    "monopod.png": figure_monopod,
+    "tables23_predicted_measured.png": figure_predicted_measured,
+    "ozawa_figs2_4_mechanisms.png": figure_example_mechanisms,
 }
 
 
@@ -40,12 +53,12 @@ def computed_figures(out) -> list:
     animations, the map, the robustness study, the atlas) into ``out``; returns the paths."""
 
     written = []
-    runs = trajectories()
-    save(figure_jump_frames(runs), out / "jump_frames.png")
+    runs, routings = trajectories_with_contacts(), jump_designs()
+    save(figure_jump_frames(runs, routings), out / "jump_frames.png")
     written.append(out / "jump_frames.png")
     for name, trajectory in runs.items():
         path = out / f"jump_{name.replace(', ', '_').replace(' ', '_')}.gif"
-        jump_gif(trajectory, path, name)
+        jump_gif(trajectory, path, name, routing=routings[name])
         written.append(path)
     jumps = load("takuma2020_jumps.csv").set_index("trial")
     printed = (jumps.loc["successful", "xk_m"], jumps.loc["successful", "yk_m"])

@@ -89,12 +89,12 @@ def test_runs_repeat_bit_for_bit():
 def test_bad_input_is_refused():
     with pytest.raises(InvalidInputError, match="radius"):
         finger_simulation.Cylinder(0.0, 0.0, -0.01)
-    with pytest.raises(InvalidInputError, match="positive"):
+    with pytest.raises(InvalidInputError, match="phalanx lengths"):
         finger_simulation.Body(lengths=(0.04, 0.0, 0.02))
     with pytest.raises(InvalidInputError, match="timestep"):
         finger_simulation.Settings(timestep=0.0)
     with finger_simulation.FingerWorld(fingers.gripper_designs()["a"]) as world:
-        with pytest.raises(InvalidInputError, match="3 finite numbers"):
+        with pytest.raises(InvalidInputError, match="joint angles q must be finite"):
             world.reset([0.0, np.nan, 0.0])
 
 

@@ -1,3 +1,5 @@
+import re
+
 import numpy as np
 import pytest
 
@@ -9,6 +11,8 @@ from repro.ozawa.tables import (
     RECONSTRUCTIONS,
     Candidate,
     _example_52,
+    _matrix_text,
+    _vector_text,
     audit,
     check_row,
     problems,
@@ -48,6 +52,24 @@ def test_statement_checks_find_the_known_slips():
     assert checks.loc["UF-TDMs cannot grasp an object with a fingertip, while CS-TDMs can", "holds"]
 
 
+def test_statements_name_the_paper_and_quote_matrices_as_text():
+    checks = statement_checks()
+    equations = checks["where"][checks["where"].str.contains("Eq")]
+    assert set(equations) == {"Ozawa Eq. (37)", "Ozawa Eq. (57)", "Ozawa Eq. (61)", "Ozawa Eq. (46)"}
+    eq46 = checks.set_index("where").loc["Ozawa Eq. (46)"]
+    assert eq46.statement == "J_j1 = P̄₁W̄₁T̄₁ = [1 1 1; −1 −1 −1] with P̄₁ = I"
+    assert eq46.detail == "P̄₁W̄₁T̄₁ = [0.5 0.5 0.5; −0.5 −0.5 −0.5]: the printed matrix needs P̄₁ = 2I"
+    text = " ".join(checks.statement) + " " + " ".join(checks.detail)
+    assert re.search(r"\[[-−\d. ]*,[-−\d., \[\]]*\]", text) is None  # no Python list
+    assert re.search(r"(?<![A-Za-z0-9])-\d", text) is None  # negative numbers with the minus sign −
+
+
+def test_matrix_and_vector_text():
+    assert _matrix_text([[1, -1], [0, 2.5]]) == "[1 −1; 0 2.5]"
+    assert _matrix_text([[-0.0, 1]]) == "[0 1]"
+    assert _vector_text(np.array([-2.0, 0.0, 1e-20])) == "(−2, 0, 1e−20)"
+
+
 def test_reconstruction_file_is_the_search_output():
     assert (DATA_DIR / RECONSTRUCTIONS).read_text() == reconstruction_csv()
     assert len(load(RECONSTRUCTIONS)) > 0
@@ -60,9 +82,9 @@ def test_problems_come_cheap_first_and_stop_at_a_wrong_shape():
     assert list(problems(Candidate(tuple(r[:1] for r in matrix), 3, None), row)) == ["1 columns but N = 2"]
     found = list(problems(Candidate(matrix, 1, (1.0, 1.0, 1.0)), row))
     assert found[0].startswith("J_jᵀ f_b = ") and found[1:] == ["rank J_a = 1, listed 2", "class CS, the label says CF"]
-    assert list(problems(Candidate(matrix, 3, (0.0, 0.0, 0.0)), row)) == ["f_b = [0.0, 0.0, 0.0] is not positive"]
+    assert list(problems(Candidate(matrix, 3, (0.0, 0.0, 0.0)), row)) == ["f_b = (0, 0, 0) is not positive"]
     # A row listing no bias force for a drivable label: the library finds one.
-    assert list(problems(Candidate(matrix, 3, None), row)) == ["f_b listed as none, but [1.0, 1.0, 2.0] is one"]
+    assert list(problems(Candidate(matrix, 3, None), row)) == ["f_b listed as none, but (1, 1, 2) is one"]
     # Without a split, only the tests that no split changes.
     assert list(problems(Candidate(matrix, None, (1.0, 1.0, 1.0)), row))[0].startswith("J_jᵀ f_b")
     assert list(problems(Candidate(matrix, None, (1.0, 1.0, 2.0)), row)) == []

@@ -46,7 +46,7 @@ def test_wire_torques_are_minus_t_times_the_length_gradient(local, theta, tensio
 
 @given(routing_locals, posture, st.floats(0.5, 50.0))
 def test_eq2_structure_is_the_gradient_in_absolute_link_angles(local, theta, tension):
-    """Why Eq. (2) differs from the wire: its rows are −T ∂L/∂φ for the absolute angles φ."""
+    """Why Takuma Eq. (2) differs from the wire: its rows are −T ∂L/∂φ for the absolute angles φ."""
     routing = Routing(local, LENGTHS)
     points = routing.points(theta)
     assume(_segments_ok(points))

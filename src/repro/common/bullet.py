@@ -55,6 +55,23 @@ def configure(client: int, timestep: float, solver_iterations: int, gravity_z: f
     pybullet.setGravity(0, 0, gravity_z, physicsClientId=client)
 
 
+def free_link(body: int, link: int, client: int, friction: float) -> None:
+    """Give a link of ``body`` no velocity damping, no joint-speed clamp, no
+    restitution and the contact friction coefficient ``friction``.
+
+    Two calls, because PyBullet 3.2.7 silently drops ``lateralFriction`` when it is
+    given in one ``changeDynamics`` call with ``linearDamping``, ``angularDamping`` or
+    ``maxJointVelocity`` (bullet3 issue #3314; the link then keeps its default 0.5).
+    Bullet multiplies the coefficients of the two bodies in contact, so a caller
+    that wants the pair to have ``friction`` gives the other body 1.0.
+    """
+    pybullet.changeDynamics(body, link, linearDamping=0.0, angularDamping=0.0, maxJointVelocity=1000.0,
+                            physicsClientId=client)  # fmt: skip
+    pybullet.changeDynamics(body, link, lateralFriction=friction, restitution=0.0, physicsClientId=client)
+    if pybullet.getDynamicsInfo(body, link, physicsClientId=client)[1] != friction:
+        raise RuntimeError(f"PyBullet did not set the friction of link {link} to {friction}")
+
+
 class World:
     """Base of a simulated model: a context manager that :meth:`close` s its PyBullet
     client on exit, however the ``with`` block ends."""

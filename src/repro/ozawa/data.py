@@ -107,7 +107,7 @@ def ozawa_printed_tables() -> pd.DataFrame:
 
 
 def ozawa_printed_examples() -> dict[tuple[str, str], np.ndarray]:
-    """The printed matrices and vectors of Examples 4.1, 5.1 and 5.2 (Eqs. 23, 30, 37 and
+    """The printed matrices and vectors of Examples 4.1, 5.1 and 5.2 (Ozawa Eqs. (23), (30), (37) and
     the unnumbered W̄_k and J_jk of Ex. 5.2), keyed by (example, name), e.g. ``("5.1", "J1")``."""
     frame = load("ozawa2014_examples_printed.csv")
     path = DATA_DIR / "ozawa2014_examples_printed.csv"

@@ -1,6 +1,6 @@
 """The design method of Ozawa et al. 2014 §V: series transmission matrices (STM,
 CSTM, TSTM, Defs. 5.1–5.3), the canonical W̄ of a sub-TDM, and Jacobians designed
-as P̄ W̄ T̄ (Eq. 27).
+as P̄ W̄ T̄ (Ozawa Eq. (27)).
 """
 
 from __future__ import annotations
@@ -66,11 +66,11 @@ def series_property(matrix) -> str:
 
 
 def canonical_w(dof: int, tendons: int, *, rng: np.random.Generator | None = None, a=None, v=None) -> np.ndarray:
-    """A canonical tendon Jacobian W̄ (Ozawa Eqs. 33–36) with ``dof`` columns and ``tendons`` rows.
+    """A canonical tendon Jacobian W̄ (Ozawa Eqs. (33)–(36)) with ``dof`` columns and ``tendons`` rows.
 
-    ``tendons = 2·dof``: [I; −I] (Eq. 34).  ``tendons = dof + 1``: [I; −aᵀ] with a > 0
-    (Eq. 35), ``a`` given or drawn from ``rng`` (Prop. 5.1).  ``tendons = dof + α``:
-    [I; −Aᵀ] with A v > 0 for ``v`` (default ones) (Eq. 36), A given as ``a`` or drawn
+    ``tendons = 2·dof``: [I; −I] (Ozawa Eq. (34)).  ``tendons = dof + 1``: [I; −aᵀ] with a > 0
+    (Ozawa Eq. (35)), ``a`` given or drawn from ``rng`` (Prop. 5.1).  ``tendons = dof + α``:
+    [I; −Aᵀ] with A v > 0 for ``v`` (default ones) (Ozawa Eq. (36)), A given as ``a`` or drawn
     from ``rng`` uniformly in [−1, 1] and redrawn row by row until A v > 0.
     """
     tendons = as_count(tendons, "tendons", 2, MAX_DECOMPOSITION_TENDONS)
@@ -88,7 +88,7 @@ def canonical_w(dof: int, tendons: int, *, rng: np.random.Generator | None = Non
             a = rng.uniform(0.1, 2.0, size=dof)
         a = as_array(a, (dof,), "a", MAX_ENTRY)
         if np.any(a <= 0):
-            raise InvalidInputError("every element of a must be positive (Ozawa Eq. 35)")
+            raise InvalidInputError("every element of a must be positive (Ozawa Eq. (35))")
         return np.vstack((identity, -a[None, :]))
     v = np.ones(alpha) if v is None else as_array(v, (alpha,), "v", MAX_ENTRY)
     if np.any(v <= 0):
@@ -104,12 +104,12 @@ def canonical_w(dof: int, tendons: int, *, rng: np.random.Generator | None = Non
         a = np.array(rows)
     a = as_array(a, (dof, alpha), "A", MAX_ENTRY)
     if np.any(a @ v <= 0):
-        raise InvalidInputError("A must satisfy A v > 0 (Ozawa Eq. 36)")
+        raise InvalidInputError("A must satisfy A v > 0 (Ozawa Eq. (36))")
     return np.vstack((identity, -a.T))
 
 
 def design_product(p, w, t) -> np.ndarray:
-    """``J_jk = P̄_k W̄_k T̄_k`` (Ozawa Eq. 27), with shape checks."""
+    """``J_jk = P̄_k W̄_k T̄_k`` (Ozawa Eq. (27)), with shape checks."""
     p, w, t = (_matrix(x, name) for x, name in ((p, "P"), (w, "W"), (t, "T")))
     if p.shape[0] != p.shape[1] or p.shape[1] != w.shape[0] or w.shape[1] != t.shape[0]:
         raise InvalidInputError(f"shapes do not chain: P {p.shape}, W {w.shape}, T {t.shape}")
@@ -146,7 +146,7 @@ def _keeps(wanted: str, matrix) -> bool:
 
 
 def design_tdm(blocks: list[dict], *, seed: int = 0) -> np.ndarray:
-    """The design procedure of §V-D: stack the SubTDMs J_jk = P̄_k W̄_k T̄_k (Eq. 31).
+    """The design procedure of §V-D: stack the SubTDMs J_jk = P̄_k W̄_k T̄_k (Ozawa Eq. (31)).
 
     Each block is ``{"T": T̄_k, "tendons": L_k}`` with optional ``"W"`` (a given
     canonical Jacobian) and ``"P"``; the rank condition (32), rank T = N, is checked.

@@ -7,131 +7,274 @@ from __future__ import annotations
 
 import numpy as np
 from matplotlib.figure import Figure
-from matplotlib.patches import Circle, Polygon
+from matplotlib.lines import Line2D
+from matplotlib.patches import Circle, Polygon, Rectangle
 
-from repro.common.plotting import LINK_COLOUR, WIRE_COLOUR, gif_frame, save_gif, subplots
+from repro.common.plotting import LINK_COLOUR, TEXT_WIDTH_IN, WIRE_COLOUR, gif_frame, save_gif, subplots, thousands
 
 
 def figure_decision_tree() -> Figure:
     """Ozawa Fig. 5 / Table IV as a decision tree: bias force, rank J_j, rank J_a."""
-    fig, ax = subplots(figsize=(9, 4.2))
+    fig, ax = subplots(figsize=(TEXT_WIDTH_IN, 4.6))
     ax.axis("off")
     boxes = {
-        "start": (0.5, 0.92, "tendon transmission\n(J_a, J_e)"),
-        "bias": (0.5, 0.72, "positive bias force\nJ_jᵀ f = 0, f > 0 ?"),
-        "none": (0.12, 0.52, "non-tendon-drivable"),
-        "rank": (0.6, 0.52, "rank J_j = N ?"),
-        "C": (0.35, 0.32, "controllable (C-TDM)\nrank J_a = ?"),
-        "U": (0.82, 0.32, "uncontrollable (U-TDM)\nrank J_a = ?"),
-        "CF": (0.16, 0.08, "CF\nrank J_a = N"),
-        "CS": (0.34, 0.08, "CS\notherwise"),
-        "CP": (0.5, 0.08, "CP\nrank J_a = 0"),
-        "UF": (0.66, 0.08, "UF\nrank J_a = rank J_j"),
-        "US": (0.82, 0.08, "US\notherwise"),
-        "UP": (0.97, 0.08, "UP\nrank J_a = 0"),
+        "start": (0.5, 0.93, "tendon transmission\n($J_a$, $J_e$)"),
+        "bias": (0.5, 0.72, "positive bias force?\n$J_j^T f = 0$, $f > 0$"),
+        "none": (0.13, 0.52, "non-tendon-\ndrivable"),
+        "rank": (0.62, 0.52, "rank $J_j$ = N ?"),
+        "C": (0.27, 0.31, "controllable (C-TDM)\nrank $J_a$ = ?"),
+        "U": (0.77, 0.31, "uncontrollable (U-TDM)\nrank $J_a$ = ?"),
+        "CF": (0.08, 0.07, "CF\nrank $J_a$ = N"),
+        "CS": (0.27, 0.07, "CS\notherwise"),
+        "CP": (0.44, 0.07, "CP\nrank $J_a$ = 0"),
+        "UF": (0.61, 0.07, "UF\nrank $J_a$\n= rank $J_j$"),
+        "US": (0.78, 0.07, "US\notherwise"),
+        "UP": (0.94, 0.07, "UP\nrank $J_a$ = 0"),
     }
     for key, (x, y, text) in boxes.items():
         colour = "#fdebd0" if key in ("CF", "CS", "CP", "UF", "US", "UP", "none") else "#eaf2f8"
-        ax.text(x, y, text, ha="center", va="center", fontsize=8.5, bbox={"boxstyle": "round", "fc": colour, "ec": "0.4"})
+        ax.text(x, y, text, ha="center", va="center", fontsize=9.5, bbox={"boxstyle": "round", "fc": colour, "ec": "0.4"})
     edges = [
         ("start", "bias", ""), ("bias", "none", "no"), ("bias", "rank", "yes"), ("rank", "C", "yes"), ("rank", "U", "no"),
         ("C", "CF", ""), ("C", "CS", ""), ("C", "CP", ""), ("U", "UF", ""), ("U", "US", ""), ("U", "UP", ""),
     ]  # fmt: skip
     for a, b, label in edges:
         (x0, y0, _), (x1, y1, _) = boxes[a], boxes[b]
-        ax.annotate("", (x1, y1 + 0.06), (x0, y0 - 0.06), arrowprops={"arrowstyle": "->", "color": "0.3"})
+        ax.annotate("", (x1, y1 + 0.08), (x0, y0 - 0.07), arrowprops={"arrowstyle": "->", "color": "0.3"})
         if label:
-            ax.text((x0 + x1) / 2, (y0 + y1) / 2, label, fontsize=8, color="0.2")
-    ax.set_xlim(0, 1.05)
-    ax.set_ylim(0, 1)
+            ax.text((x0 + x1) / 2 + 0.01, (y0 + y1) / 2 + 0.03, label, fontsize=9.5, color="0.2")
+    ax.set_xlim(0, 1.02)
+    ax.set_ylim(-0.04, 1.0)
     fig.tight_layout()
     return fig
 
 
 def figure_atlas(rows) -> Figure:
-    """Share of each class among the labelled (Jacobian, active set) pairs, per size."""
+    """How many labelled (Jacobian, active set) pairs of each size fall in each class,
+    on a logarithmic axis so that the rare classes (UF, US, UP) stay visible beside
+    the billions of non-drivable ones; a class with no pair is marked 0 on the axis.
+    One panel per universe of :func:`repro.ozawa.atlas.atlas`."""
+    from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
+
     from repro.ozawa.mechanism import CLASSES
 
     colours = dict(zip(CLASSES, ("#bdc3c7", "#2980b9", "#27ae60", "#8e44ad", "#e67e22", "#c0392b", "#f1c40f")))
-    fig, axes = subplots(1, 2, figsize=(10, 3.8), sharey=True)
-    for ax, universe in zip(axes, ("all", "admissible")):
+    universes = list(dict.fromkeys(r["universe"] for r in rows))
+    fig, axes = subplots(len(universes), 1, figsize=(TEXT_WIDTH_IN, 2.9 * len(universes) + 0.9), sharex=True, squeeze=False)
+    width = 0.8 / len(CLASSES)
+    top = max(max(r["counts"].values()) for r in rows)
+    for ax, universe in zip(axes[:, 0], universes):
         part = [r for r in rows if r["universe"] == universe]
-        labels = [f"N={r['joints']}\nL={r['tendons']}" for r in part]
-        bottom = np.zeros(len(part))
-        for klass in CLASSES:
-            share = np.array([r["counts"][klass] / sum(r["counts"].values()) for r in part])
-            ax.bar(labels, share, bottom=bottom, color=colours[klass], label=klass)
-            bottom += share
+        groups = np.arange(len(part))
+        for k, klass in enumerate(CLASSES):
+            counts = np.array([r["counts"][klass] for r in part], dtype=float)
+            x = groups - 0.4 + (k + 0.5) * width
+            ax.bar(x[counts > 0], counts[counts > 0], width=width * 0.92, color=colours[klass], label=klass, bottom=0)
+            for position in x[counts == 0]:
+                ax.annotate("0", (position, 1.0), ha="center", va="bottom", fontsize=9, color="0.35")
+        ax.set_yscale("log")
+        ax.set_ylim(0.8, top * 4)
+        ax.yaxis.set_major_locator(LogLocator(base=100.0))
+        ax.yaxis.set_major_formatter(FuncFormatter(lambda value, _: thousands(value)))
+        ax.yaxis.set_minor_locator(LogLocator(base=10.0, subs=(1.0,), numticks=30))
+        ax.yaxis.set_minor_formatter(NullFormatter())
+        ax.grid(axis="y", alpha=0.3)
+        ax.set_ylabel("(J, active set) pairs")
         ax.set_title(f"universe: {universe}", fontsize=10)
-        ax.tick_params(labelsize=8)
-    axes[0].set_ylabel("share of (J, active set) pairs")
-    axes[1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0))
-    fig.tight_layout()
+        ax.set_xticks(groups, [f"N = {r['joints']}\nL = {r['tendons']}" for r in part])
+    axes[-1, 0].set_xlabel("joints N, tendons L")
+    fig.legend(*axes[0, 0].get_legend_handles_labels(), loc="upper center", ncol=len(CLASSES), fontsize=9, frameon=False)
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.45 / fig.get_figheight()))
     return fig
+
+
+#: Colour of an active tendon in the routing schematics.
+ACTIVE_COLOUR = WIRE_COLOUR
+#: Colour of a passive tendon in the routing schematics.
+PASSIVE_COLOUR = "#2980b9"
+#: Colour of a torsion spring in the routing schematics.
+SPRING_COLOUR = "#8e44ad"
+#: A Jacobian entry smaller than this (in its own unit) is zero: the tendon does not act on that joint.
+ENTRY_TOLERANCE = 1e-12
+
+
+def _blocks(active, passive) -> tuple[np.ndarray, np.ndarray, int]:
+    active = np.atleast_2d(np.asarray(active, dtype=float)) if np.size(active) else np.zeros((0, 0))
+    passive = np.atleast_2d(np.asarray(passive, dtype=float)) if np.size(passive) else np.zeros((0, 0))
+    joints = max(active.shape[1] if active.size else 0, passive.shape[1] if passive.size else 0)
+    return active, passive, joints
+
+
+def _draw_routing(ax, active, passive, springs=None, *, labels: bool = True) -> None:
+    """The schematic of :func:`figure_routing` on ``ax``."""
+    active, passive, joints = _blocks(active, passive)
+    rows = [(r, True) for r in active] + [(r, False) for r in passive]
+    scale = max(1e-12, max((np.abs(r).max() for r, _ in rows), default=1.0))
+    ax.plot([0.2, joints + 0.6], [0, 0], color="0.85", lw=6, zorder=0, solid_capstyle="butt")
+    ax.add_patch(Rectangle((0.0, -0.3), 0.2, 0.6, fc="0.8", ec="0.5", hatch="///", zorder=0))
+    # Markers, not patches: a pulley stays round in a cell of any aspect.
+    ax.plot(np.arange(1, joints + 1), np.zeros(joints), "o", mfc="white", mec=LINK_COLOUR, mew=1.5, ms=18 if labels else 10,
+            ls="none", zorder=3)  # fmt: skip
+    for j in range(joints):
+        if labels:
+            ax.annotate(f"q{j + 1}", (j + 1, 0), ha="center", va="center", fontsize=9, zorder=4)
+    for j, stiffness in enumerate(springs if springs is not None else []):
+        if stiffness > 0:
+            turns = np.linspace(0, 6 * np.pi, 60)
+            ax.plot(j + 1 + 0.05 * np.sin(turns), -0.14 - 0.08 * turns / turns[-1], color=SPRING_COLOUR, lw=1)
+            ax.annotate("$k_s$", (j + 1.08, -0.2), fontsize=9, color=SPRING_COLOUR, va="center")
+    for index, (row, is_active) in enumerate(rows):
+        nonzero = np.flatnonzero(np.abs(row) > ENTRY_TOLERANCE)
+        if nonzero.size == 0:
+            continue
+        offset = 0.16 + 0.05 * index
+        # A tendon starts on the link before the first joint it acts on (the base for
+        # joint 1) and ends on the link after the last.
+        start = 0.3 if nonzero[0] == 0 else nonzero[0] + 0.45
+        xs, ys = [start], [np.sign(row[nonzero[0]]) * offset]
+        for j in range(nonzero[0], nonzero[-1] + 1):
+            xs.append(j + 1)
+            ys.append(np.sign(row[j]) * (offset + 0.15 * abs(row[j]) / scale) if abs(row[j]) > ENTRY_TOLERANCE else 0.0)
+        xs.append(nonzero[-1] + 1.45)
+        ys.append(ys[-1])
+        colour = ACTIVE_COLOUR if is_active else PASSIVE_COLOUR
+        ax.plot(xs, ys, "-" if is_active else "--", color=colour, lw=1.4, zorder=2)
+        ax.plot(xs[-1], ys[-1], "o", color=colour, ms=3.5, zorder=2)
+        for (x0, y0), (x1, y1) in zip(zip(xs[1:-1], ys[1:-1]), zip(xs[2:-1], ys[2:-1])):
+            if y0 * y1 < 0:  # the tendon changes side between two pulleys: it crosses the link
+                ax.plot(x0 + (x1 - x0) * y0 / (y0 - y1), 0.0, "x", color=colour, ms=7, mew=1.6, zorder=5)
+        if labels:
+            name = f"{'a' if is_active else 'p'}{index + 1}"
+            at = (-0.04 if nonzero[0] == 0 else start - 0.04, ys[0])
+            ax.annotate(name, at, fontsize=9, va="center", ha="right", color=colour)
+    ax.set_xlim(-0.35 if labels else -0.05, joints + 0.8)
+    ax.set_ylim(-0.62, 0.62)
+    ax.set_aspect("auto")
+    ax.axis("off")
+
+
+def routing_legend_handles() -> list:
+    """Legend entries that explain every routing schematic (:func:`figure_routing`,
+    :func:`figure_example_mechanisms`)."""
+    blank = {"ls": "none", "marker": "none"}
+    return [
+        Line2D([], [], color=ACTIVE_COLOUR, lw=1.4, label="active tendon (row of $J_a$)"),
+        Line2D([], [], color=PASSIVE_COLOUR, lw=1.4, ls="--", label="passive tendon (row of $J_e$)"),
+        Line2D([], [], ls="none", marker="o", mfc="white", mec=LINK_COLOUR, mew=1.5, ms=9, label="joint pulley"),
+        Line2D([], [], ls="none", marker="o", color="0.3", ms=3.5, label="tendon end (anchored on the link)"),
+        Line2D([], [], ls="none", marker="x", color="0.3", ms=7, mew=1.6, label="tendon crosses the link"),
+        Line2D([], [], **blank, label="above the pulley: entry > 0; below: entry < 0"),
+        Line2D([], [], **blank, label="distance from the axis grows with |entry| (radius)"),
+        Line2D([], [], **blank, label="on the axis: entry 0 (passes the joint)"),
+    ]
 
 
 def figure_routing(active, passive, title: str = "", springs=None) -> Figure:
     """A schematic of a tendon routing drawn from its Jacobian.
 
-    Joints are pulleys on a line, base on the left.  Each tendon is a horizontal
-    track: where its entry for a joint is nonzero it passes that pulley above
-    (positive) or below (negative), the size of the entry setting how far from the
-    joint's centre; it starts at the base and ends at its last joint.  Active
-    tendons are solid, passive ones dashed.  ``springs`` (one stiffness per joint)
-    marks the joints that carry a torsion spring with a coil.
+    Joints are pulleys on a line, the base (hatched) on the left.  Each tendon is a
+    horizontal track: where its entry for a joint is nonzero it passes that pulley
+    above (positive) or below (negative), the size of the entry setting how far
+    from the joint's centre (the pulley radius, with a small offset per tendon so
+    that tracks stay apart); it runs from the link before the first joint it acts
+    on (the base for joint 1) to the link after its last one, and passes on the
+    axis of a joint between them whose entry is zero.  Where it changes side
+    between two pulleys it crosses the link (×).  Active tendons are solid,
+    passive ones dashed.  ``springs`` (one stiffness per joint) marks the joints
+    that carry a torsion spring with a coil.  A legend explains the symbols.
     """
-    active = np.atleast_2d(np.asarray(active, dtype=float)) if np.size(active) else np.zeros((0, 0))
-    passive = np.atleast_2d(np.asarray(passive, dtype=float)) if np.size(passive) else np.zeros((0, 0))
-    joints = max(active.shape[1] if active.size else 0, passive.shape[1] if passive.size else 0)
-    rows = [(r, True) for r in active] + [(r, False) for r in passive]
-    scale = max(1e-12, max(np.abs(r).max() for r, _ in rows))
-    fig, ax = subplots(figsize=(1.6 + 1.3 * joints, 0.9 + 0.35 * len(rows)))
-    for j in range(joints):
-        ax.add_patch(Circle((j + 1, 0), 0.12, fc="white", ec=LINK_COLOUR, lw=1.5, zorder=3))
-        ax.annotate(f"q{j + 1}", (j + 1, -0.02), ha="center", va="center", fontsize=7, zorder=4)
-    ax.plot([0.2, joints + 0.6], [0, 0], color="0.85", lw=6, zorder=0)
-    for j, stiffness in enumerate(springs if springs is not None else []):
-        if stiffness > 0:
-            turns = np.linspace(0, 6 * np.pi, 60)
-            ax.plot(j + 1 + 0.05 * np.sin(turns), -0.14 - 0.08 * turns / turns[-1], color="#8e44ad", lw=1)
-            ax.annotate("k_s", (j + 1.08, -0.18), fontsize=6, color="#8e44ad", va="center")
-    for index, (row, is_active) in enumerate(rows):
-        nonzero = np.flatnonzero(np.abs(row) > 1e-12)
-        if nonzero.size == 0:
-            continue
-        offset = 0.16 + 0.05 * index
-        xs, ys = [0.3], [np.sign(row[nonzero[0]]) * offset]
-        for j in range(nonzero[-1] + 1):
-            if abs(row[j]) > 1e-12:
-                xs.append(j + 1)
-                ys.append(np.sign(row[j]) * (offset + 0.15 * abs(row[j]) / scale))
-        colour = WIRE_COLOUR if is_active else "#2980b9"
-        ax.plot(xs, ys, "-" if is_active else "--", color=colour, lw=1.4)
-        ax.plot(xs[-1], ys[-1], "o", color=colour, ms=3)
-        ax.annotate(f"{'a' if is_active else 'p'}{index + 1}", (0.12, ys[0]), fontsize=7, va="center", color=colour)
-    ax.set_xlim(0, joints + 0.8)
-    ax.set_ylim(-0.6, 0.6)
-    ax.axis("off")
-    ax.set_title(title, fontsize=9)
+    active_, passive_, joints = _blocks(active, passive)
+    rows = len(active_) + len(passive_)
+    # 0.45 in per tendon keeps the tendons' labels (0.05 apart in y) 10 pt apart.
+    fig, axes = subplots(2, 1, figsize=(max(TEXT_WIDTH_IN, 1.6 + 1.3 * joints), 1.9 + 0.45 * rows),
+                         gridspec_kw={"height_ratios": (0.9 + 0.45 * rows, 1.0)})  # fmt: skip
+    _draw_routing(axes[0], active_, passive_, springs)
+    axes[0].set_title(title, fontsize=10)
+    axes[1].axis("off")
+    axes[1].legend(handles=routing_legend_handles(), loc="center", ncol=2, fontsize=9, frameon=False)
     fig.tight_layout()
     return fig
 
 
+def _example_mechanisms() -> list[tuple[str, np.ndarray, np.ndarray, bool]]:
+    """Every mechanism of Tables I–III as (label, J_a, J_e, reconstructed): the printed
+    matrix, or its reconstruction where the row needed one, split into active and
+    passive rows as :func:`repro.ozawa.tables.regenerated_tables` reads it."""
+    from repro.ozawa.data import ozawa_printed_tables
+    from repro.ozawa.tables import reconstructed_matrices, regenerated_tables
+
+    fixed = reconstructed_matrices()
+    splits = regenerated_tables("reconstructed").set_index("mechanism")["active_rows"]
+    out = []
+    for row in ozawa_printed_tables().itertuples(index=False):
+        matrix = np.array(fixed.get(row.mechanism, row.matrix), dtype=float)
+        split = int(splits[row.mechanism])
+        out.append((row.mechanism, matrix[:split], matrix[split:], row.mechanism in fixed))
+    return out
+
+
+def figure_example_mechanisms(columns: int = 5) -> Figure:
+    """Ozawa Figs. 2–4: the 23 example mechanisms of Tables I–III drawn from their
+    Jacobians (the reconstruction where a printed row needed one, marked with an asterisk), in the
+    order of the tables, with one legend (:func:`figure_routing` explains the
+    drawing)."""
+    from repro.ozawa.tables import label_class
+
+    mechanisms = _example_mechanisms()
+    grid_rows = -(-len(mechanisms) // columns)
+    fig, axes = subplots(grid_rows, columns, figsize=(TEXT_WIDTH_IN, 1.2 * grid_rows + 1.6), squeeze=False)
+    flat = axes.ravel()
+    for ax, (label, active, passive, rebuilt) in zip(flat, mechanisms):
+        _draw_routing(ax, active, passive, labels=False)
+        klass = label_class(label)
+        ax.set_title(f"{label}{'*' if rebuilt else ''}" + ("" if klass == "non-drivable" else f"  ({klass})"), fontsize=9)
+    for ax in flat[len(mechanisms) :]:
+        ax.axis("off")
+    note = Line2D([], [], ls="none", marker="none", label="* reconstructed row (damaged in the extraction)")
+    fig.legend(handles=routing_legend_handles() + [note], loc="lower center", ncol=2, fontsize=9, frameon=False)
+    fig.suptitle("Tables I–III (Figs. 2–4) drawn from their Jacobians (N: non-drivable)", fontsize=10)
+    fig.tight_layout(rect=(0, 1.3 / (1.2 * grid_rows + 1.6), 1, 1))
+    return fig
+
+
+def coincident_groups(series: list[tuple[str, np.ndarray]]) -> list[tuple[list[str], np.ndarray]]:
+    """Group curves that are the same (equal within 1e-9 at every point), in order of
+    first appearance: a figure draws each group once and names every member in its
+    legend entry, so that no listed curve hides behind another."""
+    groups: list[tuple[list[str], np.ndarray]] = []
+    for label, values in series:
+        values = np.asarray(values, dtype=float)
+        for names, shared in groups:
+            if shared.shape == values.shape and np.allclose(shared, values, rtol=0.0, atol=1e-9):
+                names.append(label)
+                break
+        else:
+            groups.append(([label], values))
+    return groups
+
+
 def figure_gripper_tensions(rows_by_design: dict) -> Figure:
-    """Active tendon tensions holding a common bend α, for the three gripper designs."""
-    fig, ax = subplots(figsize=(6, 3.8))
+    """Active tendon tensions holding a common bend α, for the three gripper designs.
+    Curves that coincide are drawn once, their legend entry naming each of them."""
+    fig, ax = subplots(figsize=(6.4, 4.0))
     styles = {"a": ("#c0392b", "-"), "b": ("#2980b9", "--"), "c": ("#27ae60", ":")}
+    series, alpha = [], None
     for name, rows in rows_by_design.items():
         alpha = [r["alpha_deg"] for r in rows]
         tensions = np.array([r["active_n"] for r in rows])
-        colour, style = styles.get(name, ("k", "-"))
-        for k in range(tensions.shape[1]):
-            ax.plot(alpha, tensions[:, k], style, color=colour, lw=1.6, label=f"design ({name}), tendon {k + 1}")
+        series += [((name, k), tensions[:, k]) for k in range(tensions.shape[1])]
+    markers = ("o", "s", "^", "D", "v", "x")
+    for number, (members, values) in enumerate(coincident_groups(series)):
+        colour, style = styles.get(members[0][0], ("k", "-")) if len(members) == 1 else ("0.3", "-")
+        label = ", ".join(f"({name}) tendon {k + 1}" for name, k in members)
+        ax.plot(alpha, values, style, color=colour, lw=1.6, marker=markers[number % len(markers)], ms=4,
+                label=label if len(members) == 1 else f"{label} (the same)")  # fmt: skip
     ax.set_xlabel("common bend α [deg]")
     ax.set_ylabel("active tendon tension [N]")
-    ax.legend(fontsize=7)
     ax.grid(alpha=0.3)
-    fig.tight_layout()
+    handles = ax.get_legend_handles_labels()
+    fig.legend(*handles, fontsize=9, loc="lower center", frameon=False)
+    fig.tight_layout(rect=(0, 0.2 * len(handles[0]) / fig.get_figheight(), 1, 1))
     return fig
 
 
@@ -148,22 +291,35 @@ def _draw_phalanges(ax, chain, thickness: float, colour) -> None:
                              ec=colour, lw=1.0))  # fmt: skip
 
 
+def _grasp_limits(runs: dict, cylinder, thickness: float) -> tuple[tuple[float, float], tuple[float, float]]:
+    """x and y limits (mm) that hold every recorded phalanx of every run and the cylinder."""
+    points = np.vstack([np.asarray(run.chain, dtype=float).reshape(-1, 2) for run in runs.values()]) * 1e3
+    centre, radius = np.array([cylinder.x, cylinder.y]) * 1e3, cylinder.radius * 1e3
+    low = np.minimum(points.min(axis=0), centre - radius) - thickness * 1e3 - 3.0
+    high = np.maximum(points.max(axis=0), centre + radius) + thickness * 1e3 + 3.0
+    return (float(low[0]), float(high[0])), (float(low[1]), float(high[1]))
+
+
 def grasp_gif(runs: dict, cylinder, path, thickness: float = 0.010, until: float = 0.45, every: float = 0.01) -> None:
-    """Write an animation of the grippers closing on the cylinder (side by side) as a GIF."""
+    """Write an animation of the grippers closing on the cylinder (side by side) as a GIF,
+    730 px wide, each panel holding every phalanx of the whole run and the cylinder."""
     images = []
     first = next(iter(runs.values()))
+    (x0, x1), (y0, y1) = _grasp_limits(runs, cylinder, thickness)
     for moment in np.arange(0.0, until + 1e-9, every):
-        fig, axes = subplots(1, len(runs), figsize=(2.4 * len(runs), 2.6), dpi=80, squeeze=False)
+        fig, axes = subplots(1, len(runs), figsize=(TEXT_WIDTH_IN, 2.7), dpi=100, squeeze=False)
         for ax, (name, run) in zip(axes[0], runs.items()):
             index = int(np.argmin(np.abs(np.asarray(run.time) - moment)))
             ax.add_patch(Circle((cylinder.x * 1e3, cylinder.y * 1e3), cylinder.radius * 1e3, fc="0.85", ec="0.4"))
             _draw_phalanges(ax, np.asarray(run.chain[index]) * 1e3, thickness, LINK_COLOUR)
-            ax.set_xlim(-10, 75)
-            ax.set_ylim(-20, 60)
+            ax.set_xlim(x0, x1)
+            ax.set_ylim(y0, y1)
             ax.set_aspect("equal")
-            ax.set_title(f"({name}) flexor {run.active[index][-1]:.1f} N", fontsize=8)
-            ax.tick_params(labelsize=6)
-        fig.suptitle(f"t = {first.time[index] * 1e3:.0f} ms", fontsize=8)
+            ax.set_title(f"({name}) flexor {run.active[index][-1]:.1f} N", fontsize=9)
+            ax.set_xlabel("x [mm]", fontsize=9)
+            ax.tick_params(labelsize=9)
+        axes[0, 0].set_ylabel("y [mm]", fontsize=9)
+        fig.suptitle(f"t = {first.time[index] * 1e3:.0f} ms", fontsize=10)
         fig.tight_layout()
         images.append(gif_frame(fig))
     save_gif(images, path, 100)
@@ -172,8 +328,10 @@ def grasp_gif(runs: dict, cylinder, path, thickness: float = 0.010, until: float
 def figure_finger_grasp(runs: dict, cylinder, snapshots=(0.0, 0.1, 0.2, 0.3, 1.0), thickness: float = 0.010) -> Figure:
     """The grippers closing on a cylinder in PyBullet: the phalanges (``thickness`` m
     thick) at a few times (top row, x–y plane in mm, lighter = earlier) and the
-    tendon tensions over time."""
-    fig, axes = subplots(2, len(runs), figsize=(3.2 * len(runs), 6.0), squeeze=False)
+    tendon tensions over time (bottom row; tensions that stay the same are drawn once,
+    their legend entry naming each, :func:`coincident_groups`)."""
+    fig, axes = subplots(2, len(runs), figsize=(TEXT_WIDTH_IN, 6.0), squeeze=False, sharey="row")
+    (x0, x1), (y0, y1) = _grasp_limits(runs, cylinder, thickness)
     for column, (name, run) in enumerate(runs.items()):
         ax = axes[0, column]
         ax.add_patch(Circle((cylinder.x * 1e3, cylinder.y * 1e3), cylinder.radius * 1e3, fc="0.85", ec="0.4"))
@@ -181,34 +339,37 @@ def figure_finger_grasp(runs: dict, cylinder, snapshots=(0.0, 0.1, 0.2, 0.3, 1.0
         for shade, moment in zip(np.linspace(0.8, 0.0, len(snapshots)), snapshots):
             chain = np.asarray(run.chain[int(np.argmin(np.abs(times - moment)))]) * 1e3
             _draw_phalanges(ax, chain, thickness, str(shade))
-            ax.plot(chain[:, 0], chain[:, 1], "o", color=str(shade), ms=2.5, label=f"{moment:.1f} s")
+            ax.plot(chain[:, 0], chain[:, 1], "o", color=str(shade), ms=3, label=f"{moment:.1f} s")
         ax.set_aspect("equal")
-        ax.set_xlim(-10, 75)
-        ax.set_ylim(-25, 60)
-        ax.set_title(f"design ({name})", fontsize=9)
-        ax.set_xlabel("x [mm]", fontsize=8)
-        ax.tick_params(labelsize=7)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(y0, y1)
+        ax.set_title(f"design ({name})", fontsize=10)
+        ax.set_xlabel("x [mm]", fontsize=9)
+        ax.tick_params(labelsize=9)
         ax = axes[1, column]
         active, passive = np.asarray(run.active), np.asarray(run.passive)
-        for k in range(active.shape[1]):
-            ax.plot(times, active[:, k], "-", color=FINGER_STYLES.get(name, "k"), lw=1.4 - 0.5 * k, label=f"active {k + 1}")
-        for k in range(passive.shape[1] if passive.ndim == 2 else 0):
-            ax.plot(times, passive[:, k], "--", lw=1.0, label=f"passive {k + 1}")
-        ax.set_xlabel("time [s]", fontsize=8)
-        ax.tick_params(labelsize=7)
+        series = [(f"active {k + 1}", active[:, k]) for k in range(active.shape[1])]
+        series += [(f"passive {k + 1}", passive[:, k]) for k in range(passive.shape[1] if passive.ndim == 2 else 0)]
+        for number, (members, values) in enumerate(coincident_groups(series)):
+            style = "-" if members[0].startswith("active") else "--"
+            colour = FINGER_STYLES.get(name, "k") if style == "-" else f"C{number}"
+            ax.plot(times, values, style, color=colour, lw=1.6 if style == "-" else 1.2, label=", ".join(members))
+        ax.set_xlabel("time [s]", fontsize=9)
+        ax.tick_params(labelsize=9)
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=6)
-    axes[0, 0].set_ylabel("y [mm]", fontsize=8)
-    axes[0, 0].legend(fontsize=6, loc="lower left")
-    axes[1, 0].set_ylabel("tension [N]", fontsize=8)
-    fig.tight_layout()
+        ax.legend(fontsize=9, loc="best")
+    axes[0, 0].set_ylabel("y [mm]", fontsize=9)
+    fig.legend(*axes[0, 0].get_legend_handles_labels(), fontsize=9, loc="upper center", ncol=len(snapshots), frameon=False,
+               title="phalanges at", title_fontsize=9)  # fmt: skip
+    axes[1, 0].set_ylabel("tension [N]", fontsize=9)
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.55 / fig.get_figheight()))
     return fig
 
 
 def figure_index_fingertip(rows) -> Figure:
     """Fig. 9 (b → c): MP, PIP and DIP against a fingertip force, quasi-static (lines)
     and PyBullet (markers)."""
-    fig, ax = subplots(figsize=(5.5, 3.6))
+    fig, ax = subplots(figsize=(6.4, 4.0))
     force = [r["force_n"] for r in rows]
     for joint, colour in (("mp", "#7f8c8d"), ("pip", "#c0392b"), ("dip", "#2980b9")):
         ax.plot(force, [r[f"{joint}_qs_deg"] for r in rows], "-", color=colour, label=f"{joint.upper()}, quasi-static")
@@ -217,6 +378,6 @@ def figure_index_fingertip(rows) -> Figure:
     ax.set_xlabel("fingertip force against flexion [N]")
     ax.set_ylabel("joint angle [deg]")
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=7, ncol=2)
+    ax.legend(fontsize=9, ncol=2)
     fig.tight_layout()
     return fig

@@ -9,9 +9,37 @@ from __future__ import annotations
 import numpy as np
 
 from repro.common.bullet import pybullet
-from repro.ozawa.finger_simulation import GRASP_CYLINDER, HOLD_TIME, RAMP_TIME, Body, Cylinder, FingerWorld, Run, bend, ramp
-from repro.ozawa.finger_studies import index_contact, robustness, robustness_cases
+from repro.common.errors import InvalidInputError
+from repro.common.validate import as_bounded, as_count, describe
+from repro.ozawa.finger_simulation import (
+    GRASP_CYLINDER,
+    HOLD_TIME,
+    MAX_SIZE,
+    MIN_SIZE,
+    RAMP_TIME,
+    Body,
+    Cylinder,
+    FingerWorld,
+    Run,
+    bend,
+    ramp,
+)
+from repro.ozawa.finger_studies import (
+    check_angle_deg,
+    check_angles_deg,
+    check_forces,
+    check_min_tension,
+    check_pin_distances,
+    index_contact,
+    robustness,
+    robustness_cases,
+)
 from repro.ozawa.fingers import INDEX_MIN_TENSION, constraint_error, gripper_designs, index_finger
+
+#: Most simulated runs (or, in one run, force levels and targets) one table function
+#: starts: each costs about half a second to a second here, and the book's largest
+#: table has twelve.
+MAX_RUNS = 100
 
 
 def free_bend_table(angles_deg=(30.0, 60.0, 90.0)) -> list[dict]:
@@ -19,7 +47,9 @@ def free_bend_table(angles_deg=(30.0, 60.0, 90.0)) -> list[dict]:
     beside the quasi-static ones (:meth:`Finger.hold <repro.ozawa.fingers.Finger.hold>`), and where the two part: the
     largest lag of the moving finger behind the equilibrium of the command of the
     moment (``lag_deg``) and the largest max q − min q while it moves
-    (``moving_constraint_error_deg``), dynamics that the statics leaves out."""
+    (``moving_constraint_error_deg``), dynamics that the statics leaves out.
+    At most :data:`MAX_RUNS` angles (three runs each)."""
+    angles_deg = check_angles_deg(angles_deg, "angles_deg", MAX_RUNS // 3).tolist()
     rows = []
     for name, finger in gripper_designs().items():
         for alpha in angles_deg:
@@ -53,6 +83,12 @@ def robustness_table(alpha_deg: float = 45.0, spread: float = 0.2) -> list[dict]
 
 def first_contacts(run: Run, joints: int) -> list[float | None]:
     """Time (s) at which each phalanx first touches the obstacle (None: never)."""
+    if not isinstance(run, Run):
+        raise InvalidInputError(f"run must be a Run, got {describe(run)}")
+    joints = as_count(joints, "joints", 1, 4)
+    links = {link for touching in run.contacts for link in touching}
+    if links and not (links <= set(range(joints)) and len(run.time) == len(run.contacts)):
+        raise InvalidInputError(f"run has contacts of links {sorted(links)}, not of a finger of {joints} joints")
     times: list[float | None] = [None] * joints
     for time, touching in zip(run.time, run.contacts):
         for link in touching:
@@ -66,6 +102,9 @@ def grasp_table(target_deg: float = 90.0, cylinder: Cylinder = GRASP_CYLINDER) -
     bend.  Rows: rest posture, which phalanx touched when, final tensions, and the
     check that the rest posture is the unilateral quasi-static equilibrium under the
     contact torques measured in the simulation.  Also returns the runs."""
+    target_deg = check_angle_deg(target_deg, "target_deg")
+    if not isinstance(cylinder, Cylinder):
+        raise InvalidInputError(f"cylinder must be a Cylinder, got {describe(cylinder)}")
     rows, runs = [], {}
     for name, finger in gripper_designs().items():
         run = bend(finger, target_deg, cylinder=cylinder)
@@ -83,7 +122,11 @@ def grasp_table(target_deg: float = 90.0, cylinder: Cylinder = GRASP_CYLINDER) -
 
 
 def index_free_motion(commanded_deg=(10.0, 20.0, 35.0, 35.0)) -> dict:
-    """The index finger bent in free space: simulated rest posture against the command."""
+    """The index finger bent in free space: simulated rest posture against the command
+    (four joint angles, deg)."""
+    commanded = check_angles_deg(commanded_deg, "commanded_deg")
+    if commanded.size != 4:
+        raise InvalidInputError(f"commanded_deg must be the index finger's 4 joint angles, got {commanded.size}")
     finger = index_finger()
     q = bend(finger, commanded_deg).arrays()["q"][-1]
     return {"commanded_deg": list(commanded_deg), "q_sim_deg": np.degrees(q).round(4).tolist(),
@@ -99,10 +142,12 @@ def index_fingertip(forces=(0.0, 0.5, 1.0, 1.5, 2.0), bend_deg: float = 30.0,
                     min_tension: float = INDEX_MIN_TENSION) -> tuple[list[dict], Run]:  # fmt: skip
     """Fig. 9 (b → c) in PyBullet: the finger bent to (0, bend, bend, bend), then a
     fingertip force against flexion raised in steps; the rest posture at each level
-    beside the quasi-static :func:`repro.ozawa.finger_studies.index_contact`."""
+    beside the quasi-static :func:`repro.ozawa.finger_studies.index_contact`.
+    At most :data:`MAX_RUNS` force levels (one run of 1.5 s each)."""
+    forces = check_forces(forces, MAX_RUNS).tolist()
+    bend_deg, min_tension = check_angle_deg(bend_deg, "bend_deg"), check_min_tension(min_tension)
     finger = index_finger()
     q0 = np.array([0.0, *np.radians([bend_deg] * 3)])
-    forces = [float(f) for f in forces]
     start = finger.command_for(np.zeros(4), min_tension)
     end = finger.command_for(q0, min_tension)
     settle = RAMP_TIME + HOLD_TIME
@@ -130,8 +175,14 @@ def index_fingertip(forces=(0.0, 0.5, 1.0, 1.5, 2.0), bend_deg: float = 30.0,
 def fingertip_obstacle(bend_deg: float = 30.0, radius: float = 0.010, gap: float = 5e-4, body: Body | None = None) -> Cylinder:
     """A cylinder just in front of the index fingertip's pad (``gap`` m away, 4 mm back
     from the tip) at the posture (0, bend, bend, bend): what the fingertip of Fig. 9(c)
-    meets when the finger flexes further."""
+    meets when the finger flexes further.  ``radius`` in [:data:`~repro.ozawa.finger_simulation.MIN_SIZE`,
+    :data:`~repro.ozawa.finger_simulation.MAX_SIZE`] m, ``gap`` in [0, :data:`~repro.ozawa.finger_simulation.MAX_SIZE`] m."""
+    bend_deg = check_angle_deg(bend_deg, "bend_deg")
+    radius = as_bounded(radius, "radius", MIN_SIZE, MAX_SIZE, " m")
+    gap = as_bounded(gap, "gap", 0.0, MAX_SIZE, " m")
     body = Body() if body is None else body
+    if not isinstance(body, Body):
+        raise InvalidInputError(f"body must be a Body, got {describe(body)}")
     angles = np.cumsum(np.radians([bend_deg] * 3))
     tip = np.sum(np.array(body.lengths)[:, None] * np.column_stack((np.cos(angles), np.sin(angles))), axis=0)
     along = np.array([np.cos(angles[-1]), np.sin(angles[-1])])
@@ -146,7 +197,10 @@ def index_fingertip_contact(targets_deg=(30.0, 35.0, 40.0, 50.0, 60.0), bend_deg
     next to an obstacle that its fingertip then meets, while the command keeps asking
     for a common bend of each target in turn (ramped over 0.5 s, held 1 s).  Rows:
     the rest posture at each target and the check that it is the unilateral
-    quasi-static equilibrium under the contact torques measured in the simulation."""
+    quasi-static equilibrium under the contact torques measured in the simulation.
+    At most :data:`MAX_RUNS` targets (1.5 s of the run each)."""
+    targets_deg = check_angles_deg(targets_deg, "targets_deg", MAX_RUNS).tolist()
+    bend_deg, min_tension = check_angle_deg(bend_deg, "bend_deg"), check_min_tension(min_tension)
     finger = index_finger()
     commands = [finger.command_for(np.array([0.0, *np.radians([t] * 3)]), min_tension) for t in targets_deg]
     start = finger.command_for(np.zeros(4), min_tension)
@@ -188,9 +242,19 @@ def pin_bend_table(pin_distances=(0.0025, 0.005), angles_deg=(30.0, 45.0)) -> li
     torque and the smallest joint stiffness: a finger at rest must sit where both
     say it is a stable equilibrium; and the smallest and largest angle between the
     pins of a crossing (:func:`repro.ozawa.pins.pin_spreads`; 0°: the pins meet, 180°:
-    the tendon runs through the joint's axis), where a finger that ran away stops."""
+    the tendon runs through the joint's axis), where a finger that ran away stops.
+    At most :data:`MAX_RUNS` runs (three per distance and angle)."""
     from repro.ozawa.pins import pin_spreads, pin_stiffness
 
+    pin_distances = check_pin_distances(pin_distances, MAX_RUNS).tolist()
+    angles_deg = check_angles_deg(angles_deg, "angles_deg", MAX_RUNS).tolist()
+    reach = min(Body().lengths) / 2  # FingerWorld's bound: both pins of a joint on their links
+    if max(pin_distances) > reach:
+        raise InvalidInputError(f"pin_distances must be at most half the shortest phalanx, {reach:g} m, "
+                                f"got {max(pin_distances):g} m")  # fmt: skip
+    if 3 * len(pin_distances) * len(angles_deg) > MAX_RUNS:
+        raise InvalidInputError(f"{len(pin_distances)} pin distances × {len(angles_deg)} angles × 3 designs "
+                                f"are more than {MAX_RUNS} runs")  # fmt: skip
     rows = []
     for name, finger in gripper_designs().items():
         for distance in pin_distances:
@@ -220,9 +284,12 @@ def fingertip_press_table(bend_deg: float = 30.0, targets_deg=(45.0, 60.0)) -> l
     at the common bend ``bend_deg`` with a cylinder just in front of its fingertip pad
     (:func:`fingertip_obstacle`), and the command then asks for each target bend
     (ramped 0.5 s, held 1 s; a fresh run per target).  A fingertip grasp holds if the
-    finger comes to rest pressing the object with its distal phalanx alone."""
+    finger comes to rest pressing the object with its distal phalanx alone.
+    At most :data:`MAX_RUNS` runs (four per target)."""
     from repro.ozawa.fingers import uf_alone
 
+    bend_deg = check_angle_deg(bend_deg, "bend_deg")
+    targets_deg = check_angles_deg(targets_deg, "targets_deg", MAX_RUNS // 4).tolist()
     rows = []
     for target in targets_deg:
         for finger in (uf_alone(), *gripper_designs().values()):

@@ -34,9 +34,55 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from repro.common.bullet import World, configure, load_urdf, pybullet
+from repro.common.bullet import World, configure, free_link, load_urdf, pybullet
 from repro.common.errors import InvalidInputError
+from repro.common.validate import MAX_VALUE, as_angles, as_array, as_bounded, as_count, as_vector, describe
+from repro.ozawa.finger_studies import MAX_ANGLE_DEG, MAX_TIP_FORCE, check_finger, check_min_tension
 from repro.ozawa.fingers import MIN_TENSION, PHALANGES, Finger
+
+# Physical bounds of the simulated finger's inputs.
+
+#: Smallest and largest size (m) of a phalanx (length, width, thickness) or of the
+#: obstacle's radius: the book's phalanges are 10–45 mm; under a millimetre no
+#: printed phalanx carries a pulley, and a metre or more is a size given in mm.
+MIN_SIZE, MAX_SIZE = 1e-3, 1.0
+
+#: Largest density (kg/m³) of a phalanx: osmium, the densest solid, is 2.26·10⁴.
+MAX_DENSITY = 2.3e4
+
+#: Largest mass (kg) of one phalanx, as the monopod's
+#: :data:`repro.takuma.robot.MAX_LINK_MASS`: the book's are 2–8 g, and 10 kg is no
+#: finger that millimetre tendons move.
+MAX_PHALANX_MASS = 10.0
+
+#: Largest contact friction coefficient: real pairs of materials stay below about 2
+#: (as the monopod's :data:`repro.takuma.robot.MAX_FRICTION`).
+MAX_FRICTION = 10.0
+
+#: Largest joint damping (N·m·s/rad): 2000 times the book's 5·10⁻⁴; under the book's
+#: stiffest joint (a 2000 N/m servo on a 5 mm pulley, 0.05 N·m/rad) it is a time
+#: constant of 20 s per bend, a finger that no longer moves within any run here.
+MAX_DAMPING = 1.0
+
+#: Time steps accepted (s).  The book's 0.2 ms keeps the stiffest joint (about
+#: 650 rad/s) well inside the stable range of the integrator (ω·dt < 2); at 1 ms
+#: ω·dt is 0.65 and beyond that a stiffer finger would not be resolved; a step
+#: finer than 1 µs only multiplies the steps (see :data:`MAX_STEPS`).
+MIN_TIMESTEP, MAX_TIMESTEP = 1e-6, 1e-3
+
+#: Longest simulated run (s): the book's longest is 8.5 s (the Fig. 9 study).
+MAX_DURATION = 100.0
+
+#: Most steps of one run: a step costs about 0.1 ms here, so 10⁶ steps are
+#: about two minutes; the book's longest run has 42 500.
+MAX_STEPS = 10**6
+
+#: Largest solver iteration count and record interval (steps) accepted.
+MAX_SOLVER_ITERATIONS, MAX_RECORD_EVERY = 1000, MAX_STEPS
+
+#: Largest magnitude of the time (s) at which a run may start, far beyond any
+#: series of runs of at most :data:`MAX_DURATION` each that one run record collects.
+MAX_START_TIME = 1e6
 
 
 @dataclass(frozen=True)
@@ -53,11 +99,18 @@ class Body:
     damping: float = 5e-4
 
     def __post_init__(self):
-        values = (*self.lengths, self.width, self.thickness, self.density, self.damping)
-        if not self.lengths or not all(np.isfinite(v) and v > 0 for v in values):
-            raise InvalidInputError(f"finger body dimensions, density and damping must be positive, got {self}")
-        if not (np.isfinite(self.friction) and self.friction >= 0):
-            raise InvalidInputError(f"friction must be a non-negative number, got {self.friction}")
+        lengths = as_array(self.lengths, (None,), "phalanx lengths", MAX_SIZE, " m", low=MIN_SIZE)
+        if lengths.size != 3:
+            raise InvalidInputError(f"a finger body has 3 phalanges, got {lengths.size} lengths")
+        object.__setattr__(self, "lengths", tuple(lengths.tolist()))
+        for name in ("width", "thickness"):
+            object.__setattr__(self, name, as_bounded(getattr(self, name), name, MIN_SIZE, MAX_SIZE, " m"))
+        object.__setattr__(self, "density", as_bounded(self.density, "density", 0.0, MAX_DENSITY, " kg/m³", low_open=True))
+        object.__setattr__(self, "friction", as_bounded(self.friction, "friction", 0.0, MAX_FRICTION))
+        object.__setattr__(self, "damping", as_bounded(self.damping, "damping", 0.0, MAX_DAMPING, " N·m·s/rad", low_open=True))
+        heaviest = max(self.masses())
+        if heaviest > MAX_PHALANX_MASS:
+            raise InvalidInputError(f"a phalanx of {heaviest:g} kg is heavier than {MAX_PHALANX_MASS:g} kg (sizes in mm?)")
 
     def masses(self) -> list[float]:
         return [self.density * length * self.width * self.thickness for length in self.lengths]
@@ -72,8 +125,9 @@ class Cylinder:
     radius: float
 
     def __post_init__(self):
-        if not all(np.isfinite(v) for v in (self.x, self.y, self.radius)) or self.radius <= 0:
-            raise InvalidInputError(f"cylinder needs a finite centre and a positive radius, got {self}")
+        for name in ("x", "y"):
+            object.__setattr__(self, name, as_bounded(getattr(self, name), f"cylinder {name}", -MAX_SIZE, MAX_SIZE, " m"))
+        object.__setattr__(self, "radius", as_bounded(self.radius, "cylinder radius", MIN_SIZE, MAX_SIZE, " m"))
 
 
 #: The cylinder of the book's grasp: 20 mm radius, its surface 5 mm above the
@@ -91,13 +145,18 @@ class Settings:
     record_every: int = 10
 
     def __post_init__(self):
-        if not (self.timestep > 0 and self.record_every >= 1):
-            raise InvalidInputError(f"timestep must be positive and record_every ≥ 1, got {self}")
+        object.__setattr__(self, "timestep", as_bounded(self.timestep, "timestep", MIN_TIMESTEP, MAX_TIMESTEP, " s"))
+        as_count(self.solver_iterations, "solver_iterations", 1, MAX_SOLVER_ITERATIONS)
+        as_count(self.record_every, "record_every", 1, MAX_RECORD_EVERY)
 
 
 def urdf(body: Body, flexion_only: bool = True) -> str:
     """URDF of the finger: ``flexion_only`` gives the gripper (three flexion joints);
     otherwise a massless-looking abduction link comes first (the index finger)."""
+    if not isinstance(body, Body):
+        raise InvalidInputError(f"body must be a Body, got {describe(body)}")
+    if not isinstance(flexion_only, bool):
+        raise InvalidInputError(f"flexion_only must be True or False, got {describe(flexion_only)}")
 
     def box_link(name, length, mass):
         ixx = mass * (body.width**2 + body.thickness**2) / 12
@@ -192,12 +251,22 @@ class FingerWorld(World):
 
     def __init__(self, finger: Finger, *, body: Body | None = None, cylinder: Cylinder | None = None,
                  settings: Settings | None = None, pins: float | None = None):  # fmt: skip
-        self.finger = finger
+        self.client = None  # nothing to close until the checks below pass
+        self.finger = check_finger(finger)
         self.body = Body() if body is None else body
         self.settings = Settings() if settings is None else settings
+        for name, value, kind in (("body", self.body, Body), ("settings", self.settings, Settings),
+                                  ("cylinder", cylinder, (Cylinder, type(None)))):  # fmt: skip
+            if not isinstance(value, kind):
+                raise InvalidInputError(f"{name} must be a {name.capitalize()}, got {describe(value)}")
         if finger.joints not in (3, 4) or len(self.body.lengths) != 3:
             raise InvalidInputError(f"a finger model has 3 or 4 joints and 3 phalanges, got {finger.joints} joints")
         self.flexion_only = finger.joints == 3
+        if pins is not None:
+            # A pin on each side of a joint, both within the link: at most half the shortest phalanx.
+            pins = as_bounded(pins, "pins (pin distance)", 0.0, min(self.body.lengths) / 2, " m", low_open=True)
+            if not self.flexion_only:
+                raise InvalidInputError(f"pins need a gripper (3 flexion joints), got {finger.joints} joints")
         self.client = pybullet.connect(pybullet.DIRECT)
         try:
             self._build(cylinder)
@@ -208,8 +277,6 @@ class FingerWorld(World):
         self._tendons = [self._grooves(row) for row in rows]
         self.pins = pins
         if pins is not None:
-            if not self.flexion_only or not (np.isfinite(pins) and pins > 0):
-                raise InvalidInputError(f"pins need a gripper (3 flexion joints) and a positive distance, got {pins}")
             self._paths = [self._pin_path(row, pins) for row in rows]
             self._rest = [self._straight_length(path) for path in self._paths]
 
@@ -239,10 +306,21 @@ class FingerWorld(World):
             points.append((ox + x * ex + y * nx, oy + x * ey + y * ny, oz + x * ez + y * nz))
         return points
 
+    def _check_frames(self, frames) -> None:
+        # Called every step: only the count (the entries are PyBullet's, from frames()).
+        if not isinstance(frames, list) or len(frames) != len(self.joints):
+            raise InvalidInputError(f"frames must be the list of {len(self.joints)} joint frames of frames(), "
+                                    f"got {describe(frames)}")  # fmt: skip
+
+    def _check_tensions(self, tensions) -> np.ndarray:
+        return as_array(tensions, (len(self._tendons),), "tensions", MAX_VALUE, " N")
+
     def pin_tensions(self, frames, command) -> tuple[np.ndarray, np.ndarray, list]:
         """Tensions from the pin paths' lengths (active servos, passive springs, both
-        unilateral), and the paths' world points."""
+        unilateral), and the paths' world points; ``frames`` as :meth:`frames` gives them."""
         finger = self.finger
+        self._check_frames(frames)
+        command = as_vector(command, len(finger.active), "command")
         points = [self._pin_points(frames, path) for path in self._paths]
         lengths = []
         for world in points:
@@ -257,7 +335,14 @@ class FingerWorld(World):
         return active, passive, points
 
     def apply_pin_tendons(self, points, tensions) -> None:
-        """Each straight segment pulls its two pins towards each other with the tension."""
+        """Each straight segment pulls its two pins towards each other with the tension
+        (``points`` as :meth:`pin_tensions` gives them)."""
+        tensions = self._check_tensions(tensions)
+        if not isinstance(points, list) or len(points) != len(self._paths):
+            raise InvalidInputError(f"points must be the {len(self._paths)} pin paths of pin_tensions(), got {describe(points)}")
+        self._apply_pin_tendons(points, tensions)
+
+    def _apply_pin_tendons(self, points, tensions) -> None:
         apply = pybullet.applyExternalForce
         for path, world, tension in zip(self._paths, points, tensions):
             if tension <= 0.0:
@@ -278,8 +363,7 @@ class FingerWorld(World):
         self.robot = load_urdf(urdf(self.body, self.flexion_only), c)
         self.joints = list(range(pybullet.getNumJoints(self.robot, physicsClientId=c)))
         for j in self.joints:
-            pybullet.changeDynamics(self.robot, j, linearDamping=0.0, angularDamping=0.0, maxJointVelocity=1000.0,
-                                    lateralFriction=self.body.friction, restitution=0.0, physicsClientId=c)  # fmt: skip
+            free_link(self.robot, j, c, self.body.friction)
             pybullet.setJointMotorControl2(self.robot, j, pybullet.VELOCITY_CONTROL, force=0.0, physicsClientId=c)
         self.axes_local = [pybullet.getJointInfo(self.robot, j, physicsClientId=c)[13] for j in self.joints]
         self.obstacle = None
@@ -287,7 +371,8 @@ class FingerWorld(World):
         if cylinder is not None:
             shape = pybullet.createCollisionShape(pybullet.GEOM_CYLINDER, radius=cylinder.radius, height=0.05, physicsClientId=c)
             self.obstacle = pybullet.createMultiBody(0, shape, basePosition=(cylinder.x, cylinder.y, 0.0), physicsClientId=c)
-            pybullet.changeDynamics(self.obstacle, -1, lateralFriction=self.body.friction, restitution=0.0, physicsClientId=c)
+            # Bullet multiplies the two coefficients: 1.0 here makes the pair's the body's.
+            pybullet.changeDynamics(self.obstacle, -1, lateralFriction=1.0, restitution=0.0, physicsClientId=c)
 
     def _grooves(self, row) -> list[tuple[int, float, float]]:
         """(joint, radius, side) of each pulley a tendon passes; side −1 is the −(a × e) side."""
@@ -301,9 +386,8 @@ class FingerWorld(World):
     # ------------------------------------------------------------------ state
 
     def reset(self, q) -> None:
-        q = np.asarray(q, dtype=float)
-        if q.shape != (len(self.joints),) or not np.all(np.isfinite(q)):
-            raise InvalidInputError(f"joint angles must be {len(self.joints)} finite numbers, got {q.tolist()}")
+        """Put the joints at ``q`` (rad, one angle per joint, within ±2π), at rest."""
+        q = as_angles(q, len(self.joints), "joint angles q")
         for j, value in zip(self.joints, q):
             pybullet.resetJointState(self.robot, j, float(value), 0.0, physicsClientId=self.client)
 
@@ -321,7 +405,12 @@ class FingerWorld(World):
         return np.maximum(0.0, self.finger.active_tensions(q, command)), np.maximum(0.0, self.finger.passive_tensions(q))
 
     def apply_tendons(self, frames, tensions) -> None:
-        """Each tendon's tension as force pairs at its pulley grooves (see the module docstring)."""
+        """Each tendon's tension (N, one per tendon) as force pairs at its pulley grooves (see
+        the module docstring); ``frames`` as :meth:`frames` gives them."""
+        self._check_frames(frames)
+        self._apply_tendons(frames, self._check_tensions(tensions))
+
+    def _apply_tendons(self, frames, tensions) -> None:
         apply = pybullet.applyExternalForce
         for grooves, tension in zip(self._tendons, tensions):
             if tension <= 0.0:
@@ -338,7 +427,10 @@ class FingerWorld(World):
 
     def contact_torques(self, frames, tip_force=None) -> tuple[np.ndarray, list[int]]:
         """Joint torques of the obstacle's contact forces (from the last step) and of a
-        fingertip force (a world vector applied at the tip); and the links touching."""
+        fingertip force (a world vector (N) applied at the tip); and the links touching."""
+        self._check_frames(frames)
+        if tip_force is not None:
+            tip_force = as_array(tip_force, (3,), "tip_force", MAX_TIP_FORCE, " N")
         torque = np.zeros(len(self.joints))
         touching = set()
         loads = []
@@ -359,11 +451,14 @@ class FingerWorld(World):
         return torque, sorted(touching)
 
     def tip(self, frames) -> np.ndarray:
+        """The fingertip (world, m); ``frames`` as :meth:`frames` gives them."""
+        self._check_frames(frames)
         origin, _, direction = frames[-1]
         return np.array(origin) + self.body.lengths[-1] * np.array(direction)
 
     def tip_normal(self, frames) -> np.ndarray:
         """Unit vector at the fingertip against flexion: −(a × e) of the distal joint."""
+        self._check_frames(frames)
         _, axis, direction = frames[-1]
         return -np.cross(axis, direction)
 
@@ -372,24 +467,48 @@ class FingerWorld(World):
     def run(self, command, duration: float, *, tip_force=None, run: Run | None = None, start_time: float = 0.0) -> Run:
         """Simulate ``duration`` s.  ``command(t)`` gives the actuator command u (m);
         ``tip_force(t)`` (optional) the magnitude (N) of a fingertip force against
-        flexion, perpendicular to the distal phalanx.  Appends to ``run`` if given."""
+        flexion, perpendicular to the distal phalanx.  Appends to ``run`` if given.
+
+        ``duration`` lies in (0, :data:`MAX_DURATION`] and takes from one to
+        :data:`MAX_STEPS` steps; every command is checked (one entry per active
+        tendon, within ±:data:`~repro.common.validate.MAX_VALUE` m) and every fingertip
+        force (within ±:data:`~repro.ozawa.finger_studies.MAX_TIP_FORCE` N) as it comes."""
+        if self.client is None:
+            raise InvalidInputError("the finger's world is closed")
+        if not callable(command) or not (tip_force is None or callable(tip_force)):
+            raise InvalidInputError(f"command and tip_force must be functions of the time, got {describe(command)} "
+                                    f"and {describe(tip_force)}")  # fmt: skip
+        if run is not None and not isinstance(run, Run):
+            raise InvalidInputError(f"run must be a Run or None, got {describe(run)}")
+        duration = as_bounded(duration, "duration", 0.0, MAX_DURATION, " s", low_open=True)
+        start_time = as_bounded(start_time, "start_time", -MAX_START_TIME, MAX_START_TIME, " s")
         run = Run() if run is None else run
         settings = self.settings
         dt = settings.timestep
         finger = self.finger
         torsion, damping = finger.torsion, self.body.damping
         steps = int(round(duration / dt))
+        if steps < 1:
+            raise InvalidInputError(f"duration {duration:g} s is shorter than one time step ({dt:g} s)")
+        if steps > MAX_STEPS:
+            raise InvalidInputError(f"duration {duration:g} s at the time step {dt:g} s takes {steps} steps, "
+                                    f"more than {MAX_STEPS}")  # fmt: skip
+        tendons = len(finger.active)
+
+        def force_at(time):
+            return as_bounded(tip_force(time), "tip_force(t)", -MAX_TIP_FORCE, MAX_TIP_FORCE, " N")
+
         for k in range(steps + 1):
             time = start_time + k * dt
             q, qdot = self.joint_state()
             frames = self.frames()
-            u = np.asarray(command(time), dtype=float)
+            u = as_vector(command(time), tendons, "command(t)")
             if self.pins is None:
                 active, passive = self.tensions(q, u)
             else:
                 active, passive, points = self.pin_tensions(frames, u)
             if k % settings.record_every == 0 or k == steps:
-                magnitude = None if tip_force is None else tip_force(time)
+                magnitude = None if tip_force is None else force_at(time)
                 load = None if magnitude is None else magnitude * self.tip_normal(frames)
                 torque, touching = self.contact_torques(frames, load)
                 run.time.append(time)
@@ -402,12 +521,13 @@ class FingerWorld(World):
                 run.chain.append([(o[0], o[1]) for o, _, _ in frames] + [tuple(self.tip(frames)[:2])])
             if k == steps:
                 break
+            # The unchecked forms: frames, points and tensions are this loop's own.
             if self.pins is None:
-                self.apply_tendons(frames, np.concatenate((active, passive)))
+                self._apply_tendons(frames, np.concatenate((active, passive)))
             else:
-                self.apply_pin_tendons(points, np.concatenate((active, passive)))
+                self._apply_pin_tendons(points, np.concatenate((active, passive)))
             if tip_force is not None:
-                magnitude = tip_force(time)
+                magnitude = force_at(time)
                 if magnitude:
                     force, point = tuple(magnitude * self.tip_normal(frames)), tuple(self.tip(frames))
                     pybullet.applyExternalForce(
@@ -421,8 +541,13 @@ class FingerWorld(World):
 
 
 def ramp(start, end, duration: float):
-    """A command moving linearly from ``start`` to ``end`` over ``duration`` s, then held."""
-    start, end = np.asarray(start, dtype=float), np.asarray(end, dtype=float)
+    """A command moving linearly from ``start`` to ``end`` (the same shape, within
+    ±:data:`~repro.common.validate.MAX_VALUE`) over ``duration`` s (in (0,
+    :data:`MAX_DURATION`]), then held."""
+    start, end = as_array(start, None, "start", MAX_VALUE), as_array(end, None, "end", MAX_VALUE)
+    if start.shape != end.shape:
+        raise InvalidInputError(f"start and end must have the same shape, got {start.shape} and {end.shape}")
+    duration = as_bounded(duration, "duration", 0.0, MAX_DURATION, " s", low_open=True)
     return lambda t: start + (end - start) * min(max(t / duration, 0.0), 1.0)
 
 
@@ -437,9 +562,19 @@ def bend(finger: Finger, target_deg, *, cylinder: Cylinder | None = None, body: 
     """Start straight and at rest under the command that holds q = 0, ramp the command to
     the one that holds ``target_deg`` (a common bend, or one angle per joint) in free
     space, and hold it.  Commands come from ``model`` (default ``finger``): the
-    robustness study commands a perturbed finger as if it were the nominal one."""
-    model = finger if model is None else model
-    target = np.radians(np.broadcast_to(np.asarray(target_deg, dtype=float), (finger.joints,)))
+    robustness study commands a perturbed finger as if it were the nominal one.
+    ``target_deg`` lies within ±:data:`~repro.ozawa.finger_studies.MAX_ANGLE_DEG`,
+    ``min_tension`` in [0, :data:`~repro.ozawa.finger_studies.MAX_TENDON_TENSION`] N."""
+    check_finger(finger)
+    model = finger if model is None else check_finger(model, "model")
+    if model.active.shape != finger.active.shape:
+        raise InvalidInputError(f"model must have the finger's joints and active tendons {finger.active.shape}, "
+                                f"got {model.active.shape}")  # fmt: skip
+    target = as_array(target_deg, None, "target_deg", MAX_ANGLE_DEG, " deg")
+    if target.shape not in ((), (1,), (finger.joints,)):
+        raise InvalidInputError(f"target_deg must be one angle or {finger.joints}, got shape {target.shape}")
+    min_tension = check_min_tension(min_tension)
+    target = np.radians(np.broadcast_to(target, (finger.joints,)))
     start = model.command_for(np.zeros(finger.joints), min_tension)
     end = model.command_for(target, min_tension)
     with FingerWorld(finger, body=body, cylinder=cylinder, settings=settings) as world:

@@ -1,10 +1,10 @@
 """Ozawa §VI: the three-joint adaptive grippers (Fig. 7 a–c) and the index finger (Figs. 8–9),
 designed with the procedure of §V and analysed quasi-statically.
 
-Every Jacobian here is computed as P̄ W̄ T̄ (Eq. 27), never typed in; the printed
+Every Jacobian here is computed as P̄ W̄ T̄ (Ozawa Eq. (27)), never typed in; the printed
 matrices are read from ``data/ozawa2014_fingers_printed.csv`` and only compared.
 
-Quasi-static model (Ozawa Eqs. 5–6 with joint springs): active tendons are
+Quasi-static model (Ozawa Eqs. (5)–(6) with joint springs): active tendons are
 servo-controlled, ``f_a = K_a (J_a q + u)`` with ``u`` the actuator command
 (R_a θ); passive tendons are springs with tension ``f_e = f_e0 + K_e J_e q`` (f_e0
 the pretension at q = 0); torsion springs add ``−K_s q``.  Joint torques balance:
@@ -46,7 +46,7 @@ SERVO_STIFFNESS = 2000.0
 MIN_TENSION = 1.0
 
 
-#: Transmission matrices of §VI-A (Eqs. 43, 50).
+#: Transmission matrices of §VI-A (Ozawa Eqs. (43), (50)).
 T_COMMON = np.array([[0.5, 0.5, 0.5]])
 T_CONSTRAINT = np.array([[0.0, 1.0, -1.0], [1.0, -1.0, 0.0]])
 
@@ -105,14 +105,14 @@ class Finger:
         return self.passive.T @ np.diag(self.passive_stiffness) @ self.passive + np.diag(self.torsion)
 
     def active_tensions(self, q, command) -> np.ndarray:
-        """Servo tensions ``K_a (J_a q + u)`` (N) at posture q under command u (Ozawa Eqs. 5
-        and 7, u = R_a θ); negative where the linear model would make a tendon push
+        """Servo tensions ``K_a (J_a q + u)`` (N) at posture q under command u (Ozawa
+        Eqs. (5) and (7), u = R_a θ); negative where the linear model would make a tendon push
         (callers clip or test that)."""
         return self.servo * (self.active @ as_angles(q, self.joints, "q") + as_vector(command, len(self.active), "command"))
 
     def passive_tensions(self, q) -> np.ndarray:
-        """Passive tensions ``f_e0 + K_e J_e q`` (N) at posture q (Ozawa Eqs. 5 and 7, the
-        pretension f_e0 = K_e l_0)."""
+        """Passive tensions ``f_e0 + K_e J_e q`` (N) at posture q (Ozawa Eqs. (5) and (7),
+        the pretension f_e0 = K_e l_0)."""
         return self.pretension + self.passive_stiffness * (self.passive @ as_angles(q, self.joints, "q"))
 
     def hold(self, q, min_tension: float = MIN_TENSION) -> np.ndarray:
@@ -180,11 +180,11 @@ class Finger:
 
 
 def gripper_designs(radius: float = PULLEY_RADIUS) -> dict[str, Finger]:
-    """Designs (a), (b), (c) of Fig. 7, computed with the procedure of §V (Eqs. 43–55).
+    """Designs (a), (b), (c) of Fig. 7, computed with the procedure of §V (Ozawa Eqs. (43)–(55)).
 
-    The active part is the UF-TDM P̄₁W̄₁T̄₁ with W̄₁ = [1; −1] (Eq. 44).  Eq. (46) prints
+    The active part is the UF-TDM P̄₁W̄₁T̄₁ with W̄₁ = [1; −1] (Ozawa Eq. (44)).  Ozawa Eq. (46) prints
     it as ±(1, 1, 1), which is P̄₁ = 2I, not the I the text states; the book takes
-    P̄₁ = 2ρI so that every joint pulley has the radius ρ, and P̄₂ = ρI.
+    P̄₁ = 2rI so that every joint pulley has the radius r, and P̄₂ = rI.
     """
     radius = check_radius(radius)
     active = design_product(2 * radius * np.eye(2), canonical_w(1, 2), T_COMMON)
@@ -205,7 +205,7 @@ def gripper_designs(radius: float = PULLEY_RADIUS) -> dict[str, Finger]:
 
 
 def eq49_tensions(alpha_rad, torsion: float, radius: float, bias: float) -> np.ndarray:
-    """Ozawa Eq. (49) with the radius made explicit: f = −(kα/2ρ)(1, −1) + f_b (1, 1)."""
+    """Ozawa Eq. (49) with the radius made explicit: f = −(kα/2r)(1, −1) + f_b (1, 1), r the pulley radius."""
     alpha_rad = as_bounded(alpha_rad, "alpha_rad", -MAX_JOINT_ANGLE, MAX_JOINT_ANGLE, " rad")
     torsion = as_bounded(torsion, "torsion", 0.0, MAX_STIFFNESS, " N·m/rad")
     radius = check_radius(radius)
@@ -214,7 +214,7 @@ def eq49_tensions(alpha_rad, torsion: float, radius: float, bias: float) -> np.n
 
 
 def constraint_error(q) -> float:
-    """How far a posture is from the constraint q1 = q2 = … of §VI-A (Ozawa Eqs. 48, 50)
+    """How far a posture is from the constraint q1 = q2 = … of §VI-A (Ozawa Eqs. (48), (50))
     (rad): the largest minus the smallest angle."""
     q = as_angles(q, None, "q")
     if q.size == 0:
@@ -226,7 +226,7 @@ def constraint_error(q) -> float:
 
 
 def index_matrices() -> dict[str, np.ndarray]:
-    """T̄, W̄, P̄ of Eqs. 56–58 and 61, and the Jacobians (59), (60), (62) they give."""
+    """T̄, W̄, P̄ of Ozawa Eqs. (56)–(58) and (61), and the Jacobians (59), (60), (62) they give."""
     radii = ozawa_finger_radii()
     r, big = radii["r"], radii["R"]
     t1 = np.array([[-1.0, 1.0, 0.0, 0.0], [-1.0, -1.0, 0.0, 0.0], [1.0, 1.0, 1.0, 1.0]])
@@ -248,7 +248,7 @@ PHALANGES = (0.045, 0.025, 0.020)
 
 
 def index_finger(passive_stiffness: float = PASSIVE_STIFFNESS) -> Finger:
-    """The index finger of §VI-B (Eqs. 59, 60) with elastic passive tendons."""
+    """The index finger of §VI-B (Ozawa Eqs. (59), (60)) with elastic passive tendons."""
     passive_stiffness = as_bounded(passive_stiffness, "passive_stiffness", 0.0, MAX_STIFFNESS, " N/m", low_open=True)
     index = index_matrices()
     passive = index["J60"]

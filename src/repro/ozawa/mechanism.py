@@ -1,9 +1,9 @@
 """Analysis of pulley-routed tendon-driven mechanisms (Ozawa, Kobayashi & Hashirii 2014).
 
 A mechanism is given by its active and passive tendon Jacobians ``J_a`` and
-``J_e`` (rows = tendons, columns = joints); ``J_j = [J_a; J_e]`` (Ozawa Eq. 2).
-Tensions f act on the joints as ``τ = −J_jᵀ f`` (Eq. 3); a *bias force* is a
-tension vector with ``J_jᵀ f = 0`` (Eq. 4).
+``J_e`` (rows = tendons, columns = joints); ``J_j = [J_a; J_e]`` (Ozawa Eq. (2)).
+Tensions f act on the joints as ``τ = −J_jᵀ f`` (Ozawa Eq. (3)); a *bias force* is a
+tension vector with ``J_jᵀ f = 0`` (Ozawa Eq. (4)).
 
 Conventions the paper leaves open, as settled here:
 
@@ -112,7 +112,7 @@ class Mechanism:
 
     @property
     def jacobian(self) -> np.ndarray:
-        """``J_j = [J_a; J_e]`` (Ozawa Eq. 2)."""
+        """``J_j = [J_a; J_e]`` (Ozawa Eq. (2))."""
         return np.vstack((self.active, self.passive))
 
     @property
@@ -208,7 +208,7 @@ def _classify_ranks(has_bias: bool, rank_j: int, rank_a: int, joints: int) -> st
 
 
 def positive_bias_force(jacobian) -> np.ndarray | None:
-    """A bias force f > 0 with ``J_jᵀ f = 0`` (Ozawa Eq. 4 with τ = 0, Prop. 2.1), or None.
+    """A bias force f > 0 with ``J_jᵀ f = 0`` (Ozawa Eq. (4) with τ = 0, Prop. 2.1), or None.
 
     Solved as the linear programme min Σf subject to ``J_jᵀ f = 0`` and f ≥ 1 (any
     positive solution can be scaled to meet f ≥ 1, so this loses nothing), then
@@ -246,7 +246,7 @@ def null_vector(matrix) -> np.ndarray | None:
 
 def extreme_rays(jacobian) -> list[np.ndarray]:
     """Extreme rays of the cone {f ≥ 0, J_jᵀ f = 0}, by their minimal supports: the
-    sub-bias forces of Ozawa Def. 4.1 (Eq. 20).
+    sub-bias forces of Ozawa Def. 4.1 (Ozawa Eq. (20)).
 
     A nonnegative null vector is extreme exactly when no other one has a smaller
     support, i.e. when the rows on its support leave a one-dimensional null space
@@ -316,11 +316,11 @@ def subtdm_partitions(jacobian, rays=None) -> list[list[tuple[int, ...]]]:
     return valid
 
 
-# ---------------------------------------------------------------- equilibria (Eqs. 8–18)
+# ---------------------------------------------------------------- equilibria (Ozawa Eqs. (8)–(18))
 
 
 def equilibrium_shift(mechanism: Mechanism, delta_theta, k_active, k_passive, radii=None) -> np.ndarray:
-    """Joint displacement Δq that an actuator displacement Δθ causes at equilibrium (Ozawa Eq. 15):
+    """Joint displacement Δq that an actuator displacement Δθ causes at equilibrium (Ozawa Eq. (15)):
     ``Δq = −(J_aᵀK_aJ_a + J_eᵀK_eJ_e)⁻¹ J_aᵀ K_a R_a Δθ``.
 
     ``k_active``, ``k_passive`` are the tendon stiffnesses (scalars or one per tendon);
@@ -339,8 +339,8 @@ def equilibrium_shift(mechanism: Mechanism, delta_theta, k_active, k_passive, ra
 
 def controllable_subspace(mechanism: Mechanism, k_active=1.0, k_passive=1.0) -> np.ndarray:
     """An orthonormal basis (columns) of the directions of the controllable affine
-    subspace T∞ (Ozawa Eq. 17), ``Re{(J_aᵀK_aJ_a + J_eᵀK_eJ_e)⁻¹ J_aᵀ}``; its dimension
-    is rank J_a (Eq. 18)."""
+    subspace T∞ (Ozawa Eq. (17)), ``Re{(J_aᵀK_aJ_a + J_eᵀK_eJ_e)⁻¹ J_aᵀ}``; its dimension
+    is rank J_a (Ozawa Eq. (18))."""
     a, e = _tendons(mechanism)
     ka = np.diag(_per_tendon(k_active, a.shape[0], "k_active", as_stiffness))
     ke = np.diag(_per_tendon(k_passive, e.shape[0], "k_passive", as_stiffness))

@@ -42,18 +42,30 @@ def atlas_entry() -> Entry:
     )
 
 
+def _equations(numbers) -> str:
+    """Equation numbers named with the paper: 'Ozawa Eq. (52)', 'Ozawa Eqs. (52), (55)'."""
+    numbers = list(numbers)
+    return ("Ozawa Eq. " if len(numbers) == 1 else "Ozawa Eqs. ") + ", ".join(f"({n})" for n in numbers)
+
+
 def finger_entry() -> Entry:
-    """§VI's Jacobians designed by the procedure against the printed ones; Eq. (46), which
+    """§VI's Jacobians designed by the procedure against the printed ones; Ozawa Eq. (46), which
     the text contradicts, has its own row among the statements."""
     rows = [r for r in printed_comparison() if r["equation"] != "46"]
     equal = [r["equation"] for r in rows if r["equal"]]
-    differing = [f"Eq. {r['equation']}" for r in rows if not r["equal"]]
+    differing = [r["equation"] for r in rows if not r["equal"]]
     return Entry(
         PAPER,
         "§VI, the designed Jacobians of the grippers and the index finger",
         REPRODUCED if not differing else INCONSISTENT,
-        f"Eqs. {', '.join(equal)} equal the design procedure's P̄W̄T̄"
-        + (f"; {', '.join(differing)} differ" if differing else ""),
+        "; ".join(
+            part
+            for part in (
+                f"{_equations(equal)} equal the design procedure's P̄W̄T̄" if equal else "",
+                f"{_equations(differing)} differ from it" if differing else "",
+            )
+            if part
+        ),
         "fingers",
         "",
     )
@@ -178,8 +190,8 @@ def table5_entry() -> Entry:
 
 #: Which part of the paper each group of statements belongs to (by their 'where').
 STATEMENT_GROUPS = {
-    "Examples 4.1, 5.1 and 5.2": ("Ex. 4.1", "Ex. 5.1", "Ex. 5.2", "Eq. 37"),
-    "§III-B and §VI": ("§III-B", "§VI-A", "§VI-B", "Eq. 46", "Eq. 57", "Eq. 61"),
+    "Examples 4.1, 5.1 and 5.2": ("Ex. 4.1", "Ex. 5.1", "Ex. 5.2", "Ozawa Eq. (37)"),
+    "§III-B and §VI": ("§III-B", "§VI-A", "§VI-B", "Ozawa Eq. (46)", "Ozawa Eq. (57)", "Ozawa Eq. (61)"),
 }
 
 

@@ -80,7 +80,7 @@ class RowCheck:
 def problems(candidate: Candidate, row) -> Iterator[str]:
     """What the candidate contradicts of the printed ``row``'s own listed properties, one
     problem at a time and the cheap tests first: N, the bias force (J_jᵀ f_b = 0 and
-    f_b > 0, Ozawa Eq. 4 and Prop. 2.1; for a row that lists none, that the library
+    f_b > 0, Ozawa Eq. (4) and Prop. 2.1; for a row that lists none, that the library
     finds none), rank J_j, rank J_a, and the class of the label (Table IV, Defs. 2.2
     and 3.2–3.4).  A search stops at the first (``next(problems(...), None)``); a score
     counts them.  A matrix with the wrong number of columns has that one problem only.
@@ -102,9 +102,9 @@ def problems(candidate: Candidate, row) -> Iterator[str]:
         if f.shape[0] != m.shape[0]:
             yield f"f_b has {f.shape[0]} entries for {m.shape[0]} tendons"
         elif np.abs(torques := m.T @ f).max() > 1e-9:
-            yield f"J_jᵀ f_b = {torques.tolist()} ≠ 0"
+            yield f"J_jᵀ f_b = {_vector_text(torques)} ≠ 0"
         elif f.min() <= 0:
-            yield f"f_b = {f.tolist()} is not positive"
+            yield f"f_b = {_vector_text(f)} is not positive"
         else:
             bias_holds = True
     rank_j = rank(m)
@@ -121,7 +121,7 @@ def problems(candidate: Candidate, row) -> Iterator[str]:
     if klass != listed:
         yield f"class {klass}, the label says {listed}"
     if candidate.bias is None and found is not None and listed != "non-drivable":
-        yield f"f_b listed as none, but {found.tolist()} is one"
+        yield f"f_b listed as none, but {_vector_text(found)} is one"
 
 
 def check_row(row) -> RowCheck:
@@ -197,24 +197,36 @@ def text_constraints(label: str, frame: pd.DataFrame):
 
 
 def _cannot_drive_clockwise(candidate: Candidate, joint: int) -> bool:
-    """Ex. 3.1: no tendon can turn ``joint`` clockwise (τ = −J_jᵀ f, Ozawa Eq. 3, with f ≥ 0)."""
+    """Ex. 3.1: no tendon can turn ``joint`` clockwise (τ = −J_jᵀ f, Ozawa Eq. (3), with f ≥ 0)."""
     m = np.array(candidate.matrix, dtype=float)
     return m.shape[1] > joint and bool(np.all(m[:, joint] <= 0))
 
 
 def _cf4_printed_rays() -> list[np.ndarray]:
-    """The sub-bias forces f_b1, f_b2 of (CF-4) that Example 4.1 prints (Ozawa Eq. 23)."""
+    """The sub-bias forces f_b1, f_b2 of (CF-4) that Example 4.1 prints (Ozawa Eq. (23))."""
     examples = ozawa_printed_examples()
     return [examples["4.1", "f_b1"], examples["4.1", "f_b2"]]
 
 
+def _number_text(value) -> str:
+    """A number as the messages print it: ``%g``, the minus sign −, no negative zero."""
+    text = f"{float(value):g}"
+    return "0" if float(text) == 0.0 else text.replace("-", "−")
+
+
+def _vector_text(vector) -> str:
+    """A vector as the messages quote it, e.g. (1, −1, 0)."""
+    return "(" + ", ".join(_number_text(v) for v in np.ravel(vector)) + ")"
+
+
 def _vectors_text(vectors) -> str:
-    return " and ".join("(" + ",".join(f"{v:g}" for v in vector) + ")" for vector in vectors)
+    return " and ".join(_vector_text(vector) for vector in vectors)
 
 
 def _matrix_text(matrix) -> str:
-    """A matrix as the statements quote it, e.g. [[1,1,1],[−1,−1,−1]]."""
-    return "[" + ",".join("[" + ",".join(f"{v:g}".replace("-", "−") for v in row) + "]" for row in matrix) + "]"
+    """A matrix as the messages quote it, rows separated by semicolons: e.g. [1 1 1; −1 −1 −1]
+    (:func:`repro.common.display.typeset_matrices` typesets it in the book)."""
+    return "[" + "; ".join(" ".join(_number_text(v) for v in row) for row in np.atleast_2d(matrix)) + "]"
 
 
 def _has_sub_bias_forces(candidate: Candidate, rays) -> bool:
@@ -245,8 +257,8 @@ def _separates_into(candidate: Candidate, parts, kinds) -> bool:
 
 
 def _example_52() -> list[np.ndarray]:
-    """The three Jacobians of Example 5.2, computed as J_jk = P̄_k W̄_k T̄_k (Ozawa Eq. 27)
-    with P̄_k = I from the printed T̄_k (Eq. 37) and W̄_1–W̄_3 (of the kinds of Eqs. 34–36)."""
+    """The three Jacobians of Example 5.2, computed as J_jk = P̄_k W̄_k T̄_k (Ozawa Eq. (27))
+    with P̄_k = I from the printed T̄_k (Ozawa Eq. (37)) and W̄_1–W̄_3 (of the kinds of Ozawa Eqs. (34)–(36))."""
     examples = ozawa_printed_examples()
     t = examples["5.2", "T"]
     ws = [examples["5.2", f"W{k}"] for k in (1, 2, 3)]
@@ -419,11 +431,11 @@ def statement_checks() -> pd.DataFrame:
     add("Ex. 5.1", "J2 is a CSTM but not a TSTM", is_cstm(j2) and not is_tstm(j2))
     add("Ex. 5.1", "J3 is a TSTM", is_tstm(j3))
     add("Ex. 5.1", "J4 is not an STM", not is_stm(j4))
-    add("Eq. 37", "T̄_k is a TSTM", is_tstm(examples["5.2", "T"]))
+    add("Ozawa Eq. (37)", "T̄_k is a TSTM", is_tstm(examples["5.2", "T"]))
     index = index_matrices()
-    add("Eq. 57", "T̄_1 is a TSTM", is_tstm(index["T1"]))
+    add("Ozawa Eq. (57)", "T̄_1 is a TSTM", is_tstm(index["T1"]))
     t61 = index["T1_de"]
-    add("Eq. 61", "T̄_1^de is a CSTM", is_cstm(t61), "it is not a TSTM" if not is_tstm(t61) else "")
+    add("Ozawa Eq. (61)", "T̄_1^de is a CSTM", is_cstm(t61), "it is not a TSTM" if not is_tstm(t61) else "")
     # §VI-B: the printed bias force of the index finger, and the same with R and r exchanged.
     printed_fingers = ozawa_printed_fingers().set_index("equation")
     jj = np.vstack((index["J59"], index["J60"]))
@@ -438,17 +450,17 @@ def statement_checks() -> pd.DataFrame:
         f"max |J_jᵀ f_b| = {residual:.2e} N·m per unit ξ; with R and r exchanged, (r, r, R, R, 0, 0) and (0, 0, 0, 0, 1, 1): "
         f"{np.abs(jj.T @ exchanged).max():.1e}",
     )
-    grippers = gripper_designs(radius=1.0)  # unit pulley radii: P̄₂ = I, and the book's P̄₁ = 2ρI is 2I
+    grippers = gripper_designs(radius=1.0)  # unit pulley radii: P̄₂ = I, and the book's P̄₁ = 2rI is 2I
     j46 = grippers["a"].active / 2.0  # P̄₁W̄₁T̄₁ with P̄₁ = I, as the text says
     printed46 = printed_fingers.loc["46", "matrix"]
     scale = float(printed46.flat[0] / j46.flat[0])
     add(
-        "Eq. 46",
+        "Ozawa Eq. (46)",
         f"J_j1 = P̄₁W̄₁T̄₁ = {_matrix_text(printed46)} with P̄₁ = I",
         np.allclose(j46, printed46),
-        f"P̄₁W̄₁T̄₁ = {j46.tolist()}: the printed matrix needs P̄₁ = {scale:g}I"
+        f"P̄₁W̄₁T̄₁ = {_matrix_text(j46)}: the printed matrix needs P̄₁ = {scale:g}I"
         if np.allclose(printed46, scale * j46)
-        else f"P̄₁W̄₁T̄₁ = {j46.tolist()}: no P̄₁ = cI gives the printed matrix",
+        else f"P̄₁W̄₁T̄₁ = {_matrix_text(j46)}: no P̄₁ = cI gives the printed matrix",
     )
     frame = ozawa_printed_tables()
     passive_b = grippers["b"].passive
@@ -456,7 +468,7 @@ def statement_checks() -> pd.DataFrame:
         "§VI-A",
         "Fig. 7(b) combines (CF-1) and (UF-4)",
         rows_as_set(passive_b) == rows_as_set(_printed(frame, "CF-1")),
-        "its passive part (Eq. 52) has the rows of (UP-4)"
+        "its passive part (Ozawa Eq. (52)) has the rows of (UP-4)"
         if rows_as_set(passive_b) == rows_as_set(_printed(frame, "UP-4"))
         else "",
     )
@@ -467,7 +479,7 @@ def statement_checks() -> pd.DataFrame:
         "Ex. 5.2",
         "J_j1 corresponds to (CS-2) up to row order (as printed)",
         rows_as_set(example[0]) == rows_as_set(_printed(frame, "CS-2")),
-        f"J_j1 = {example[0].astype(int).tolist()}",
+        f"J_j1 = {_matrix_text(example[0])}",
     )
     cf4 = Mechanism.from_lists(_printed(frame, "CF-4"))
     rays = _cf4_printed_rays()

@@ -14,7 +14,7 @@ import pandas as pd
 from repro.common.datafiles import DATA_DIR, Column, read_known, read_table
 from repro.common.errors import DataFileError, InvalidInputError
 from repro.common.validate import MAX_JOINT_ANGLE
-from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MonopodParameters
+from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MIN_TENSION, MonopodParameters
 
 #: The schema of every file of this paper in ``data/``, by file name.
 SCHEMAS: dict[str, dict[str, Column]] = {
@@ -76,11 +76,11 @@ def load(name: str) -> pd.DataFrame:
 #: Range of each kind of parameter in ``takuma2020_parameters.csv`` by unit, with the
 #: bounds of the library (:mod:`repro.takuma.model`): a length of the robot in
 #: (0, 1] m (so a length written in mm, 135 for 0.135, is refused), the tension in
-#: (0, 50] N, a joint angle within ±2π rad (an angle in degrees is refused).
+#: [1e-12, 50] N, a joint angle within ±2π rad (an angle in degrees is refused).
 PARAMETER_RANGES = {
     "length": (0.0, MAX_LENGTH, True),
     "position": (-MAX_LENGTH, MAX_LENGTH, False),
-    "tension": (0.0, MAX_TENSION, True),
+    "tension": (MIN_TENSION, MAX_TENSION, False),
     "angle": (-MAX_JOINT_ANGLE, MAX_JOINT_ANGLE, False),
 }
 

@@ -2,12 +2,12 @@
 
 Given the posture, the wire ends P0 (trunk) and P3 (foot), a desired toe force
 and the tension, the construction places the pin pulleys P1 (thigh) and P2
-(shank) so that every moment arm Ri has the value the chosen statics requires
+(shank) so that every moment arm ρi (the paper's Ri) has the value the chosen statics requires
 (:func:`repro.takuma.statics.required_moment_arms`):
 
 1. posture θ (the jumping posture by default);
-2. the force and tension fix the moment arms Ri (Eq. 4 in the ``paper`` model);
-3. circle Ci about joint Ji with radius ``|Ri|``;
+2. the force and tension fix the moment arms ρi (Takuma Eq. (4) in the ``paper`` model);
+3. circle Ci about joint Ji with radius ``|ρi|``;
 4. t1: the tangent to C1 through P0;
 5. t3: the tangent to C3 through P3;
 6. the pulleys, in either of the paper's two variants:
@@ -15,11 +15,11 @@ and the tension, the construction places the pin pulleys P1 (thigh) and P2
    * 6-1: P1 on t1; t2 through P1 tangent to C2; P2 = t2 ∩ t3  (:func:`construct`);
    * 6-2: P2 on t3; t2 through P2 tangent to C2; P1 = t1 ∩ t2  (:func:`construct_from_p2`).
 
-Each step through an external point has two tangent lines.  The sign of Ri,
+Each step through an external point has two tangent lines.  The sign of ρi,
 not only its size, is what the statics needs: it says on which side of Ji the
 wire must pass.  Lines t1 and t3 are therefore taken oriented from their fixed
 point towards the tangent point, with the tangent whose moment arm about Ji has
-the sign of Ri; for t2 both tangents are tried and the one whose intersection
+the sign of ρi; for t2 both tangents are tried and the one whose intersection
 gives every segment the required sign is kept.  A construction with no such
 choice is reported as infeasible, never returned.
 """
@@ -78,7 +78,7 @@ class Design:
 
     @property
     def radii(self) -> np.ndarray:
-        """Radii ``|Ri|`` of the circles Ci (m)."""
+        """Radii ``|ρi|`` of the circles Ci (m)."""
         return np.abs(self.arms)
 
 

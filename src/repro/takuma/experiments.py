@@ -13,11 +13,13 @@ import numpy as np
 import pandas as pd
 
 from repro.common import sweep
+from repro.common.errors import InvalidInputError
+from repro.common.validate import MAX_SCALAR, as_array, as_bounded, as_count, as_point, as_points, describe
 from repro.takuma.data import load, parameters_or_default, takuma_parameters
 from repro.takuma.design import construct
 from repro.takuma.model import MonopodParameters
 from repro.takuma.robot import BodyParameters
-from repro.takuma.simulation import Actuator, Settings, force_plate, simulate_jump
+from repro.takuma.simulation import MAX_TIMESTEP, MIN_TIMESTEP, Actuator, Settings, force_plate, simulate_jump
 from repro.takuma.tables import design_near_printed, printed_routings, routing_points, statics_columns, table_coordinates
 
 #: A push counts as vertical when the ground-reaction impulse is within this
@@ -25,11 +27,28 @@ from repro.takuma.tables import design_near_printed, printed_routings, routing_p
 VERTICAL_TOLERANCE_DEG = 5.0
 
 
+def _parameters(params) -> MonopodParameters:
+    """``params`` (a :class:`~repro.takuma.model.MonopodParameters`), or the paper's when None."""
+    if params is not None and not isinstance(params, MonopodParameters):
+        raise InvalidInputError(f"params must be MonopodParameters or None, got {describe(params)}")
+    return parameters_or_default(params)
+
+
+def _frame(frame, columns: set) -> pd.DataFrame:
+    """``frame``, a DataFrame holding ``columns``, or raise naming what is missing."""
+    if not isinstance(frame, pd.DataFrame):
+        raise InvalidInputError(f"frame must be a pandas DataFrame, got {describe(frame)}")
+    missing = columns - set(frame.columns)
+    if missing:
+        raise InvalidInputError(f"frame lacks the columns {sorted(missing)}")
+    return frame
+
+
 def jump_designs(params=None) -> dict[str, np.ndarray]:
     """The three routings of the jump experiment, as P0…P3 in Σ0 at the jumping posture:
     the paper's designed and non-designed routings (§3.4, as printed) and the routing the
     wire's statics gives for the paper's desired force."""
-    params = parameters_or_default(params)
+    params = _parameters(params)
     jumps = load("takuma2020_jumps.csv").set_index("trial")
     designed, failed = jumps.loc["successful"], jumps.loc["failed"]
     return {
@@ -39,10 +58,26 @@ def jump_designs(params=None) -> dict[str, np.ndarray]:
     }
 
 
+#: Keys a jump task may hold beside its routing (``points``, or ``knee`` and ``hip``).
+JUMP_TASK_OPTIONS = ("params", "mass_scale", "friction", "tension", "rise_time", "free_speed", "timestep", "wire")
+
+#: How a sweep's jumps apply the wire unless a task says otherwise: as joint torques,
+#: which the tests show to give the reference point-force model's jumps to round-off
+#: (``repro.takuma.simulation.Monopod._run_joint_torques``) at a fraction of its
+#: cost per step.  The book's single jumps keep the reference.
+SWEEP_WIRE = "torques"
+
+
 def _task_parameters(task: dict) -> MonopodParameters:
     """The monopod's parameters a task carries (``params``, as written by
     :meth:`MonopodParameters.as_dict <repro.takuma.model.MonopodParameters.as_dict>`), or the paper's when it carries none."""
-    return MonopodParameters.from_dict(task["params"]) if "params" in task else takuma_parameters()
+    if "params" not in task:
+        return takuma_parameters()
+    values = task["params"]
+    fields = set(MonopodParameters.__dataclass_fields__)
+    if not isinstance(values, dict) or set(values) != fields:
+        raise InvalidInputError(f"task params must be a dict of the keys {sorted(fields)}, got {describe(values)}")
+    return MonopodParameters.from_dict(values)
 
 
 def _task_settings(task: dict, params: MonopodParameters) -> dict:
@@ -52,7 +87,7 @@ def _task_settings(task: dict, params: MonopodParameters) -> dict:
         rise_time=task.get("rise_time", 0.0),
         free_speed=task.get("free_speed", math.inf),
     )
-    settings = Settings(timestep=task.get("timestep", 1e-3))
+    settings = Settings(timestep=task.get("timestep", 1e-3), wire=task.get("wire", SWEEP_WIRE))
     return {"body": body, "actuator": actuator, "settings": settings}
 
 
@@ -61,19 +96,28 @@ def jump_task(task: dict) -> dict:
     (printed frame), and optionally ``params`` (the monopod's parameters as
     :meth:`MonopodParameters.as_dict <repro.takuma.model.MonopodParameters.as_dict>` writes them; default the paper's),
     ``mass_scale``, ``friction``, ``tension``, ``rise_time``, ``free_speed``,
-    ``timestep``.  Returns the jump metrics."""
+    ``timestep`` and ``wire`` (:data:`SWEEP_WIRE` unless given).  Returns the jump metrics."""
+    if not isinstance(task, dict):
+        raise InvalidInputError(f"task must be a dict, got {describe(task)}")
+    routing = {"points"} if "points" in task else {"knee", "hip"}
+    missing, unknown = routing - set(task), set(task) - routing - set(JUMP_TASK_OPTIONS)
+    if missing or unknown:
+        raise InvalidInputError(
+            f"a jump task holds points, or knee and hip, and options from {list(JUMP_TASK_OPTIONS)}: "
+            f"it lacks {sorted(missing)} or has unknown keys {sorted(map(str, unknown))}"
+        )
     params = _task_parameters(task)
     if "points" in task:
-        points = np.asarray(task["points"], dtype=float)
+        points = as_points(task["points"], 4, "task points")
     else:
-        points = routing_points(params, task["knee"], task["hip"])
+        points = routing_points(params, as_point(task["knee"], "task knee"), as_point(task["hip"], "task hip"))
     result, _ = simulate_jump(params, points, **_task_settings(task, params))
     return result.as_dict()
 
 
 def jump_table(params=None) -> pd.DataFrame:
     """Metrics of the three jump routings, with the paper's knee displacement beside them."""
-    params = parameters_or_default(params)
+    params = _parameters(params)
     jumps = load("takuma2020_jumps.csv")
     printed_path = {"paper, designed": jumps.knee_path_mm[0], "paper, not designed": jumps.knee_path_mm[1]}
     rows = []
@@ -85,16 +129,19 @@ def jump_table(params=None) -> pd.DataFrame:
 
 def trajectories(params=None) -> dict:
     """The recorded trajectories of the three jump routings (for figures and animations)."""
-    params = parameters_or_default(params)
+    params = _parameters(params)
     return {name: simulate_jump(params, points)[1] for name, points in jump_designs(params).items()}
 
 
 def timestep_convergence(params=None, steps=(1e-3, 5e-4, 2.5e-4, 1e-4)) -> pd.DataFrame:
-    """The jump metrics of the three routings at several time steps."""
-    params = parameters_or_default(params)
+    """The jump metrics of the three routings at several time steps (s)."""
+    params = _parameters(params)
+    steps = as_array(steps, (None,), "steps", MAX_TIMESTEP, " s", low=MIN_TIMESTEP)
+    if not steps.size:
+        raise InvalidInputError("steps must hold at least one time step")
     rows = []
     for name, points in jump_designs(params).items():
-        for dt in steps:
+        for dt in map(float, steps):
             result, _ = simulate_jump(params, points, settings=Settings(timestep=dt, frame_every=max(1, round(0.01 / dt))))
             rows.append({"routing": name, "timestep_s": dt, **result.as_dict()})
     return pd.DataFrame(rows)
@@ -102,7 +149,7 @@ def timestep_convergence(params=None, steps=(1e-3, 5e-4, 2.5e-4, 1e-4)) -> pd.Da
 
 def force_plate_table(params=None) -> pd.DataFrame:
     """Every routing of Tables 2–3 on the virtual force plate, beside both statics and the measurement."""
-    params = parameters_or_default(params)
+    params = _parameters(params)
     rows = []
     for _, row in printed_routings().iterrows():
         points = routing_points(params, row.knee, row.hip)
@@ -128,29 +175,86 @@ def force_plate_table(params=None) -> pd.DataFrame:
 # ---------------------------------------------------------------- sweeps
 
 
-def knee_grid(params=None, step: float = 0.005, half_width: float = 0.035) -> tuple[np.ndarray, np.ndarray]:
-    """Knee pulley positions (printed frame, m) around the paper's designed knee."""
-    params = parameters_or_default(params)
+#: The pulleys an outcome map can move (:func:`outcome_map`).
+PULLEYS = ("knee", "hip")
+
+#: Largest half-width (m) of an outcome map's square: the monopod's links are
+#: 0.03–0.135 m long, so a pulley 0.1 m from its designed place is off the robot.
+MAX_HALF_WIDTH = 0.1
+
+#: Most grid positions per axis of an outcome map: 201 × 201 = 40401 jumps, about
+#: ten minutes on two cores here; beyond, a map is a job for a cluster, and the
+#: bound can be lifted deliberately.
+MAX_GRID_COUNT = 201
+
+
+def pulley_grid(
+    params=None, pulley: str = "knee", *, step: float = 0.005, half_width: float = 0.035, count: int | None = None
+) -> tuple[np.ndarray, np.ndarray]:
+    """Positions (printed frame, m) of ``pulley`` (``"knee"`` or ``"hip"``) on a square
+    around the paper's designed one: along each axis every ``step`` m within
+    ±``half_width``, or ``count`` evenly spaced positions when ``count`` is given."""
+    params = _parameters(params)
+    if pulley not in PULLEYS:
+        raise InvalidInputError(f"pulley must be one of {', '.join(PULLEYS)}, got {describe(pulley)}")
+    half_width = as_bounded(half_width, "half_width", 0.0, MAX_HALF_WIDTH, " m")
     jumps = load("takuma2020_jumps.csv").set_index("trial")
-    centre = np.array([jumps.loc["successful", "xk_m"], jumps.loc["successful", "yk_m"]])
-    offsets = np.arange(-half_width, half_width + step / 2, step)
+    prefix = "k" if pulley == "knee" else "h"
+    centre = np.array([jumps.loc["successful", f"x{prefix}_m"], jumps.loc["successful", f"y{prefix}_m"]])
+    if count is None:
+        step = as_bounded(step, "step", 2 * half_width / (MAX_GRID_COUNT - 1), MAX_HALF_WIDTH, " m", low_open=half_width == 0)
+        offsets = np.arange(-half_width, half_width + step / 2, step)
+    else:
+        count = as_count(count, "count", 1 if half_width == 0 else 2, MAX_GRID_COUNT)
+        offsets = np.linspace(-half_width, half_width, count)
     return centre[0] + offsets, centre[1] + offsets
 
 
-def outcome_map(params=None, *, step: float = 0.005, half_width: float = 0.035, **sweep_options) -> pd.DataFrame:
-    """Jump outcome over a grid of knee pulley positions, hip pulley as designed by the paper,
-    with the static predictions (both models) at each grid point."""
-    params = parameters_or_default(params)
+def knee_grid(params=None, step: float = 0.005, half_width: float = 0.035) -> tuple[np.ndarray, np.ndarray]:
+    """Knee pulley positions (printed frame, m) around the paper's designed knee
+    (:func:`pulley_grid`)."""
+    return pulley_grid(params, "knee", step=step, half_width=half_width)
+
+
+def outcome_map_tasks(
+    params=None, *, pulley: str = "knee", step: float = 0.005, half_width: float = 0.035, count: int | None = None
+) -> list[dict]:
+    """The jump tasks of :func:`outcome_map`, row by row of the grid: each carries both
+    pulleys (the moved one at its grid position, rounded to 1e-9 m, the other as the
+    paper designed it) and the parameters, so the sweep's cache keys cover the grid."""
+    params = _parameters(params)
+    xs, ys = pulley_grid(params, pulley, step=step, half_width=half_width, count=count)
     jumps = load("takuma2020_jumps.csv").set_index("trial")
-    hip = [float(jumps.loc["successful", "xh_m"]), float(jumps.loc["successful", "yh_m"])]
-    xs, ys = knee_grid(params, step, half_width)
+    designed = {
+        "knee": [float(jumps.loc["successful", "xk_m"]), float(jumps.loc["successful", "yk_m"])],
+        "hip": [float(jumps.loc["successful", "xh_m"]), float(jumps.loc["successful", "yh_m"])],
+    }
     carried = params.as_dict()
-    tasks = [{"knee": [round(float(x), 9), round(float(y), 9)], "hip": hip, "params": carried} for y in ys for x in xs]
+    return [{**designed, pulley: [round(float(x), 9), round(float(y), 9)], "params": carried} for y in ys for x in xs]
+
+
+def outcome_map(
+    params=None,
+    *,
+    pulley: str = "knee",
+    step: float = 0.005,
+    half_width: float = 0.035,
+    count: int | None = None,
+    **sweep_options,
+) -> pd.DataFrame:
+    """Jump outcome over a grid of positions of one pulley (:func:`pulley_grid`), the other
+    as designed by the paper, with the static predictions (both models) at each grid
+    point.  The grid's columns are ``xk_m``, ``yk_m`` for the knee, ``xh_m``, ``yh_m``
+    for the hip.  ``sweep_options`` go to :func:`repro.common.sweep.run`."""
+    params = _parameters(params)
+    tasks = outcome_map_tasks(params, pulley=pulley, step=step, half_width=half_width, count=count)
     results = sweep.run("repro.takuma.experiments.jump_task", tasks, **sweep_options)
+    prefix = "k" if pulley == "knee" else "h"
     rows = []
     for task, result in zip(tasks, results):
-        points = routing_points(params, task["knee"], hip)
-        rows.append({"xk_m": task["knee"][0], "yk_m": task["knee"][1], **result, **statics_columns(params, points)})
+        points = routing_points(params, task["knee"], task["hip"])
+        position = task[pulley]
+        rows.append({f"x{prefix}_m": position[0], f"y{prefix}_m": position[1], **result, **statics_columns(params, points)})
     return pd.DataFrame(rows)
 
 
@@ -167,8 +271,16 @@ ROBUSTNESS = {
 def robustness(params=None, variations: dict | None = None, **sweep_options) -> pd.DataFrame:
     """Each jump routing under one-at-a-time changes of mass, friction, tension, the
     pressure rise time and a force that falls with rod speed."""
-    params = parameters_or_default(params)
+    params = _parameters(params)
     variations = ROBUSTNESS if variations is None else variations
+    if not isinstance(variations, dict) or not variations:
+        raise InvalidInputError(f"variations must be a non-empty dict of parameter → values, got {describe(variations)}")
+    for parameter, values in variations.items():
+        if parameter not in ROBUSTNESS:
+            raise InvalidInputError(f"variations: unknown parameter {parameter!r}, expected one of {sorted(ROBUSTNESS)}")
+        if isinstance(values, (str, bytes)) or not isinstance(values, (list, tuple)) or not values:
+            raise InvalidInputError(f"variations[{parameter!r}] must be a non-empty list of numbers, got {describe(values)}")
+        as_array([v for v in values if v != math.inf], (None,), f"variations[{parameter!r}]", MAX_SCALAR)
     tasks, labels = [], []
     for name, points in jump_designs(params).items():
         for parameter, values in variations.items():
@@ -185,7 +297,7 @@ def robustness(params=None, variations: dict | None = None, **sweep_options) -> 
 def design_knees(params=None) -> dict[str, np.ndarray]:
     """The knee pulley (printed frame) that the construction gives, with the paper's
     designed hip pulley fixed, for the desired jump force under each statics."""
-    params = parameters_or_default(params)
+    params = _parameters(params)
     row = load("takuma2020_jumps.csv").set_index("trial").loc["successful"]
     knee, hip = (row.xk_m, row.yk_m), (row.xh_m, row.yh_m)
     return {
@@ -196,6 +308,7 @@ def design_knees(params=None) -> dict[str, np.ndarray]:
 
 def robustness_summary(frame: pd.DataFrame) -> pd.DataFrame:
     """Push direction (deg) per variation and routing, in the order of :data:`ROBUSTNESS`."""
+    frame = _frame(frame, {"parameter", "value", "routing", "push_angle_deg"})
     table = frame.pivot(index=["parameter", "value"], columns="routing", values="push_angle_deg")
     order = [(parameter, value) for parameter, values in ROBUSTNESS.items() for value in values]
     routings = list(dict.fromkeys(frame["routing"]))
@@ -204,6 +317,7 @@ def robustness_summary(frame: pd.DataFrame) -> pd.DataFrame:
 
 def vertical_counts(frame: pd.DataFrame) -> pd.DataFrame:
     """Per routing: variations run, those that lifted off, and those that pushed vertically."""
+    frame = _frame(frame, {"routing", "vertical", "lifted_off"})
     return frame.groupby("routing", sort=False).agg(
         variations=("vertical", "size"), lifted_off=("lifted_off", "sum"), vertical=("vertical", "sum")
     )

@@ -8,8 +8,8 @@ Frames, as the book settles them (chapter *The monopod model*):
   relative joint angle θi is counter-clockwise positive, zero when the distal
   link hangs straight down along -Y0.
 * Σk is fixed to the foot: origin at the toe, Xk along the foot from the ankle
-  to the toe, Yk = Xk turned by +90°.  The matrix R of Eq. (1) has Xk and Yk as
-  columns, so ``p0 = toe + R @ pk`` maps Σk to Σ0; Eq. (1) therefore states the
+  to the toe, Yk = Xk turned by +90°.  The matrix R of Takuma Eq. (1) has Xk and Yk as
+  columns, so ``p0 = toe + R @ pk`` maps Σk to Σ0; Takuma Eq. (1) therefore states the
   toe force (Fx, Fy) in Σk.  At θ = (0, 0, π/2) the axes of Σk and Σ0 are
   parallel, which is why the paper can state P0 and P3 there.
 * Each link i carries a body frame with origin at its proximal joint (the
@@ -19,6 +19,7 @@ Frames, as the book settles them (chapter *The monopod model*):
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -42,6 +43,16 @@ LINK_NAMES = ("trunk", "thigh", "shank", "foot")
 #: few steps and the apex is meaningless.
 MAX_TENSION = 50.0
 
+#: Smallest wire tension accepted (N).  The virtual force plate tares with a run at
+#: this tension, "almost none" (:func:`repro.takuma.simulation.force_plate`,
+#: :func:`repro.takuma.setups.rig_reading`): a smaller tension would lie below the
+#: plate's own zero, so a plate reading of it could not be told from the tare; and
+#: every product the statics and the simulation form with it (tension × moment arm,
+#: × a squared length, over a toe force's 310 N) stays a normal float, where a
+#: tension of 5·10⁻³²⁴ N underflows to zero.  Real cylinders do not pull below a
+#: few tenths of a newton (the seal's friction), so the bound excludes none.
+MIN_TENSION = 1e-12
+
 #: Largest length or position (m) of the robot: a link length, a pulley or a wire
 #: end from the origin of its frame, or a distance along a tangent line.  The links
 #: are 0.135, 0.11, 0.1 and 0.03 m and every printed pulley lies within 0.3 m of
@@ -57,12 +68,14 @@ MAX_TOE_FORCE = 310.0
 
 
 def check_tension(tension) -> float:
-    """The wire tension (N) as a float in (0, :data:`MAX_TENSION`], or raise naming it."""
-    value = as_bounded(tension, "tension", -MAX_COORDINATE, MAX_COORDINATE, " N")
-    if not 0.0 < value <= MAX_TENSION:
+    """The wire tension (N) as a float in [:data:`MIN_TENSION`, :data:`MAX_TENSION`], or raise naming it."""
+    # Any finite float first, so that a huge tension gets the interval in its message too.
+    value = as_bounded(tension, "tension", -math.inf, math.inf, " N")
+    if not MIN_TENSION <= value <= MAX_TENSION:
         raise InvalidInputError(
-            f"tension must lie in (0, {MAX_TENSION:g}] N (the wire only pulls, and above {MAX_TENSION:g} N the simulated "
-            f"jump is no longer resolved), got {value:g} N"
+            f"tension must lie in [{MIN_TENSION:g}, {MAX_TENSION:g}] N (the wire only pulls, below {MIN_TENSION:g} N "
+            f"it is under the force plate's tare, and above {MAX_TENSION:g} N the simulated jump is no longer "
+            f"resolved), got {value:g} N"
         )
     return value
 

@@ -27,13 +27,21 @@ import numpy as np
 import pandas as pd
 
 from repro.common import sweep
-from repro.common.bullet import load_urdf, pybullet
+from repro.common.bullet import free_link, load_urdf, pybullet
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
-from repro.common.validate import as_array, as_finite, as_points
+from repro.common.validate import MAX_SCALAR, as_array, as_bounded, as_finite, as_points, describe
 from repro.takuma.data import load, parameters_or_default
-from repro.takuma.model import MonopodParameters, joint_positions, sigma0_to_sigma_k
-from repro.takuma.robot import BodyParameters, link_coms, urdf
+from repro.takuma.model import (
+    MAX_LENGTH,
+    MAX_TOE_FORCE,
+    MIN_TENSION,
+    MonopodParameters,
+    check_tension,
+    joint_positions,
+    sigma0_to_sigma_k,
+)
+from repro.takuma.robot import MAX_FRICTION, MAX_LINK_MASS, BodyParameters, link_coms, urdf
 from repro.takuma.simulation import (
     FOOT_LINK,
     LEG_JOINTS,
@@ -63,6 +71,21 @@ FOOT_MOUNTS = ("welded", "resting", "sliding", "gauge", "toe-pinned")
 #: Size of the gauge's wall (m): height above the scale and half its depth.
 WALL_HEIGHT, WALL_HALF_DEPTH = 0.03, 0.01
 
+#: Largest shift (m) of the whole-body centre of mass ahead of or behind the toe: the
+#: foot is 30 mm long and the book's study goes to ±10 mm; beyond 0.1 m the trunk's
+#: centre of mass would lie far outside the trunk.
+MAX_COM_OFFSET = 0.1
+
+#: Longest delay (s) of a board's release: ten times the book's longest run (1 s).
+MAX_RELEASE_DELAY = 10.0
+
+
+def _check_instance(value, kind, name: str, optional: bool = False):
+    """``value`` itself if it is a ``kind`` (or ``None`` when ``optional``), or raise naming ``name``."""
+    if (value is None and optional) or isinstance(value, kind):
+        return value
+    raise InvalidInputError(f"{name} must be a {kind.__name__}{' or None' if optional else ''}, got {describe(value)}")
+
 
 @dataclass(frozen=True)
 class Setup:
@@ -73,9 +96,10 @@ class Setup:
     foot: str = "welded"
 
     def __post_init__(self):
-        if self.trunk not in TRUNK_HOLDS:
+        # A string first: ``in`` on an array would compare it entry by entry.
+        if not isinstance(self.trunk, str) or self.trunk not in TRUNK_HOLDS:
             raise InvalidInputError(f"trunk hold must be one of {TRUNK_HOLDS}, got {self.trunk!r}")
-        if self.foot not in FOOT_MOUNTS:
+        if not isinstance(self.foot, str) or self.foot not in FOOT_MOUNTS:
             raise InvalidInputError(f"foot mount must be one of {FOOT_MOUNTS}, got {self.foot!r}")
 
     @property
@@ -101,10 +125,13 @@ def trunk_com_for_offset(params: MonopodParameters, body: BodyParameters, offset
     """Distance (m) from the hip up the trunk axis of the trunk's centre of mass that puts
     the whole-body centre of mass ``offset`` m ahead of the toe along Xk at the jumping
     posture (``offset = 0`` is :func:`repro.takuma.robot.trunk_com_distance`, the
-    condition of §3.1); the distance may lie beyond the trunk's ends."""
+    condition of §3.1); the distance may lie beyond the trunk's ends.  ``offset`` lies
+    within ±:data:`MAX_COM_OFFSET`."""
+    _check_instance(params, MonopodParameters, "params")
+    _check_instance(body, BodyParameters, "body")
     offset = as_finite(offset, "centre-of-mass offset")
-    if abs(offset) > 0.1:
-        raise InvalidInputError(f"centre-of-mass offset must be within ±0.1 m of the toe, got {offset} m")
+    if abs(offset) > MAX_COM_OFFSET:
+        raise InvalidInputError(f"centre-of-mass offset must be within ±{MAX_COM_OFFSET:g} m of the toe, got {offset} m")
     theta = np.asarray(params.jump_posture)
     joints = joint_positions(theta, params.lengths)
     phi = np.concatenate(([0.0], np.cumsum(theta)))
@@ -116,6 +143,8 @@ def trunk_com_for_offset(params: MonopodParameters, body: BodyParameters, offset
         return float(sigma0_to_sigma_k(np.average(world, axis=0, weights=body.masses), theta, params.lengths)[0])
 
     a, b = com_x_k(0.0), com_x_k(1.0)
+    if not abs(b - a) > 1e-9:  # BodyParameters keeps the trunk's mass positive, so this is a guard only
+        raise InvalidInputError("the trunk's centre of mass does not move the body's: no distance gives the offset")
     return float((offset - a) / (b - a))
 
 
@@ -168,11 +197,12 @@ class Rig(Monopod):
         actuator: Actuator | None = None,
         settings: Settings | None = None,
     ):
-        if setup is not None and not isinstance(setup, Setup):
-            raise InvalidInputError(f"setup must be a Setup or None, got {setup!r}")
-        delays = as_array(release_delays, (3,), "release delays", 10.0, " s")
-        if np.any(delays < 0):
-            raise InvalidInputError(f"release delays must be non-negative, got {delays.tolist()}")
+        _check_instance(params, MonopodParameters, "params")
+        _check_instance(setup, Setup, "setup", optional=True)
+        _check_instance(body, BodyParameters, "body", optional=True)
+        _check_instance(actuator, Actuator, "actuator", optional=True)
+        _check_instance(settings, Settings, "settings", optional=True)
+        delays = as_array(release_delays, (3,), "release delays", MAX_RELEASE_DELAY, " s", low=0.0)
         self.setup = setup
         self.release_delays = tuple(map(float, delays))
         self.com_offset = None if com_offset is None else as_finite(com_offset, "centre-of-mass offset")
@@ -221,10 +251,7 @@ class Rig(Monopod):
         self.robot = None
         self.robot = load_urdf(self._urdf_text, c)
         for link in range(pybullet.getNumJoints(self.robot, physicsClientId=c)):
-            pybullet.changeDynamics(
-                self.robot, link, linearDamping=0.0, angularDamping=0.0, maxJointVelocity=1000.0,
-                lateralFriction=1.0, restitution=0.0, physicsClientId=c,
-            )  # fmt: skip
+            free_link(self.robot, link, c, 1.0)  # 1.0: the ground's coefficient is the pair's
         for joint, value in enumerate(self.initial):
             pybullet.resetJointState(self.robot, joint, value, 0.0, physicsClientId=c)
             pybullet.setJointMotorControl2(self.robot, joint, pybullet.VELOCITY_CONTROL, force=0.0, physicsClientId=c)
@@ -301,6 +328,9 @@ class Rig(Monopod):
     def run(self, *, record: bool = True, probe=None) -> Trajectory:
         """As :meth:`repro.takuma.simulation.Monopod.run`, with the boards released at
         ``release_delays`` after firing.  A staggered release needs ``record``."""
+        if not isinstance(record, bool) or not (probe is None or callable(probe)):
+            raise InvalidInputError(f"record must be True or False and probe a function or None, got {describe(record)} "
+                                    f"and {describe(probe)}")  # fmt: skip
         if not any(self.release_delays):
             return super().run(record=record, probe=probe)
         if not record:
@@ -392,13 +422,14 @@ def rig_reading(
     tension and one at (almost) none, as :func:`repro.takuma.simulation.force_plate`
     does for its two mounts.  ``body`` and ``settings`` are those of :class:`Rig`
     (default: the book's body and a 1 s run)."""
-    if not isinstance(setup, Setup):
-        raise InvalidInputError(f"setup must be a Setup, got {setup!r}")
-    settings = Settings(duration=1.0) if settings is None else settings
+    _check_instance(params, MonopodParameters, "params")
+    _check_instance(setup, Setup, "setup")
+    _check_instance(body, BodyParameters, "body", optional=True)
+    settings = Settings(duration=1.0) if settings is None else _check_instance(settings, Settings, "settings")
     count = _checked_average(average_over, settings)
     points = as_points(routing_points)
     loaded = _summary(_run_in(params, points, setup, params.tension, settings, body), count)
-    zero = _summary(_run_in(params, points, setup, 1e-12, settings, body), count)
+    zero = _summary(_run_in(params, points, setup, MIN_TENSION, settings, body), count)
     return _reading(loaded, zero)
 
 
@@ -407,14 +438,35 @@ def rig_trace(params: MonopodParameters, routing_points, setup: Setup, *, settin
     gives it for the book's plate): times (s from firing) and the force (Fx, Fy) the toe
     exerts on the rig at each step (N, the paper's convention), the zero run's reading
     at the same step subtracted."""
-    if not isinstance(setup, Setup):
-        raise InvalidInputError(f"setup must be a Setup, got {setup!r}")
-    settings = Settings(duration=1.0) if settings is None else settings
+    _check_instance(params, MonopodParameters, "params")
+    _check_instance(setup, Setup, "setup")
+    settings = Settings(duration=1.0) if settings is None else _check_instance(settings, Settings, "settings")
     points = as_points(routing_points)
     loaded = _run_in(params, points, setup, params.tension, settings, None)
-    zero = _run_in(params, points, setup, 1e-12, settings, None)
+    zero = _run_in(params, points, setup, MIN_TENSION, settings, None)
     push = -(np.asarray(loaded.ground_force) - np.asarray(zero.ground_force))
     return np.asarray(loaded.time), push
+
+
+def _check_task(task, required: set, optional: set) -> None:
+    """A sweep task: a dict with every key of ``required`` and no key beyond ``optional``."""
+    if not isinstance(task, dict):
+        raise InvalidInputError(f"task must be a dict, got {describe(task)}")
+    missing, unknown = required - set(task), set(task) - required - optional
+    if missing or unknown:
+        raise InvalidInputError(f"task lacks the keys {sorted(missing)} or has unknown ones {sorted(map(str, unknown))}")
+
+
+def _task_params(task: dict) -> MonopodParameters:
+    """The parameters a task carries (as :meth:`repro.takuma.model.MonopodParameters.as_dict`
+    writes them), or the paper's."""
+    if "params" not in task:
+        return parameters_or_default(None)
+    values = task["params"]
+    fields = set(MonopodParameters.__dataclass_fields__)
+    if not isinstance(values, dict) or set(values) != fields:
+        raise InvalidInputError(f"task params must be a dict of the keys {sorted(fields)}, got {describe(values)}")
+    return MonopodParameters.from_dict(values)
 
 
 def _reading(loaded: dict, zero: dict) -> Reading:
@@ -433,24 +485,31 @@ def plate_task(task: dict) -> dict:
     :meth:`repro.takuma.model.MonopodParameters.as_dict` writes them).  Returns the raw
     mean force of the rig on the robot over the last 0.2 s of a 1 s run (``raw_fx``,
     ``raw_fz``, world) and the other fields of :class:`Reading`."""
-    params = MonopodParameters.from_dict(task["params"]) if "params" in task else parameters_or_default(None)
+    _check_task(task, {"knee", "hip", "trunk", "foot"}, {"tension", "params"})
+    params = _task_params(task)
     points = routing_points(params, task["knee"], task["hip"])
     settings = Settings(duration=1.0)
-    tension = float(task.get("tension", params.tension))
-    trajectory = _run_in(params, points, Setup(task["trunk"], task["foot"]), tension, settings, None)
+    setup = Setup(task["trunk"], task["foot"])
+    tension = check_tension(task.get("tension", params.tension))
+    trajectory = _run_in(params, points, setup, tension, settings, None)
     return _summary(trajectory, _checked_average(0.2, settings))
 
 
 def setup_table(params=None, setups=SETUPS, **sweep_options) -> pd.DataFrame:
     """Every routing of Tables 2–3 in every set-up of ``setups``: the reading
     (the fields of :class:`Reading`) beside the measured force and both statics'
-    predictions (``paper_fy_n`` is Eq. 2's).  The zero reading of a set-up does not
+    predictions (``paper_fy_n`` is that of Takuma Eq. (2)).  The zero reading of a set-up does not
     depend on the routing (no tension, the same bodies), so it is run once per set-up,
     with the first routing.  ``sweep_options`` go to :func:`repro.common.sweep.run`."""
     params = parameters_or_default(params)
+    if not isinstance(setups, (list, tuple)):
+        raise InvalidInputError(f"setups must be a list or tuple of Setup, got {describe(setups)}")
     setups = tuple(setups)
     if not setups or not all(isinstance(s, Setup) for s in setups):
         raise InvalidInputError("setups must be a non-empty sequence of Setup")
+    # Each set-up is one run per routing and a zero run: at most every distinct set-up once.
+    if len(set(setups)) != len(setups):
+        raise InvalidInputError(f"setups must be distinct, got {[s.name for s in setups]}")
     routings = printed_routings()
     carried = params.as_dict()
     tasks, labels = [], []
@@ -459,7 +518,7 @@ def setup_table(params=None, setups=SETUPS, **sweep_options) -> pd.DataFrame:
             task = {"knee": row.knee.tolist(), "hip": row.hip.tolist(), "trunk": setup.trunk, "foot": setup.foot}
             tasks.append({**task, "params": carried})
             if index == 0:
-                tasks.append({**task, "params": carried, "tension": 1e-12})
+                tasks.append({**task, "params": carried, "tension": MIN_TENSION})
             points = routing_points(params, row.knee, row.hip)
             labels.append(
                 {
@@ -492,12 +551,20 @@ def _rms(a, b) -> float:
 
 def setup_scores(table: pd.DataFrame) -> pd.DataFrame:
     """Per set-up of :func:`setup_table`: RMS (N, over the routings) of the steady ``fy``
-    against Eq. (2)'s prediction, the wire statics' and the measured force, the mean
-    ratio of ``fy`` to Eq. (2)'s, and for how many routings the wire never went slack."""
+    against the prediction of Takuma Eq. (2), the wire statics' and the measured force, the
+    mean ratio of ``fy`` to that of Takuma Eq. (2), and for how many routings the wire never went slack."""
+    if not isinstance(table, pd.DataFrame) or table.empty:
+        raise InvalidInputError(f"table must be a non-empty DataFrame of setup_table, got {describe(table)}")
     required = {"setup", "fy", "paper_fy_n", "wire_fy_n", "measured_fy_n", "slack"}
     missing = required - set(table.columns)
     if missing:
         raise InvalidInputError(f"table lacks the columns {sorted(missing)}")
+    for column in ("fy", "paper_fy_n", "wire_fy_n", "measured_fy_n"):
+        as_array(table[column].to_numpy(), (None,), f"table column {column}", MAX_TOE_FORCE, " N")
+    if not all(isinstance(name, str) for name in table.setup):
+        raise InvalidInputError("table column setup must hold the set-ups' names")
+    if not np.all(table.paper_fy_n.to_numpy(dtype=float) != 0.0):
+        raise InvalidInputError("table column paper_fy_n has a zero: the ratio to Takuma Eq. (2) is undefined there")
     rows = []
     for name, group in table.groupby("setup", sort=False):
         rows.append(
@@ -536,23 +603,56 @@ KNEE_BASELINE = {
 }
 
 
+#: The range of each input of :data:`KNEE_BASELINE`: (lowest, highest, lowest excluded).
+#: Masses follow :data:`repro.takuma.robot.MAX_LINK_MASS` (the legs' scale keeps the
+#: heaviest default leg link, the 15 g thigh, within it), the offset
+#: :data:`MAX_COM_OFFSET`, the friction :data:`repro.takuma.robot.MAX_FRICTION`, the
+#: delays :data:`MAX_RELEASE_DELAY`; a pressure rise or a settling of more than 10 s
+#: is ten times the book's longest run.  ``free_speed_m_s`` may also be ``inf``.
+KNEE_RANGES = {
+    "trunk_mass_g": (0.0, MAX_LINK_MASS * 1e3, True),
+    "leg_mass_scale": (0.0, MAX_LINK_MASS / 0.015, True),
+    "com_offset_mm": (-MAX_COM_OFFSET * 1e3, MAX_COM_OFFSET * 1e3, False),
+    "friction": (0.0, MAX_FRICTION, False),
+    "free_speed_m_s": (0.0, MAX_SCALAR, True),
+    "rise_time_ms": (0.0, 1e4, False),
+    "settle_time_s": (0.0, 10.0, False),
+    **{f"{joint}_delay_ms": (0.0, MAX_RELEASE_DELAY * 1e3, False) for joint in ("hip", "knee", "ankle")},
+}
+
+#: Most jumps one knee sweep runs (both routings): a jump costs about a tenth of a
+#: second here, so 10⁴ are a quarter of an hour; the book's grid runs 486.
+MAX_KNEE_RUNS = 10**4
+
+
 def _knee_inputs(values: dict) -> dict:
     unknown = set(values) - set(KNEE_BASELINE)
     if unknown:
-        raise InvalidInputError(f"unknown knee-travel inputs {sorted(unknown)}; known: {sorted(KNEE_BASELINE)}")
+        raise InvalidInputError(f"unknown knee-travel inputs {sorted(map(str, unknown))}; known: {sorted(KNEE_BASELINE)}")
     merged = {**KNEE_BASELINE, **values}
-    return {key: as_finite(value, key) if value != math.inf else math.inf for key, value in merged.items()}
+    checked = {}
+    for key, value in merged.items():
+        low, high, low_open = KNEE_RANGES[key]
+        if key == "free_speed_m_s" and isinstance(value, (int, float)) and value == math.inf:
+            checked[key] = math.inf
+        else:
+            checked[key] = as_bounded(value, key, low, high, low_open=low_open)
+    return checked
 
 
 def knee_reach(trajectory: Trajectory, distance_mm: float) -> dict:
     """When and in which direction the knee first lies ``distance_mm`` from where it was at
     firing: ``reach_time_s`` and ``reach_angle_deg`` (from vertical, + towards the toe),
     both ``None`` if it never gets that far in the run.  This is the knee's direction
-    for any video frame in which it had travelled the printed distance."""
-    distance = as_finite(distance_mm, "distance_mm") * 1e-3
-    if distance <= 0:
-        raise InvalidInputError(f"distance_mm must be positive, got {distance_mm}")
-    knee = np.asarray(trajectory.knee)
+    for any video frame in which it had travelled the printed distance.  ``distance_mm``
+    lies in (0, 1000] (:data:`repro.takuma.model.MAX_LENGTH`)."""
+    if not (hasattr(trajectory, "time") and hasattr(trajectory, "knee")):
+        raise InvalidInputError(f"trajectory must have the time and knee of a Trajectory, got {describe(trajectory)}")
+    distance = _check_reach(distance_mm, "distance_mm") * 1e-3
+    knee = as_array(trajectory.knee, (None, 2), "trajectory.knee", MAX_SCALAR, " m")
+    as_array(trajectory.time, (len(knee),), "trajectory.time", MAX_SCALAR, " s")
+    if not len(knee):
+        raise InvalidInputError(f"trajectory has {len(knee)} knee positions for {len(trajectory.time)} times")
     move = knee - knee[0]
     reached = np.flatnonzero(np.hypot(move[:, 0], move[:, 1]) >= distance)
     if reached.size == 0:
@@ -561,14 +661,19 @@ def knee_reach(trajectory: Trajectory, distance_mm: float) -> dict:
     return {"reach_time_s": float(trajectory.time[k]), "reach_angle_deg": float(np.degrees(np.arctan2(*move[k])))}
 
 
+def _check_reach(value, name: str) -> float:
+    return as_bounded(value, name, 0.0, MAX_LENGTH * 1e3, " mm", low_open=True)
+
+
 def knee_jump(params: MonopodParameters, routing_points, *, reach_mm: float | None = None, **values) -> tuple[dict, Trajectory]:
     """One jump with the unstated properties ``values`` (keys of :data:`KNEE_BASELINE`,
     the rest at the baseline): the jump metrics
     (:class:`repro.takuma.simulation.JumpMetrics`), with :func:`knee_reach` for
     ``reach_mm`` if given, and the trajectory."""
+    _check_instance(params, MonopodParameters, "params")
     values = _knee_inputs(values)
-    if reach_mm is not None and not as_finite(reach_mm, "reach_mm") > 0:
-        raise InvalidInputError(f"reach_mm must be positive, got {reach_mm}")
+    if reach_mm is not None:
+        reach_mm = _check_reach(reach_mm, "reach_mm")
     default = BodyParameters()
     legs = values["leg_mass_scale"]
     body = replace(
@@ -599,9 +704,10 @@ def knee_task(task: dict) -> dict:
     Σ0, 4×2), optionally ``params`` (as :meth:`repro.takuma.model.MonopodParameters.as_dict`
     writes them), ``reach_mm`` (see :func:`knee_reach`) and any keys of
     :data:`KNEE_BASELINE`.  Returns the jump metrics."""
-    params = MonopodParameters.from_dict(task["params"]) if "params" in task else parameters_or_default(None)
+    _check_task(task, {"points"}, {"params", "reach_mm", *KNEE_BASELINE})
+    params = _task_params(task)
     values = {k: v for k, v in task.items() if k not in ("points", "params", "reach_mm")}
-    return knee_jump(params, np.asarray(task["points"], dtype=float), reach_mm=task.get("reach_mm"), **values)[0]
+    return knee_jump(params, as_points(task["points"]), reach_mm=task.get("reach_mm"), **values)[0]
 
 
 def knee_routings(params=None) -> dict[str, tuple[np.ndarray, float]]:
@@ -632,11 +738,17 @@ def _checked_values(name: str, mapping) -> dict:
     checked = {}
     for key, values in mapping.items():
         values = list(values) if isinstance(values, (list, tuple)) else None
-        if not values:
-            raise InvalidInputError(f"{name}[{key!r}] must be a non-empty list of values")
+        if not values or len(values) > MAX_KNEE_RUNS:
+            raise InvalidInputError(f"{name}[{key!r}] must be a non-empty list of at most {MAX_KNEE_RUNS} values")
+        for value in values:
+            _knee_inputs({key: value})
         checked[key] = [float(v) for v in values]
-        _knee_inputs({key: value for value in checked[key]})
     return checked
+
+
+def _check_runs(combinations: int, routings: int) -> None:
+    if combinations * routings > MAX_KNEE_RUNS:
+        raise InvalidInputError(f"{combinations} combinations × {routings} routings are more than {MAX_KNEE_RUNS} jumps")
 
 
 def knee_variations(params=None, variations: dict | None = None, **sweep_options) -> pd.DataFrame:
@@ -645,6 +757,7 @@ def knee_variations(params=None, variations: dict | None = None, **sweep_options
     value, with the jump metrics and :func:`knee_reach` for the printed travel."""
     params = parameters_or_default(params)
     variations = _checked_values("variations", variations)
+    _check_runs(sum(map(len, variations.values())), 2)
     combos = [{parameter: value} for parameter, values in variations.items() for value in values]
     frame = _run_knee_tasks(params, combos, sweep_options)
     routings = len(knee_routings(params))
@@ -659,6 +772,7 @@ def knee_sweep(params=None, grid: dict | None = None, **sweep_options) -> pd.Dat
     ``combination``, the same robot for both routings)."""
     params = parameters_or_default(params)
     grid = _checked_values("grid", grid)
+    _check_runs(math.prod(map(len, grid.values())), 2)
     keys = list(grid)
     combos = [dict(zip(keys, values)) for values in itertools.product(*(grid[k] for k in keys))]
     frame = _run_knee_tasks(params, combos, sweep_options)
@@ -688,10 +802,23 @@ def knee_matches(frame: pd.DataFrame) -> pd.DataFrame:
     and ``reach_direction_ok``: the direction criterion when the knee first lies the
     printed distance from its start, whatever the time (:func:`knee_reach`); criteria
     :data:`KNEE_PATH_TOLERANCE`, :data:`VERTICAL_DEG`, :data:`HORIZONTAL_DEG`."""
+    if not isinstance(frame, pd.DataFrame):
+        raise InvalidInputError(f"frame must be a DataFrame of knee_variations or knee_sweep, got {describe(frame)}")
     required = {"routing", "knee_path_mm", "knee_path_angle_deg", "printed_knee_path_mm", "reach_angle_deg"}
     missing = required - set(frame.columns)
     if missing:
         raise InvalidInputError(f"frame lacks the columns {sorted(missing)}")
+    if not frame.routing.isin(("designed", "not designed")).all():
+        raise InvalidInputError("frame column routing must hold 'designed' or 'not designed' in every row")
+    # A run that never lifts off or never reaches the distance has NaN there; nothing else may be.
+    for column, unset in (("knee_path_mm", True), ("knee_path_angle_deg", True), ("reach_angle_deg", True),
+                          ("printed_knee_path_mm", False)):  # fmt: skip
+        try:
+            values = frame[column].to_numpy(dtype=float)
+        except (TypeError, ValueError, OverflowError) as exc:
+            raise InvalidInputError(f"frame column {column} must hold numbers") from exc
+        given = values[~np.isnan(values)] if unset else values
+        as_array(given, (None,), f"frame column {column}", MAX_SCALAR)
     out = frame.copy()
     path = out.knee_path_mm.astype(float)
     with np.errstate(invalid="ignore"):

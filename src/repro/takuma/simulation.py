@@ -1,13 +1,17 @@
 """Vertical jumps and the virtual force plate in PyBullet, with the wire as a real tendon.
 
-The wire is not turned into joint torques.  Every step, the positions of the
-four wire points are read from the simulated links, the tension follows from
-the wire's length and the cylinder's state (:func:`wire_tension`), and the
-tension is applied as forces at P0 (trunk), P1 (thigh), P2 (shank) and P3 (foot)
-along the wire's straight segments (:func:`pulley_forces`).  Those forces are
-equal and opposite along each segment, so they put no net force or moment on the
-robot; their generalised forces are the first-principles torques ``T R`` of the
-static model (tests check both).
+Every step, the positions of the four wire points follow from the simulated
+posture, the tension from the wire's length and the cylinder's state
+(:func:`wire_tension`), and the tension acts on the robot in one of two ways
+(``Settings.wire``).  The reference, ``"points"``: forces at P0 (trunk), P1
+(thigh), P2 (shank) and P3 (foot) along the wire's straight segments
+(:func:`pulley_forces`).  Those forces are equal and opposite along each segment,
+so they put no net force or moment on the robot; their generalised forces are the
+first-principles torques ``T R`` of the static model (tests check both).
+``"torques"`` applies those generalised forces directly, as joint torques on hip,
+knee and ankle, in one call per step; the tests show that whole jumps of the two
+agree to round-off.  The chapters' single jumps use the reference, the sweeps of
+:mod:`repro.takuma.experiments` the torques.
 
 Sequence (§2.4): the three boards hold the joints at the jumping posture while
 the robot settles on the ground under gravity (``settle_time``); at t = 0 the
@@ -22,10 +26,10 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from repro.common.bullet import World, configure, load_urdf, pybullet
+from repro.common.bullet import World, configure, free_link, load_urdf, pybullet
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
-from repro.common.validate import MAX_SCALAR, as_array, as_bounded
+from repro.common.validate import MAX_COORDINATE, MAX_SCALAR, MAX_STIFFNESS, as_array, as_bounded, as_count, as_points, describe
 from repro.takuma.model import MonopodParameters, toe_position
 from repro.takuma.robot import BodyParameters, heel_length, pulley_locals, urdf
 from repro.takuma.statics import check_tension
@@ -37,6 +41,38 @@ TRUNK_LINK, THIGH_LINK, SHANK_LINK, FOOT_LINK = 2, 3, 4, 5
 LEG_LINKS = (TRUNK_LINK, THIGH_LINK, SHANK_LINK, FOOT_LINK)
 BASE_JOINTS = (0, 1, 2)
 LEG_JOINTS = (3, 4, 5)
+
+#: Longest run, settle or pressure rise time accepted (s).  A jump is over within
+#: 0.6 s and the force plate reads after 1 s; 10 s leaves room for long landings
+#: while keeping a run at the smallest time step to 10⁶ steps.
+MAX_DURATION = 10.0
+
+#: Smallest time step accepted (s): the convergence study goes down to 1e-4 s;
+#: 1e-5 s is ten times finer, and a 10 s run at it is 10⁶ steps (minutes).
+MIN_TIMESTEP = 1e-5
+
+#: Largest time step accepted (s).  The push of a jump lasts 13–30 ms; beyond
+#: 10 ms it would span one or two steps and the contact would not be resolved.
+MAX_TIMESTEP = 1e-2
+
+#: Largest number of steps of anything counted in steps (``frame_every``).
+MAX_STEPS = 10**6
+
+#: Most contact-solver iterations accepted per step: the book uses 50; beyond
+#: 1000 a step costs milliseconds and the solver has long converged.
+MAX_SOLVER_ITERATIONS = 1000
+
+#: Largest gravity accepted (m/s²): ten times the Earth's; 0 (no gravity) is allowed
+#: for the tests that isolate the wire's torques.
+MAX_GRAVITY = 100.0
+
+#: Highest start of the sole above the ground (m): the base's prismatic joints stop
+#: at ±10 m, and a drop from 1 m already lands at 4.4 m/s.
+MAX_START_HEIGHT = 1.0
+
+#: Longest cylinder stroke accepted (m).  The robot's is 20 mm; the whole wire
+#: path is about 0.3 m long, so no leg motion can use a stroke beyond 1 m.
+MAX_STROKE = 1.0
 
 
 @dataclass(frozen=True)
@@ -67,20 +103,37 @@ class Actuator:
 
     def __post_init__(self):
         check_tension(self.tension)
-        for name in ("stroke", "end_taper", "stop_stiffness", "free_speed"):
-            value = getattr(self, name)
-            if not value > 0 or math.isnan(value):
-                raise InvalidInputError(f"actuator {name} must be positive, got {value}")
-        if not self.rise_time >= 0 or not math.isfinite(self.rise_time):
-            raise InvalidInputError(f"actuator rise_time must be a non-negative number, got {self.rise_time}")
+        _number(self.stroke, "actuator stroke", 0.0, MAX_STROKE, " m", low_open=True)
+        _number(self.end_taper, "actuator end_taper", 0.0, MAX_STROKE, " m", low_open=True)
+        _number(self.stop_stiffness, "actuator stop_stiffness", 0.0, MAX_STIFFNESS, " N/m", low_open=True)
+        _number(self.rise_time, "actuator rise_time", 0.0, MAX_DURATION, " s")
+        if self.free_speed != math.inf:
+            _number(self.free_speed, "actuator free_speed", 0.0, MAX_SCALAR, " m/s (or inf)", low_open=True)
         if self.end_taper >= self.stroke:
             raise InvalidInputError(f"end_taper ({self.end_taper} m) must be shorter than the stroke ({self.stroke} m)")
+
+
+def _number(value, name: str, low: float, high: float, unit: str, *, low_open: bool = False) -> float:
+    """A number (not a boolean) in [``low``, ``high``] (``low_open``: (``low``, ``high``])."""
+    if isinstance(value, (bool, np.bool_)):
+        raise InvalidInputError(f"{name} must be a number, got {value!r}")
+    return as_bounded(value, name, low, high, unit, low_open=low_open)
+
+
+#: How the wire acts on the simulated robot (``Settings.wire``).
+WIRE_MODELS = ("points", "torques")
 
 
 @dataclass(frozen=True)
 class Settings:
     """Numerical settings of a run: times in s, ``gravity`` in m/s², and
-    ``start_height`` (m) of the sole above the ground at the start (0: standing)."""
+    ``start_height`` (m) of the sole above the ground at the start (0: standing).
+
+    ``wire`` is how the tension acts: ``"points"`` (the reference) as forces at
+    P0…P3 along the wire's segments, ``"torques"`` as the same forces' generalised
+    force on the joints, one call per step (faster; the tests show that whole jumps
+    agree to round-off, see ``Monopod._run_joint_torques``).
+    """
 
     timestep: float = 1e-3
     settle_time: float = 0.2
@@ -89,13 +142,20 @@ class Settings:
     frame_every: int = 10
     gravity: float = GRAVITY
     start_height: float = 0.0
+    wire: str = "points"
 
     def __post_init__(self):
-        for name in ("timestep", "duration"):
-            if not getattr(self, name) > 0:
-                raise InvalidInputError(f"{name} must be positive, got {getattr(self, name)}")
-        if not self.settle_time >= 0:
-            raise InvalidInputError(f"settle_time must be non-negative, got {self.settle_time}")
+        _number(self.timestep, "timestep", MIN_TIMESTEP, MAX_TIMESTEP, " s")
+        _number(self.duration, "duration", 0.0, MAX_DURATION, " s", low_open=True)
+        _number(self.settle_time, "settle_time", 0.0, MAX_DURATION, " s")
+        as_count(self.solver_iterations, "solver_iterations", 1, MAX_SOLVER_ITERATIONS)
+        as_count(self.frame_every, "frame_every", 1, MAX_STEPS)
+        _number(self.gravity, "gravity", 0.0, MAX_GRAVITY, " m/s²")
+        _number(self.start_height, "start_height", 0.0, MAX_START_HEIGHT, " m")
+        if self.wire not in WIRE_MODELS:
+            raise InvalidInputError(f"wire must be one of {', '.join(WIRE_MODELS)}, got {self.wire!r}")
+        if self.duration < self.timestep:
+            raise InvalidInputError(f"duration ({self.duration} s) must be at least one timestep ({self.timestep} s)")
 
 
 def wire_tension(length: float, rest_length: float, rod_speed: float, time: float, actuator: Actuator) -> float:
@@ -105,6 +165,18 @@ def wire_tension(length: float, rest_length: float, rod_speed: float, time: floa
     ``rod_speed`` the speed at which the rod is being pulled in (m/s, positive
     while the wire shortens).
     """
+    length = as_bounded(length, "length", 0.0, MAX_COORDINATE, " m")
+    rest_length = as_bounded(rest_length, "rest_length", 0.0, MAX_COORDINATE, " m")
+    rod_speed = as_bounded(rod_speed, "rod_speed", -MAX_SCALAR, MAX_SCALAR, " m/s")
+    time = as_bounded(time, "time", 0.0, MAX_SCALAR, " s")
+    if not isinstance(actuator, Actuator):
+        raise InvalidInputError(f"actuator must be an Actuator, got {describe(actuator)}")
+    return _tension(length, rest_length, rod_speed, time, actuator)
+
+
+def _tension(length: float, rest_length: float, rod_speed: float, time: float, actuator: Actuator) -> float:
+    """:func:`wire_tension` without the checks, for the simulation loop, whose numbers
+    come from PyBullet's state."""
     travel = rest_length - length
     force = actuator.tension
     if actuator.rise_time > 0:
@@ -128,6 +200,13 @@ def pulley_forces(points, tension: float) -> tuple[list, float]:
     two ends towards each other with ``tension``; the result on P0 is −T e1, on Pi
     T (ei − ei+1), on P3 T e3 (ei the unit vector from Pi to Pi−1).
     """
+    points = [tuple(map(float, p)) for p in as_points(points, 4, "points")]
+    tension = as_bounded(tension, "tension", 0.0, MAX_SCALAR, " N")
+    return _segment_forces(points, tension)
+
+
+def _segment_forces(points, tension: float) -> tuple[list, float]:
+    """:func:`pulley_forces` without the checks, for the simulation loop."""
     (x0, z0), (x1, z1), (x2, z2), (x3, z3) = points
     d1x, d1z = x0 - x1, z0 - z1
     d2x, d2z = x1 - x2, z1 - z2
@@ -213,15 +292,23 @@ class Monopod(World):
         settings: Settings | None = None,
         clamped: bool = False,
     ):
+        for name, value, kind in (
+            ("params", params, MonopodParameters),
+            ("body", body, BodyParameters),
+            ("actuator", actuator, Actuator),
+            ("settings", settings, Settings),
+        ):
+            if value is not None and not isinstance(value, kind) or (value is None and name == "params"):
+                raise InvalidInputError(f"{name} must be a {kind.__name__}, got {describe(value)}")
+        if not isinstance(clamped, (bool, np.bool_)):
+            raise InvalidInputError(f"clamped must be true or false, got {describe(clamped)}")
         self.params = params
         self.body = BodyParameters() if body is None else body
         self.actuator = Actuator(tension=params.tension) if actuator is None else actuator
         self.settings = Settings() if settings is None else settings
         self.clamped = clamped
         theta = np.asarray(params.jump_posture, dtype=float)
-        points = np.asarray(routing_points, dtype=float)
-        if points.shape != (4, 2) or not np.all(np.isfinite(points)):
-            raise InvalidInputError(f"routing points must be a finite 4×2 array, got shape {points.shape}")
+        points = as_points(routing_points, 4, "routing points")
         self.locals = [tuple(map(float, p)) for p in pulley_locals(params, points, theta)]
         self.client, self.ground = _take_world()
         self.robot = None
@@ -247,10 +334,7 @@ class Monopod(World):
         pybullet.changeDynamics(self.ground, -1, lateralFriction=self.body.friction, restitution=0.0, physicsClientId=c)
         self.robot = load_urdf(urdf(self.params, self.body), c)
         for link in range(pybullet.getNumJoints(self.robot, physicsClientId=c)):
-            pybullet.changeDynamics(
-                self.robot, link, linearDamping=0.0, angularDamping=0.0, maxJointVelocity=1000.0,
-                lateralFriction=1.0, restitution=0.0, physicsClientId=c,
-            )  # fmt: skip
+            free_link(self.robot, link, c, 1.0)  # 1.0: the ground's coefficient is the pair's
         self.masses = [pybullet.getDynamicsInfo(self.robot, link, physicsClientId=c)[0] for link in LEG_LINKS]
         self.total_mass = float(sum(self.masses))
         self.inertias = [pybullet.getDynamicsInfo(self.robot, link, physicsClientId=c)[2][1] for link in LEG_LINKS]
@@ -292,9 +376,12 @@ class Monopod(World):
         """Fix the foot to the world where it stands (a foot bolted to a load cell);
         returns the constraint, whose force :meth:`weld_force` reads."""
         state = pybullet.getLinkState(self.robot, FOOT_LINK, computeForwardKinematics=1, physicsClientId=self.client)
+        # The parent pivot (0, 0, 0) is in the foot's centre-of-mass frame, so the world
+        # point it is held at is that frame's (state[0], state[1]), not the link frame's
+        # (state[4], state[5]): these coincide on Takuma's foot only.
         self.weld = pybullet.createConstraint(
-            self.robot, FOOT_LINK, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0], [0, 0, 0], state[4],
-            childFrameOrientation=state[5], physicsClientId=self.client,
+            self.robot, FOOT_LINK, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0], [0, 0, 0], state[0],
+            childFrameOrientation=state[1], physicsClientId=self.client,
         )  # fmt: skip
         return self.weld
 
@@ -307,35 +394,68 @@ class Monopod(World):
         """Settle with the boards, fire, and simulate ``duration``; returns the trajectory.
 
         ``probe`` (e.g. :meth:`ground_force` or :meth:`weld_force`) is called every
-        step and its (x, z) result kept in ``ground_force``.
+        step and its (x, z) result kept in ``ground_force``.  ``record=False`` keeps
+        nothing but runs the same physics (a benchmark's run).
+
+        While it runs, the trajectory keeps only the six joint coordinates and
+        velocities of every step (PyBullet's double-precision state) with the tension;
+        the centre of mass, momenta, knee, sole and frames follow from them at the
+        end, in one pass over all steps (``_fill``).
         """
-        c, robot = self.client, self.robot
-        settings, actuator = self.settings, self.actuator
-        step = pybullet.stepSimulation
-        link_states = pybullet.getLinkStates
-        apply_force = pybullet.applyExternalForce
-        world = pybullet.WORLD_FRAME
+        if not isinstance(record, (bool, np.bool_)):
+            raise InvalidInputError(f"record must be true or false, got {describe(record)}")
+        if probe is not None and not callable(probe):
+            raise InvalidInputError(f"probe must be a function of no arguments or None, got {describe(probe)}")
+        if self.client is None:
+            raise InvalidInputError("this Monopod is closed: its world went back to the pool")
+        c, settings = self.client, self.settings
         dt = settings.timestep
         if self.clamped:
             self._hold(BASE_JOINTS, True)
         self._hold(LEG_JOINTS, True)
         for _ in range(int(round(settings.settle_time / dt))):
-            step(physicsClientId=c)
+            pybullet.stepSimulation(physicsClientId=c)
         self._hold(LEG_JOINTS, False)
-        (l0x, l0z), (l1x, l1z), (l2x, l2z), (l3x, l3z) = self.locals
         trajectory = Trajectory()
-        velocity = 1 if record else 0
-        rest_length = None
-        previous_length = None
         steps = int(round(settings.duration / dt))
+        log: list | None = [] if record else None
+        run = self._run_point_forces if settings.wire == "points" else self._run_joint_torques
+        run(trajectory, steps, log, probe)
+        if record:
+            self._fill(trajectory, log)
+        return trajectory
+
+    def _run_point_forces(self, trajectory: Trajectory, steps: int, log: list | None, probe) -> None:
+        """The reference wire: every step, P0…P3 on the simulated links and the tension
+        applied as four point forces (:func:`pulley_forces`).
+
+        The points follow from the six joint coordinates (base x, z, pitch and the
+        leg's joints), which PyBullet keeps in double precision; the link poses that
+        ``getLinkStates`` reports are rounded to single precision (errors of about
+        1e-8 m and 1e-7 rad here), which would put that error into every lever arm.
+        ``getLinkStates`` is still called before the forces are applied: it refreshes
+        the link poses from which ``applyExternalForce`` takes the lever arms.
+        """
+        c, robot, actuator, dt = self.client, self.robot, self.actuator, self.settings.timestep
+        step, apply_force, world = pybullet.stepSimulation, pybullet.applyExternalForce, pybullet.WORLD_FRAME
+        joint_states, link_states = pybullet.getJointStates, pybullet.getLinkStates
+        l1, l2, l3 = self.params.lengths[:3]
+        (l0x, l0z), (l1x, l1z), (l2x, l2z), (l3x, l3z) = self.locals
+        coordinates = list(BASE_JOINTS + LEG_JOINTS)
+        rest_length = previous_length = None
         for k in range(steps + 1):
-            states = link_states(robot, LEG_LINKS, computeLinkVelocity=velocity, computeForwardKinematics=1, physicsClientId=c)
-            frames = []
-            for state in states:
-                position, orientation = state[4], state[5]
-                angle = 2.0 * math.atan2(-orientation[1], orientation[3])
-                frames.append((position[0], position[2], math.cos(angle), math.sin(angle)))
-            (tx, tz, tc, ts), (hx, hz, hc, hs), (kx, kz, kc, ks), (ax, az, ac, as_) = frames
+            states = joint_states(robot, coordinates, c)
+            (x, _, _, _), (z, _, _, _), (pitch, _, _, _), (q1, _, _, _), (q2, _, _, _), (q3, _, _, _) = states
+            # World poses of the link frames: the trunk's at (x, z), each next one a link
+            # length down the previous one's axis (−y of the body frame).
+            tc, ts = math.cos(pitch), math.sin(pitch)
+            hc, hs = math.cos(pitch + q1), math.sin(pitch + q1)
+            kc, ks = math.cos(pitch + q1 + q2), math.sin(pitch + q1 + q2)
+            ac, as_ = math.cos(pitch + q1 + q2 + q3), math.sin(pitch + q1 + q2 + q3)
+            tx, tz = x, z
+            hx, hz = tx + ts * l1, tz - tc * l1
+            kx, kz = hx + hs * l2, hz - hc * l2
+            ax, az = kx + ks * l3, kz - kc * l3
             points = (
                 (tx + tc * l0x - ts * l0z, tz + ts * l0x + tc * l0z),
                 (hx + hc * l1x - hs * l1z, hz + hs * l1x + hc * l1z),
@@ -343,14 +463,17 @@ class Monopod(World):
                 (ax + ac * l3x - as_ * l3z, az + as_ * l3x + ac * l3z),
             )
             time = k * dt
-            forces, length = pulley_forces(points, 1.0)
+            forces, length = _segment_forces(points, 1.0)
             if rest_length is None:
                 rest_length = previous_length = length
             rod_speed = (previous_length - length) / dt
             previous_length = length
-            tension = wire_tension(length, rest_length, rod_speed, time, actuator)
-            if record:
-                self._record(trajectory, k, time, states, frames, tension, probe)
+            tension = _tension(length, rest_length, rod_speed, time, actuator)
+            link_states(robot, LEG_LINKS, computeForwardKinematics=1, physicsClientId=c)
+            if log is not None:
+                log.append((states, tension))
+                if probe is not None:
+                    trajectory.ground_force.append(probe())
             if k == steps:
                 break
             if tension > 0.0:
@@ -359,44 +482,131 @@ class Monopod(World):
                         robot, link, (tension * fx, 0.0, tension * fz), (point[0], 0.0, point[1]), world, physicsClientId=c
                     )
             step(physicsClientId=c)
-        return trajectory
 
-    def _record(self, trajectory: Trajectory, k: int, time: float, states, frames, tension: float, probe) -> None:
-        """Append step ``k`` to ``trajectory``: the whole-body centre of mass, its velocity,
-        the angular momentum about it and the inertia, the knee, the lowest point of the
-        sole, the tension, the probe's reading and, every ``frame_every`` steps, a frame."""
-        masses, total = self.masses, self.total_mass
-        com_x = com_z = vel_x = vel_z = 0.0
-        for mass, state in zip(masses, states):
-            com_x += mass * state[0][0]
-            com_z += mass * state[0][2]
-            vel_x += mass * state[6][0]
-            vel_z += mass * state[6][2]
-        com_x, com_z, vel_x, vel_z = com_x / total, com_z / total, vel_x / total, vel_z / total
-        momentum = inertia = 0.0
-        for mass, link_inertia, state in zip(masses, self.inertias, states):
-            rx, rz = state[0][0] - com_x, state[0][2] - com_z
-            momentum += link_inertia * -state[7][1] + mass * (rx * (state[6][2] - vel_z) - rz * (state[6][0] - vel_x))
-            inertia += link_inertia + mass * (rx * rx + rz * rz)
-        (tx, tz, _, _), (hx, hz, _, _), (kx, kz, _, _), (ax, az, ac, as_) = frames
-        trajectory.angular_momentum.append(momentum)
-        trajectory.inertia.append(inertia)
-        trajectory.time.append(time)
-        trajectory.com.append((com_x, com_z))
-        trajectory.com_velocity.append((vel_x, vel_z))
-        trajectory.knee.append((kx, kz))
+    def _run_joint_torques(self, trajectory: Trajectory, steps: int, log: list | None, probe) -> None:
+        """The same wire applied as its generalised force: every step, the tension's
+        torques on hip, knee and ankle from the three leg joint angles, in one call.
+
+        Which coordinates get a torque: the wire's forces are internal (each segment
+        pulls its two ends towards each other along one line), so their generalised
+        force J^T f on the base coordinates (x, z, pitch) is their net force and net
+        moment, zero.  On leg joint i (hip 1, knee 2, ankle 3) it is the moment about
+        the joint of the forces on the links beyond it, which is that of segment i's
+        pull T e_i on P_i alone (e_i the unit vector from P_i to P_(i−1); each later
+        segment pulls both its ends, on links beyond the joint, along one line):
+        T (P_i − J_i) × e_i, the torques ``T R`` of
+        :func:`repro.takuma.statics.wire_torques`.
+
+        Segment i joins P_(i−1) on link i−1 to P_i on link i, so in link i's frame,
+        with its origin at J_i, it depends on joint i alone: P_i is fixed there and
+        P_(i−1) is the point u_i = P_(i−1) − J_i of link i−1's frame turned by −q_i.
+        The wire's length is the sum of the three segments.  The tests compare whole
+        jumps with ``_run_point_forces``.
+        """
+        c, robot, actuator, dt = self.client, self.robot, self.actuator, self.settings.timestep
+        step, joint_states = pybullet.stepSimulation, pybullet.getJointStates
+        set_torques, torque_control = pybullet.setJointMotorControlArray, pybullet.TORQUE_CONTROL
+        l1, l2, l3 = self.params.lengths[:3]
+        (p0x, p0z), (p1x, p1z), (p2x, p2z), (p3x, p3z) = self.locals
+        # u_i: P_(i−1) from joint i, in link i−1's frame (joint i lies a link length down its −y axis).
+        u1x, u1z, u2x, u2z, u3x, u3z = p0x, p0z + l1, p1x, p1z + l2, p2x, p2z + l3
+        joints = list(LEG_JOINTS)
+        # A recorded run reads the base's coordinates too, in the same call.
+        read = list(BASE_JOINTS + LEG_JOINTS) if log is not None else joints
+        rest_length = previous_length = None
+        for k in range(steps + 1):
+            states = joint_states(robot, read, c)
+            (q1, _, _, _), (q2, _, _, _), (q3, _, _, _) = states[-3:]
+            c1, s1, c2, s2, c3, s3 = math.cos(q1), math.sin(q1), math.cos(q2), math.sin(q2), math.cos(q3), math.sin(q3)
+            # d_i = P_(i−1) − P_i in link i's frame.
+            d1x, d1z = c1 * u1x + s1 * u1z - p1x, c1 * u1z - s1 * u1x - p1z
+            d2x, d2z = c2 * u2x + s2 * u2z - p2x, c2 * u2z - s2 * u2x - p2z
+            d3x, d3z = c3 * u3x + s3 * u3z - p3x, c3 * u3z - s3 * u3x - p3z
+            n1, n2, n3 = math.hypot(d1x, d1z), math.hypot(d2x, d2z), math.hypot(d3x, d3z)
+            if n1 < 1e-9 or n2 < 1e-9 or n3 < 1e-9:
+                raise InvalidInputError("two consecutive wire points coincide: the wire has no direction there")
+            length = n1 + n2 + n3
+            time = k * dt
+            if rest_length is None:
+                rest_length = previous_length = length
+            rod_speed = (previous_length - length) / dt
+            previous_length = length
+            tension = _tension(length, rest_length, rod_speed, time, actuator)
+            if log is not None:
+                log.append((states, tension))
+                if probe is not None:
+                    trajectory.ground_force.append(probe())
+            if k == steps:
+                break
+            if tension > 0.0:
+                torques = (
+                    tension * (p1x * d1z - p1z * d1x) / n1,
+                    tension * (p2x * d2z - p2z * d2x) / n2,
+                    tension * (p3x * d3z - p3z * d3x) / n3,
+                )
+                set_torques(robot, joints, torque_control, forces=torques, physicsClientId=c)
+            step(physicsClientId=c)
+
+    def _fill(self, trajectory: Trajectory, log: list) -> None:
+        """The trajectory's series from the logged joint states and tensions: the
+        whole-body centre of mass, its velocity, the angular momentum about it and the
+        inertia, the knee, the lowest point of the sole, the tension and, every
+        ``frame_every`` steps, a stick-figure frame (joint chain, world x, z).
+
+        Forward kinematics of the planar chain: the trunk frame at the base's (x, z)
+        turned by its pitch, each next frame a link length down the previous one's
+        axis (−y of the body frame), turned by its joint angle; link i's centre of mass
+        at its body-frame point c_i as PyBullet loaded it, moving with the frame's origin
+        and ω_i × (C_i − O_i).
+        """
+        joints = [joint for step, _ in log for joint in step]  # steps × 6 joint states, flat
+        q = np.fromiter((joint[0] for joint in joints), float, len(joints)).reshape(-1, 6)
+        qd = np.fromiter((joint[1] for joint in joints), float, len(joints)).reshape(-1, 6)
+        phi = q[:, 2:3] + np.concatenate((np.zeros((len(q), 1)), np.cumsum(q[:, 3:], axis=1)), axis=1)
+        omega = qd[:, 2:3] + np.concatenate((np.zeros((len(q), 1)), np.cumsum(qd[:, 3:], axis=1)), axis=1)
+        cos, sin = np.cos(phi), np.sin(phi)
+        origin = np.zeros((len(q), 4, 2))
+        origin_velocity = np.zeros((len(q), 4, 2))
+        origin[:, 0] = q[:, :2]
+        origin_velocity[:, 0] = qd[:, :2]
+        for link, length in enumerate(self.params.lengths[:3]):
+            step = np.stack((sin[:, link] * length, -cos[:, link] * length), axis=1)
+            origin[:, link + 1] = origin[:, link] + step
+            turning = omega[:, link : link + 1] * np.stack((-step[:, 1], step[:, 0]), axis=1)
+            origin_velocity[:, link + 1] = origin_velocity[:, link] + turning
+        # The links' centres of mass as loaded (body frame, URDF x, z = model x, y).
+        info = [pybullet.getDynamicsInfo(self.robot, link, physicsClientId=self.client)[3] for link in LEG_LINKS]
+        coms = np.array([(position[0], position[2]) for position in info])
+        arm = np.stack((cos * coms[:, 0] - sin * coms[:, 1], sin * coms[:, 0] + cos * coms[:, 1]), axis=2)
+        centre = origin + arm
+        velocity = origin_velocity + omega[:, :, None] * np.stack((-arm[:, :, 1], arm[:, :, 0]), axis=2)
+        masses, inertias = np.array(self.masses), np.array(self.inertias)
+        com = np.einsum("l,slk->sk", masses, centre) / self.total_mass
+        com_velocity = np.einsum("l,slk->sk", masses, velocity) / self.total_mass
+        r = centre - com[:, None, :]
+        v = velocity - com_velocity[:, None, :]
+        momentum = omega @ inertias + np.einsum("l,sl->s", masses, r[:, :, 0] * v[:, :, 1] - r[:, :, 1] * v[:, :, 0])
+        inertia = inertias.sum() + np.einsum("l,sl->s", masses, (r**2).sum(axis=2))
         # Lowest point of the sole: its toe or heel corner, ``thickness`` below Yk = 0
         # (the foot frame's -x side).
         l4, heel = self.params.lengths[3], heel_length(self.params)
-        toe_x, toe_z = ax + as_ * l4, az - ac * l4
-        heel_z = az + ac * (heel - l4)
-        trajectory.sole_height.append(min(toe_z, heel_z) - as_ * self.body.sole_thickness)
-        trajectory.tension.append(tension)
-        if probe is not None:
-            trajectory.ground_force.append(probe())
-        if k % self.settings.frame_every == 0:
-            trajectory.frames.append(((tx, tz), (hx, hz), (kx, kz), (ax, az), (toe_x, toe_z)))
-            trajectory.frame_times.append(time)
+        ankle, foot_cos, foot_sin = origin[:, 3], cos[:, 3], sin[:, 3]
+        toe = ankle + np.stack((foot_sin * l4, -foot_cos * l4), axis=1)
+        heel_z = ankle[:, 1] + foot_cos * (heel - l4)
+        sole = np.minimum(toe[:, 1], heel_z) - foot_sin * self.body.sole_thickness
+        time = np.arange(len(q)) * self.settings.timestep
+        trajectory.time = time.tolist()
+        trajectory.com = list(map(tuple, com.tolist()))
+        trajectory.com_velocity = list(map(tuple, com_velocity.tolist()))
+        trajectory.knee = list(map(tuple, origin[:, 2].tolist()))
+        trajectory.sole_height = sole.tolist()
+        trajectory.tension = [tension for _, tension in log]
+        trajectory.angular_momentum = momentum.tolist()
+        trajectory.inertia = inertia.tolist()
+        every = self.settings.frame_every
+        chain = np.concatenate((origin, toe[:, None, :]), axis=1)[::every]
+        trajectory.frames = [tuple(map(tuple, frame)) for frame in chain.tolist()]
+        trajectory.frame_times = time[::every].tolist()
 
 
 #: Height (m) the sole must clear for the robot to count as airborne.
@@ -531,7 +741,16 @@ def simulate_jump(params: MonopodParameters, routing_points, **kwargs) -> tuple[
         return metrics(trajectory, robot.total_mass), trajectory
 
 
+#: How the virtual force plate holds the foot (:func:`plate_runs`).
 MOUNTS = ("welded", "resting")
+
+
+def _plate_settings(kwargs: dict) -> Settings:
+    """The settings of a force-plate run: ``kwargs["settings"]``, or a 1 s run."""
+    settings = kwargs.get("settings") or Settings(duration=1.0)
+    if not isinstance(settings, Settings):
+        raise InvalidInputError(f"settings must be a Settings, got {describe(settings)}")
+    return settings
 
 
 def plate_runs(params: MonopodParameters, routing_points, *, mount: str = "welded", **kwargs) -> tuple[Trajectory, Trajectory]:
@@ -546,7 +765,8 @@ def plate_runs(params: MonopodParameters, routing_points, *, mount: str = "welde
     """
     if mount not in MOUNTS:
         raise InvalidInputError(f"mount must be 'welded' or 'resting', got {mount!r}")
-    settings = kwargs.pop("settings", None) or Settings(duration=1.0)
+    settings = _plate_settings(kwargs)
+    kwargs.pop("settings", None)
     actuator = kwargs.pop("actuator", None) or Actuator(tension=params.tension)
     runs = []
     for used in (actuator, replace(actuator, tension=1e-12)):
@@ -567,7 +787,8 @@ def force_plate(
     exerts on the plate in the paper's convention (Σk, which is the world frame with
     the foot flat; Fy < 0 pushes down), averaged over the last ``average_over`` s of
     the run, the zero reading subtracted."""
-    settings = kwargs.get("settings") or Settings(duration=1.0)
+    settings = _plate_settings(kwargs)
+    average_over = as_bounded(average_over, "average_over", 0.0, settings.duration, " s (the run's duration)", low_open=True)
     loaded, zero = plate_runs(params, routing_points, mount=mount, **kwargs)
     count = max(1, int(round(average_over / settings.timestep)))
     readings = [np.mean(np.asarray(run.ground_force[-count:]), axis=0) for run in (loaded, zero)]
@@ -583,6 +804,8 @@ def force_trace(
     the moment the air is supplied) every ``sample_every`` s, and the force (Fx, Fy)
     the toe exerts at each (N, the paper's convention, the zero reading subtracted
     step by step)."""
+    settings = _plate_settings(kwargs)
+    sample_every = as_bounded(sample_every, "sample_every", 0.0, settings.duration, " s (the run's duration)", low_open=True)
     loaded, zero = plate_runs(params, routing_points, mount=mount, **kwargs)
     time = np.asarray(loaded.time)
     every = max(1, int(round(sample_every / (time[1] - time[0]))))

@@ -1,24 +1,24 @@
-"""Tendon statics of the monopod: the paper's Eq. (2) and the wire's virtual work.
+"""Tendon statics of the monopod: Takuma Eq. (2) and the wire's virtual work.
 
 Two models of the joint torques that one wire of tension T exerts when it runs
 P0 (trunk) → P1 (thigh) → P2 (shank) → P3 (foot) over frictionless pins:
 
 ``paper``
-    Takuma Eq. (2), ``τ = ∓T (R1 − R2, R2 − R3, R3)`` with the moment arms
-    ``Ri = (pi − ji) ⊗ ei`` of Eq. (3).  :func:`eq2_torques_as_printed` keeps the
+    Takuma Eq. (2), ``τ = ∓T (ρ1 − ρ2, ρ2 − ρ3, ρ3)`` with the moment arms
+    ``ρi = (pi − ji) ⊗ ei`` of Takuma Eq. (3) (the paper's Ri).  :func:`eq2_torques_as_printed` keeps the
     printed sign; the model named ``paper`` flips it (see :data:`PAPER_SIGN`).
 ``wire``
     First principles: ``Q = −T ∂L/∂θ`` for the wire length L, which is
-    ``T (R1, R2, R3)`` (:func:`wire_torques`).
+    ``T (ρ1, ρ2, ρ3)`` (:func:`wire_torques`).
 
-The two differ by the matrix ``D`` of :func:`difference_matrix`: Eq. (2) gives the
+The two differ by the matrix ``D`` of :func:`difference_matrix`: Takuma Eq. (2) gives the
 generalised forces conjugate to the *absolute* link angles φ = (θ1, θ1+θ2,
-θ1+θ2+θ3), while Eq. (1) uses the *relative* joint angles θ.  Both are derived in
+θ1+θ2+θ3), while Takuma Eq. (1) uses the *relative* joint angles θ.  Both are derived in
 the chapter *The monopod model*.
 
 Sign conventions: torques and moments are counter-clockwise positive; the toe
 force (Fx, Fy) is the force the toe exerts on the ground, in Σk (Fy < 0 pushes
-down), so that ``τ = Jᵀ R F`` (Eq. 1) balances it.
+down), so that ``τ = Jᵀ R F`` (Takuma Eq. (1), R its rotation) balances it.
 """
 
 from __future__ import annotations
@@ -48,11 +48,11 @@ from repro.takuma.model import (
 
 STATICS = ("paper", "wire")
 
-#: Sign that turns Eq. (2) as printed into the model called ``paper``.  As
-#: printed, Eq. (2) makes a wire pulling the heel upwards lift the toe, the
+#: Sign that turns Takuma Eq. (2) as printed into the model called ``paper``.  As
+#: printed, Takuma Eq. (2) makes a wire pulling the heel upwards lift the toe, the
 #: opposite of what the wire does (the sign of its row 3 differs from the
 #: virtual work of the wire, whose row 3 holds no other term).  The paper uses
-#: only the circle radii ``|Ri|``, so the sign changes none of its numbers; the
+#: only the circle radii ``|ρi|``, so the sign changes none of its numbers; the
 #: chapter shows both.
 PAPER_SIGN = -1.0
 
@@ -67,7 +67,7 @@ def check_statics(statics: str) -> str:
 
 
 def difference_matrix() -> np.ndarray:
-    """``D`` with ``D @ (R1, R2, R3) = (R1 − R2, R2 − R3, R3)``, the structure of Eq. (2)."""
+    """``D`` with ``D @ (ρ1, ρ2, ρ3) = (ρ1 − ρ2, ρ2 − ρ3, ρ3)``, the structure of Takuma Eq. (2)."""
     return np.array([[1.0, -1.0, 0.0], [0.0, 1.0, -1.0], [0.0, 0.0, 1.0]])
 
 
@@ -107,10 +107,10 @@ def wire_length(points) -> float:
 
 
 def moment_arms(points, joints) -> np.ndarray:
-    """``Ri = (pi − ji) ⊗ ei`` for i = 1, 2, 3 (Takuma Eq. 3), ``ei`` the unit vector from Pi to Pi−1.
+    """``ρi = (pi − ji) ⊗ ei`` for i = 1, 2, 3 (Takuma Eq. (3), the paper's Ri), ``ei`` the unit vector from Pi to Pi−1.
 
     ``points`` are P0…P3 and ``joints`` J1…J3 (hip, knee, ankle), all in Σ0.
-    ``|Ri|`` is the distance from Ji to the line Pi−1Pi; the sign says on which side
+    ``|ρi|`` is the distance from Ji to the line Pi−1Pi; the sign says on which side
     of Ji the wire passes (positive: the wire's pull on Pi turns the distal links
     counter-clockwise about Ji).
     """
@@ -121,21 +121,21 @@ def moment_arms(points, joints) -> np.ndarray:
 
 
 def eq2_torques_as_printed(points, joints, tension) -> np.ndarray:
-    """Takuma Eq. (2) exactly as printed: ``τ = −T D R``, R from Eq. (3)."""
+    """Takuma Eq. (2) exactly as printed: ``τ = −T D ρ``, ρ from Takuma Eq. (3)."""
     return -check_tension(tension) * difference_matrix() @ moment_arms(points, joints)
 
 
 def paper_torques(points, joints, tension) -> np.ndarray:
-    """The ``paper`` model: Eq. (2) with the sign :data:`PAPER_SIGN` applied, ``τ = T D R``."""
+    """The ``paper`` model: Takuma Eq. (2) with the sign :data:`PAPER_SIGN` applied, ``τ = T D ρ``."""
     return PAPER_SIGN * eq2_torques_as_printed(points, joints, tension)
 
 
 def wire_torques(points, joints, tension) -> np.ndarray:
-    """First-principles generalised forces ``Q = −T ∂L/∂θ = T (R1, R2, R3)``.
+    """First-principles generalised forces ``Q = −T ∂L/∂θ = T (ρ1, ρ2, ρ3)``.
 
     Turning joint i moves only the pulleys distal to it; of the wire only the
     segment Pi−1Pi changes length (the segments beyond move rigidly), at the rate
-    ``∂L/∂θi = −(pi − ji) ⊗ ei = −Ri``.
+    ``∂L/∂θi = −(pi − ji) ⊗ ei = −ρi``.
     """
     return check_tension(tension) * moment_arms(points, joints)
 
@@ -160,10 +160,10 @@ def torques(statics: str, points, joints, tension) -> np.ndarray:
 
 
 def required_moment_arms(force_k, theta, lengths, tension, statics: str) -> np.ndarray:
-    """Signed moment arms (R1, R2, R3) that make the toe push with ``force_k`` (Eq. 4, inverted).
+    """Signed moment arms (ρ1, ρ2, ρ3) that make the toe push with ``force_k`` (Takuma Eq. (4), inverted).
 
-    With ``g = Jᵀ R F / T`` (Eq. 1 divided by T): ``paper`` needs ``D R = g``,
-    i.e. ``R3 = g3, R2 = g2 + g3, R1 = g1 + g2 + g3``; ``wire`` needs ``R = g``.
+    With ``g = Jᵀ R F / T`` (Takuma Eq. (1) divided by T, R its rotation): ``paper`` needs
+    ``D ρ = g``, i.e. ``ρ3 = g3, ρ2 = g2 + g3, ρ1 = g1 + g2 + g3``; ``wire`` needs ``ρ = g``.
     """
     force = as_array(force_k, (2,), "force (Fx, Fy)", MAX_TOE_FORCE, " N")
     theta = as_posture(theta)
@@ -198,7 +198,7 @@ def _check_arms(arms, force, tension: float) -> None:
 
 
 def eq5_rhs(theta, lengths, k: float) -> np.ndarray:
-    """Right-hand side of Takuma Eq. (5), the closed form of Eq. (4) at ξ = π/2."""
+    """Right-hand side of Takuma Eq. (5), the closed form of Takuma Eq. (4) at ξ = π/2."""
     _, t2, t3 = as_posture(theta)
     _, l2, l3, l4 = check_lengths(lengths)
     return as_finite(k, "K") * np.array([l2 * np.cos(t2 + t3) + l3 * np.cos(t3) + l4, l3 * np.cos(t3) + l4, l4])
@@ -229,7 +229,7 @@ class ToeWrench:
 def toe_wrench(tau, theta, lengths) -> ToeWrench:
     """Solve ``τ = Jᵀ R F + (1, 1, 1) M`` for the toe force F (Σk) and contact moment M.
 
-    Eq. (1) has three torques for two force components; a foot standing on the
+    Takuma Eq. (1) has three torques for two force components; a foot standing on the
     ground can also transmit a moment, which enters every joint between the trunk
     and the foot with weight one.  The 3×3 system is square, so every torque
     vector has exactly one wrench.

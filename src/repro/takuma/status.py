@@ -31,7 +31,7 @@ PAPER = "Takuma 2020"
 
 
 def eq2_comparison(params=None) -> dict:
-    """Eq. (2) against the wire's virtual work on every printed routing of Tables 2–3."""
+    """Takuma Eq. (2) against the wire's virtual work on every printed routing of Tables 2–3."""
     params = parameters_or_default(params)
     joints = joint_positions(params.jump_posture, params.lengths)[:3]
     outward_sum = np.triu(np.ones((3, 3)))
@@ -70,34 +70,36 @@ def rms(a, b) -> float:
 
 
 def eq5_entry(params=None) -> Entry:
-    """Eq. (5) follows from Eq. (4) at ξ = π/2: reproduced when sympy simplifies their
+    """Takuma Eq. (5) follows from Takuma Eq. (4) at ξ = π/2: reproduced when sympy simplifies their
     difference to zero."""
     symbolic_ok = all(value == 0 for value in eq4_at_vertical_minus_eq5())
     return Entry(
         PAPER,
-        "Eq. (5) from Eq. (4) at ξ = π/2",
+        "Takuma Eq. (5) from Takuma Eq. (4) at ξ = π/2",
         REPRODUCED if symbolic_ok else INCONSISTENT,
-        "sympy: Eq. (4) − Eq. (5) simplifies to zero" if symbolic_ok else "sympy finds a non-zero difference",
+        "sympy: Takuma Eq. (4) − Takuma Eq. (5) simplifies to zero" if symbolic_ok else "sympy finds a non-zero difference",
         "monopod_model",
         "takuma-eq5",
     )
 
 
 def eq2_entry(params=None) -> Entry:
-    """Eq. (2) against Eq. (1) (:func:`eq2_comparison`): the paper is inconsistent with
-    itself when Eq. (2)'s torques differ from the virtual work of the wire in Eq. (1)'s
-    relative joint angles by more than 1e-9 N·m on a printed routing; the cause tested is
-    that Eq. (2) is written for absolute link angles."""
+    """Takuma Eq. (2) against Takuma Eq. (1) (:func:`eq2_comparison`): the paper is
+    inconsistent with itself when the torques of Takuma Eq. (2) differ from the virtual work
+    of the wire in the relative joint angles of Takuma Eq. (1) by more than 1e-9 N·m on a
+    printed routing; the cause tested is that Takuma Eq. (2) is written for absolute link angles."""
     eq2 = eq2_comparison(params)
     explained = eq2["absolute_angle_residual_nm"] < 1e-9
     return Entry(
         PAPER,
-        "Eq. (2), joint torques of the wire",
+        "Takuma Eq. (2), joint torques of the wire",
         INCONSISTENT if eq2["max_difference_nm"] > 1e-9 else REPRODUCED,
-        f"Eq. (2) and −T ∂L/∂θ in Eq. (1)'s joint angles differ by up to {eq2['max_difference_nm']:.3f} N·m on the paper's "
+        f"Takuma Eq. (2) and −T ∂L/∂θ in the joint angles of Takuma Eq. (1) differ by up to {eq2['max_difference_nm']:.3f} N·m "
+        "on the paper's "
         + (
-            f"routings; summed from each joint outwards Eq. (2) equals them to {eq2['absolute_angle_residual_nm']:.1e} N·m, "
-            "so Eq. (2) holds for absolute link angles"
+            "routings; summed from each joint outwards Takuma Eq. (2) equals them to "
+            f"{eq2['absolute_angle_residual_nm']:.1e} N·m, "
+            "so Takuma Eq. (2) holds for absolute link angles"
             if explained
             else "routings, and the absolute-angle reading does not explain it"
         )
@@ -108,7 +110,7 @@ def eq2_entry(params=None) -> Entry:
 
 
 def table1_entry(params=None) -> Entry:
-    """Table 1 against its own Eq. (5) with the stated parameters: reproduced when every
+    """Table 1 against its own Takuma Eq. (5) with the stated parameters: reproduced when every
     cell rounds to the printed 0.1 mm; otherwise the hypotheses that reproduce every cell
     (:func:`repro.takuma.tables.table1_hypotheses`)."""
     params = parameters_or_default(params)
@@ -124,7 +126,7 @@ def table1_entry(params=None) -> Entry:
         names = ", ".join(h.changes for h in holding) or "none of the hypotheses tried"
         status = INCONSISTENT
         finding = (
-            f"{matched} of {printed.size} cells follow from Eq. (5) with the stated T = {params.tension:g} N; "
+            f"{matched} of {printed.size} cells follow from Takuma Eq. (5) with the stated T = {params.tension:g} N; "
             f"all {printed.size} with: {names}; the C3 column alone needs {low:.3f} N ≤ T ≤ {high:.3f} N"
         )
     return Entry(PAPER, "Table 1, radii of C1–C3", status, finding, "geometric_design", "takuma-table1")
@@ -177,10 +179,10 @@ def design_forces_entry(params=None) -> Entry:
     inside = int(paper.desired_in_range.sum())
     return Entry(
         PAPER,
-        "Tables 2–3, desired forces of the printed routings (Eq. 2)",
+        "Tables 2–3, desired forces of the printed routings (Takuma Eq. (2))",
         REPRODUCED if inside == len(paper) else INCONSISTENT,
-        f"under Eq. (2) the printed routings give Fy within {rms(paper.fy_n, paper.desired_fy_n):.2f} N RMS of the desired "
-        f"force; the desired Fy lies within the range of the 1 cm rounding in {inside} of {len(paper)} rows",
+        f"under Takuma Eq. (2) the printed routings give Fy within {rms(paper.fy_n, paper.desired_fy_n):.2f} N RMS of the "
+        f"desired force; the desired Fy lies within the range of the 1 cm rounding in {inside} of {len(paper)} rows",
         "experiments",
         "takuma-rounding",
     )
@@ -196,7 +198,7 @@ def measured_forces_entry(params=None) -> Entry:
         PAPER,
         "Tables 2–3, measured forces",
         NOT_REPRODUCIBLE,
-        f"the measured Fy lie {rms(forces.paper_fy_n, forces.measured_fy_n):.2f} N RMS from Eq. (2) but "
+        f"the measured Fy lie {rms(forces.paper_fy_n, forces.measured_fy_n):.2f} N RMS from Takuma Eq. (2) but "
         f"{rms(forces.wire_fy_n, forces.measured_fy_n):.2f} N from the wire's statics and "
         f"{rms(plate.plate_welded_fy_n, plate.measured_fy_n):.2f} N from the welded virtual force plate, which reads the "
         f"wire's statics to {rms(plate.plate_welded_fy_n, plate.wire_fy_n):.2f} N; the set-ups the paper's description "
@@ -250,7 +252,7 @@ def wire_design_jump_entry(params=None) -> Entry:
         PAPER,
         "A routing designed with the wire's statics (beyond the paper)",
         BEYOND,
-        f"designed for the paper's jump force with −T ∂L/∂θ instead of Eq. (2), it pushes {wire.push_angle_deg:.1f}° "
+        f"designed for the paper's jump force with −T ∂L/∂θ instead of Takuma Eq. (2), it pushes {wire.push_angle_deg:.1f}° "
         f"from vertical in PyBullet (tolerance {VERTICAL_TOLERANCE_DEG:g}°)",
         "simulation",
         "jump-experiment",
@@ -301,6 +303,6 @@ ENTRIES = (
 
 
 def takuma_entries(params=None) -> list[Entry]:
-    """Status of Takuma 2020's items (Eqs. 1–5, Tables 1–3, Figs. 3, 6, 7, 8)."""
+    """Status of Takuma 2020's items (Takuma Eqs. (1)–(5), Tables 1–3, Figs. 3, 6, 7, 8)."""
     params = parameters_or_default(params)
     return [entry(params) for entry in ENTRIES]

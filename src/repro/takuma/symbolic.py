@@ -6,10 +6,10 @@ import sympy as sp
 
 
 def eq4_at_vertical_minus_eq5() -> sp.Matrix:
-    """Eq. (4) at ξ = π/2 minus Eq. (5), simplified: the zero vector if Eq. (5) follows.
+    """Takuma Eq. (4) at ξ = π/2 minus Takuma Eq. (5), simplified: the zero vector if the latter follows.
 
-    Both sides are written from scratch here: the toe expression under Eq. (1),
-    its Jacobian by differentiation, R as printed, and Eq. (5) as printed.
+    Both sides are written from scratch here: the toe expression under Takuma Eq. (1),
+    its Jacobian by differentiation, its rotation R as printed, and Takuma Eq. (5) as printed.
     """
     t1, t2, t3, l1, l2, l3, l4, k = sp.symbols("theta1 theta2 theta3 l1 l2 l3 l4 K", real=True)
     theta = t1 + t2 + t3
@@ -24,7 +24,7 @@ def eq4_at_vertical_minus_eq5() -> sp.Matrix:
 
 
 def wire_minus_eq2_structure() -> sp.Matrix:
-    """``Mᵀ D − I`` for ``φ = M θ``: zero, i.e. summing Eq. (2)'s rows from joint i
+    """``Mᵀ D − I`` for ``φ = M θ``: zero, i.e. summing the rows of Takuma Eq. (2) from joint i
     outward gives the wire's generalised force of joint i (chapter *The monopod model*)."""
     m = sp.Matrix([[1, 0, 0], [1, 1, 0], [1, 1, 1]])
     d = sp.Matrix([[1, -1, 0], [0, 1, -1], [0, 0, 1]])

@@ -128,9 +128,9 @@ def statics_columns(params: MonopodParameters, points, fields=("fx", "fy", "mome
 def circle_radii(
     fy, params: MonopodParameters, *, tension=None, theta=None, lengths=None, xi=np.pi / 2, statics="paper"
 ) -> np.ndarray:
-    """Radii ``|Ri|`` (m) of C1, C2, C3 for a vertical force ``fy`` (Table 1's recipe).
+    """Radii ``|ρi|`` (m) of C1, C2, C3 for a vertical force ``fy`` (Table 1's recipe).
 
-    ``paper`` follows Eq. (5) (Eq. 4 at ξ = π/2 with K = −F/T and F = Fy, as the
+    ``paper`` follows Takuma Eq. (5) (Takuma Eq. (4) at ξ = π/2 with K = −F/T and F = Fy, as the
     paper's Table 1 does); ``wire`` the first-principles statics.  The keyword
     arguments replace a parameter, for the hypotheses of :func:`table1_hypotheses`.
     """
@@ -189,7 +189,7 @@ def _table1_under(params, printed, **overrides) -> np.ndarray:
 
 
 def table1_hypotheses(params: MonopodParameters | None = None) -> list[Hypothesis]:
-    """Test explanations of the gap between Table 1 and Eq. (5) with the stated parameters.
+    """Test explanations of the gap between Table 1 and Takuma Eq. (5) with the stated parameters.
 
     Each hypothesis frees a few parameters and fits them by least squares to the
     27 printed cells; a hypothesis "holds" when the fit reproduces every cell to
@@ -206,8 +206,8 @@ def table1_hypotheses(params: MonopodParameters | None = None) -> list[Hypothesi
         return np.array([theta0[0], theta0[1] if t2 is None else t2, theta0[2] if t3 is None else t3])
 
     candidates = [
-        ("stated", "nothing: Eq. (5) with the stated parameters", [], lambda x: {}),
-        ("wire statics", "the first-principles statics instead of Eq. (2)", [], lambda x: {"statics": "wire"}),
+        ("stated", "nothing: Takuma Eq. (5) with the stated parameters", [], lambda x: {}),
+        ("wire statics", "the first-principles statics instead of Takuma Eq. (2)", [], lambda x: {"statics": "wire"}),
         ("tension", "T fitted", [params.tension], lambda x: {"tension": x[0]}),
         ("foot length", "l4 fitted", [lengths0[3]], lambda x: {"lengths": np.r_[lengths0[:3], x[0]]}),
         ("direction", "ξ fitted", [np.pi / 2], lambda x: {"xi": x[0]}),
@@ -260,7 +260,7 @@ def table1_hypotheses(params: MonopodParameters | None = None) -> list[Hypothesi
 def c3_tension_interval(params: MonopodParameters | None = None) -> tuple[float, float]:
     """The tensions T for which every printed C3 = ``l4 |Fy| / T`` rounds to the table.
 
-    C3 depends on no angle (row 3 of Eq. 5), so this interval is what the C3
+    C3 depends on no angle (row 3 of Takuma Eq. (5)), so this interval is what the C3
     column alone says about T.  Returns (low, high) in N; empty if low > high.
     """
     params = parameters_or_default(params)
@@ -537,12 +537,12 @@ def rounding_table(params: MonopodParameters | None = None) -> pd.DataFrame:
 
 
 def eq2_vs_wire_sample(params: MonopodParameters | None = None, count: int = 200, seed: int = 0) -> pd.DataFrame:
-    """Eq. (2) against the wire's virtual work at random postures.
+    """Takuma Eq. (2) against the wire's virtual work at random postures.
 
     The routing of the successful jump (Table 2, row 2, as printed) is carried to
     ``count`` postures drawn uniformly from ±π/2 about the jumping posture; for
     each, the torques of both models, the finite-difference check of the wire
-    model, and the residual of the explanation "Eq. (2) summed from each joint
+    model, and the residual of the explanation "Takuma Eq. (2) summed from each joint
     outwards is the wire's torque".
     """
 

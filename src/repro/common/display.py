@@ -1,0 +1,278 @@
+"""Tables and matrices as the book shows them.
+
+A chapter's table is a pandas frame rendered as plain HTML without its integer
+index (:func:`table`), through a pandas ``Styler`` with a fixed ``uuid`` so that
+re-executing the chapter writes the same HTML (nbval compares it).  A matrix is
+typeset as a LaTeX ``bmatrix`` (:func:`matrix`, :func:`matrices`) instead of a
+nested Python list: integral entries as integers, the others with a fixed number
+of decimals, and a negative zero written as 0.
+
+Both return small objects that Jupyter displays through their ``_repr_html_`` /
+``_repr_latex_``; their plain ``repr`` is the text a terminal shows.  This module
+formats only; it computes nothing.
+"""
+
+from __future__ import annotations
+
+import ast
+import re
+from dataclasses import dataclass
+from typing import Mapping
+
+from pandas.api.types import is_float_dtype
+
+from repro.common.errors import InvalidInputError
+from repro.common.validate import MAX_SCALAR, as_array, as_count
+
+#: A Styler uuid becomes part of HTML ids: letters, digits, ``-`` and ``_`` only.
+_UUID = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
+
+#: Most decimals a matrix entry is printed with.
+MAX_DECIMALS = 12
+
+#: The unit suffixes of the library's column names (``desired_fy_n``) and the
+#: unit a header writes for each.
+UNIT_SUFFIXES = {
+    "n": "N", "nm": "N·m", "m": "m", "mm": "mm", "pct": "%", "rad": "rad", "deg": "°",
+    "s": "s", "ms": "ms", "g": "g", "kg": "kg", "mps": "m/s",
+}  # fmt: skip
+#: Unit suffixes of several words (``spin_deg_s``), tried longest first, before :data:`UNIT_SUFFIXES`.
+COMPOUND_SUFFIXES = {
+    "n_per_m": "N/m", "n_per_mm": "N/mm", "nm_per_rad": "N·m/rad",
+    "deg_s": "°/s", "rad_s": "rad/s", "m_s": "m/s", "n_m": "N/m", "n_mm": "N/mm",
+}  # fmt: skip
+
+#: Words of column names written as the papers write them.
+_SYMBOLS = {
+    "fx": "Fx", "fy": "Fy", "xi": "ξ", "cop": "c", "rms": "RMS",
+    "mp": "MP", "pip": "PIP", "dip": "DIP", "sim": "simulated", "qs": "quasi-static",
+}  # fmt: skip
+
+
+@dataclass(frozen=True)
+class Table:
+    """An HTML table (``html``) with its plain-text form (``text``)."""
+
+    html: str
+    text: str
+
+    def _repr_html_(self) -> str:
+        return self.html
+
+    def __repr__(self) -> str:
+        return self.text
+
+
+@dataclass(frozen=True)
+class Matrix:
+    """A display equation (``latex``, without delimiters) showing one or more matrices."""
+
+    latex: str
+
+    def _repr_latex_(self) -> str:
+        return f"$$\n{self.latex}\n$$"
+
+    def __repr__(self) -> str:
+        return self.latex
+
+
+def table(frame, uuid: str, formats: Mapping[str, str] | str | None = None) -> Table:
+    """``frame`` (a pandas DataFrame) as an HTML table without its index.
+
+    ``uuid`` fixes the ids of the HTML (two tables of one page need two uuids);
+    ``formats`` maps a column to a format string (``"{:.1f}"``) or gives one format
+    for every float column; other cells (integers, text) are shown with ``str``.  Missing values
+    show as an en dash.
+
+    >>> import pandas as pd
+    >>> t = table(pd.DataFrame({"force [N]": [1.234]}), "demo", {"force [N]": "{:.1f}"})
+    >>> "1.2" in t.html and "<th" in t.html and "demo" in t.html
+    True
+    """
+    if not isinstance(uuid, str) or not _UUID.fullmatch(uuid):
+        raise InvalidInputError(f"uuid must be letters, digits, '-' or '_' starting with a letter, got {uuid!r}")
+    if not hasattr(frame, "style") or not hasattr(frame, "columns"):
+        raise InvalidInputError(f"frame must be a pandas DataFrame, got {type(frame).__name__}")
+    if isinstance(formats, Mapping):
+        missing = [name for name in formats if name not in frame.columns]
+        if missing:
+            raise InvalidInputError(f"formats names columns the frame does not have: {missing}")
+    elif formats is not None and not isinstance(formats, str):
+        raise InvalidInputError(f"formats must be a mapping, a format string or None, got {type(formats).__name__}")
+    if isinstance(formats, str):
+        formatters = {c: _unsigned_zero(formats) for c in frame.columns if is_float_dtype(frame[c])}
+    else:
+        formatters = {c: _unsigned_zero(f) for c, f in (formats or {}).items()}
+    styler = frame.style.hide(axis="index").set_uuid(uuid)
+    if formatters:
+        styler = styler.format(formatters, na_rep="–")
+    # The plain text shows the same digits as the HTML, not the full precision of the frame.
+    text = frame.copy()
+    for column, formatter in formatters.items():
+        text[column] = [_missing(v) or formatter(v) for v in frame[column]]
+    return Table(styler.to_html(), text.to_string(index=False))
+
+
+def _missing(value) -> str:
+    """An en dash for a missing scalar, else the empty string."""
+    return "–" if value is None or (isinstance(value, float) and value != value) else ""
+
+
+def split_table(frame, uuid: str, key, formats=None, max_columns: int = 8) -> Table:
+    """``frame`` as consecutive tables of at most ``max_columns`` columns each, every
+    one repeating the ``key`` columns (a name or a list of names) that identify a
+    row: a wide frame read in parts instead of scrolled sideways.  The parts get the
+    uuids ``uuid-1``, ``uuid-2``, …; ``formats`` as for :func:`table`.
+    """
+    key = [key] if isinstance(key, str) else list(key)
+    missing = [name for name in key if name not in frame.columns]
+    if missing:
+        raise InvalidInputError(f"key names columns the frame does not have: {missing}")
+    max_columns = as_count(max_columns, "max_columns", len(key) + 1, 1000)
+    rest = [c for c in frame.columns if c not in key]
+    step = max_columns - len(key)
+    parts = [frame[key + rest[i : i + step]] for i in range(0, len(rest), step)] or [frame[key]]
+    shown = []
+    for number, part in enumerate(parts, start=1):
+        own = {c: f for c, f in formats.items() if c in part.columns} if isinstance(formats, Mapping) else formats
+        shown.append(table(part, f"{uuid}-{number}", own))
+    return Table("\n".join(t.html for t in shown), "\n\n".join(t.text for t in shown))
+
+
+def header(name: str) -> str:
+    """A snake_case column name with a unit suffix in words: ``"desired_fy_n"`` →
+    ``"desired Fy [N]"``; a name that is not snake_case is returned as it is.
+
+    >>> header("rms_fy_vs_desired_n"), header("hip_gap_mm"), header("force [N]")
+    ('RMS Fy vs desired [N]', 'hip gap [mm]', 'force [N]')
+    """
+    if not isinstance(name, str) or not re.fullmatch(r"[a-z][a-z0-9]*(_[a-z0-9]+)*", name):
+        return name
+    words = name.split("_")
+    unit = None
+    for size in (3, 2):
+        if len(words) > size and "_".join(words[-size:]) in COMPOUND_SUFFIXES:
+            unit, words = COMPOUND_SUFFIXES["_".join(words[-size:])], words[:-size]
+            break
+    else:
+        unit = UNIT_SUFFIXES.get(words[-1]) if len(words) > 1 else None
+        words = words[:-1] if unit else words
+    text = " ".join(_SYMBOLS.get(w, w) for w in words)
+    return f"{text} [{unit}]" if unit else text
+
+
+def worded(frame, names: Mapping[str, str] | None = None):
+    """``frame`` with its columns renamed: ``names`` first, then :func:`header`."""
+    names = dict(names or {})
+    return frame.rename(columns=lambda c: names.get(c, header(c)))
+
+
+def _unsigned_zero(format_):
+    """A cell formatter (a format string or a callable) that never writes a negative zero."""
+    if isinstance(format_, str):
+
+        def apply(value):
+            return format_.format(value)
+
+    elif callable(format_):
+        apply = format_
+    else:
+        raise InvalidInputError(f"a format must be a format string or a callable, got {type(format_).__name__}")
+
+    def formatted(value):
+        text = apply(value)
+        return text[1:] if text.startswith("-") and re.fullmatch(r"-0(\.0*)?(e[+-]?\d+)?", text) else text
+
+    return formatted
+
+
+def _entry(value: float, decimals: int | None) -> str:
+    if decimals is None:
+        text = repr(int(value)) if float(value).is_integer() else f"{value:g}"
+    else:
+        text = f"{value:.{decimals}f}"
+    # A negative zero (or a negative entry that rounds to zero) is zero.
+    if text.startswith("-") and float(text) == 0.0:
+        text = text[1:]
+    return text
+
+
+def matrix_latex(values, decimals: int | None = None) -> str:
+    r"""The LaTeX ``bmatrix`` of a vector (shown as a column) or a 2-D array.
+
+    ``decimals`` None prints integral entries as integers and others in ``%g``;
+    otherwise every entry gets that many decimals.
+
+    >>> matrix_latex([[1, -0.0], [0.5, 2]])
+    '\\begin{bmatrix} 1 & 0 \\\\ 0.5 & 2 \\end{bmatrix}'
+    """
+    array = as_array(values, None, "values", MAX_SCALAR)
+    if array.ndim == 1:
+        array = array[:, None]
+    if array.ndim != 2 or array.size == 0:
+        raise InvalidInputError(f"values must be a non-empty vector or matrix, got shape {array.shape}")
+    if decimals is not None:
+        decimals = as_count(decimals, "decimals", 0, MAX_DECIMALS)
+    rows = (" & ".join(_entry(v, decimals) for v in row) for row in array)
+    return r"\begin{bmatrix} " + r" \\ ".join(rows) + r" \end{bmatrix}"
+
+
+def matrix_html(values, decimals: int | None = None) -> str:
+    """A matrix for a table cell: the inline TeX of :func:`matrix_latex` in a span of
+    class ``mathjax_process``, which makes the book's MathJax typeset it inside a
+    cell output (it skips outputs otherwise)."""
+    return rf'<span class="mathjax_process">\({matrix_latex(values, decimals)}\)</span>'
+
+
+#: A nested list literal in a text: ``[[1, -1], [0, 2]]`` (also with the minus sign −).
+_NESTED_LIST = re.compile(r"\[\s*\[[-−+0-9.,\s\[\]e]*\]\s*\]")
+
+#: A matrix as the library's messages write it, rows separated by semicolons and entries
+#: by spaces: ``[1 −1; 0 2]`` (two rows at least; - or −).
+_ROWS_MATRIX = re.compile(r"\[\s*[-−+0-9.e]+(?:\s+[-−+0-9.e]+)*(?:\s*;\s*[-−+0-9.e]+(?:\s+[-−+0-9.e]+)*)+\s*\]")
+
+
+def typeset_matrices(text: str, decimals: int | None = None) -> str:
+    """``text`` with every matrix written in it replaced by :func:`matrix_html`: a nested
+    list literal such as ``[[1, -1], [0, 2]]`` or the rows-and-semicolons form the
+    library's messages use, ``[1 −1; 0 2]`` (with ``-`` or ``−``); a literal that is no
+    matrix (ragged rows) stays as written."""
+    if not isinstance(text, str):
+        raise InvalidInputError(f"text must be a string, got {type(text).__name__}")
+
+    def replace(match: re.Match) -> str:
+        try:
+            values = ast.literal_eval(match.group(0).replace("−", "-"))
+            return matrix_html(values, decimals)
+        except (ValueError, SyntaxError, InvalidInputError):
+            return match.group(0)  # not a matrix after all (ragged rows): left as written
+
+    def replace_rows(match: re.Match) -> str:
+        rows = [row.split() for row in match.group(0).strip("[] ").split(";")]
+        try:
+            return matrix_html([[float(v.replace("−", "-")) for v in row] for row in rows], decimals)
+        except (ValueError, InvalidInputError):
+            return match.group(0)  # ragged rows: left as written
+
+    return _ROWS_MATRIX.sub(replace_rows, _NESTED_LIST.sub(replace, text))
+
+
+def matrix(values, name: str = "", decimals: int | None = None, unit: str = "") -> Matrix:
+    r"""A display equation ``name = [values]`` (``unit`` in roman after it).
+
+    >>> matrix([[1, 0], [0, 1]], "I").latex
+    'I = \\begin{bmatrix} 1 & 0 \\\\ 0 & 1 \\end{bmatrix}'
+    """
+    return matrices({name: values}, decimals, unit)
+
+
+def matrices(named: Mapping[str, object], decimals: int | None = None, unit: str = "") -> Matrix:
+    r"""Several matrices side by side in one display equation, each ``name = [values]``.
+
+    A name may be LaTeX (``"J_j"``); an empty name shows the matrix alone.
+    """
+    if not isinstance(named, Mapping) or not named:
+        raise InvalidInputError("named must be a non-empty mapping of names to matrices")
+    suffix = rf"\ \mathrm{{{unit}}}" if unit else ""
+    parts = [(f"{name} = " if name else "") + matrix_latex(values, decimals) + suffix for name, values in named.items()]
+    return Matrix(r", \qquad ".join(parts))

@@ -1,0 +1,127 @@
+"""The book's tables and matrices: no index, fixed ids, no negative zero, bad input refused."""
+
+import numpy as np
+import pandas as pd
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from repro.common import display
+from repro.common.errors import InvalidInputError
+
+
+def test_table_has_no_index_and_fixed_ids():
+    frame = pd.DataFrame({"routing": ["a", "b"], "force [N]": [1.25, -3.0]})
+    first = display.table(frame, "forces", {"force [N]": "{:.1f}"})
+    again = display.table(frame, "forces", {"force [N]": "{:.1f}"})
+    assert first.html == again.html  # re-executing a chapter writes the same HTML
+    assert "T_forces" in first.html
+    assert "-3.0" in first.html and "1.2" in first.html and "1.25" not in first.html
+    # The index is hidden: no row-heading cell holds the integers 0 and 1.
+    assert 'class="row_heading' not in first.html
+    assert first._repr_html_() == first.html
+    assert repr(first).splitlines()[0].split() == ["routing", "force", "[N]"]
+    assert repr(first).splitlines()[1].split() == ["a", "1.2"]  # the text shows the digits the HTML shows
+
+
+def test_table_one_format_for_float_columns_only():
+    frame = pd.DataFrame({"name": ["x"], "value": [2.0], "missing": [np.nan], "count": [4]})
+    html = display.table(frame, "t1", "{:.3f}").html
+    assert "2.000" in html and ">x<" in html and "–" in html
+    assert ">4<" in html and "4.000" not in html  # a count stays an integer
+
+
+@pytest.mark.parametrize("uuid", ["", "1abc", "a b", None])
+def test_table_refuses_bad_uuid(uuid):
+    with pytest.raises(InvalidInputError, match="uuid"):
+        display.table(pd.DataFrame({"a": [1]}), uuid)
+
+
+def test_table_refuses_unknown_format_column_and_non_frame():
+    with pytest.raises(InvalidInputError, match="columns"):
+        display.table(pd.DataFrame({"a": [1]}), "t", {"b": "{:.1f}"})
+    with pytest.raises(InvalidInputError, match="DataFrame"):
+        display.table([[1]], "t")
+
+
+def test_matrix_latex_entries():
+    assert display.matrix_latex([[1.0, -0.0], [0.5, -2.0]]) == r"\begin{bmatrix} 1 & 0 \\ 0.5 & -2 \end{bmatrix}"
+    assert display.matrix_latex([1.0, 2.0]) == r"\begin{bmatrix} 1 \\ 2 \end{bmatrix}"  # a vector is a column
+    assert display.matrix_latex([[-0.00004, 0.13694]], decimals=4) == r"\begin{bmatrix} 0.0000 & 0.1369 \end{bmatrix}"
+
+
+@given(st.lists(st.floats(-1e3, 1e3), min_size=1, max_size=6), st.integers(0, 6))
+def test_matrix_latex_never_prints_a_negative_zero(values, decimals):
+    text = display.matrix_latex(values, decimals)
+    entries = text.removeprefix(r"\begin{bmatrix} ").removesuffix(r" \end{bmatrix}").split(r" \\ ")
+    assert len(entries) == len(values)
+    for entry, value in zip(entries, values):
+        assert not (entry.startswith("-") and float(entry) == 0.0)
+        assert abs(float(entry) - value) <= 0.5 * 10.0**-decimals + 1e-9 * abs(value)
+
+
+def test_matrices_side_by_side_with_unit():
+    shown = display.matrices({"J": [[1, 2]], "R": np.eye(2)}, unit="m")
+    assert shown.latex.startswith(r"J = \begin{bmatrix} 1 & 2 \end{bmatrix}\ \mathrm{m}, \qquad R = ")
+    assert shown._repr_latex_().startswith("$$") and shown._repr_latex_().endswith("$$")
+    assert display.matrix(np.eye(2), "I").latex == r"I = \begin{bmatrix} 1 & 0 \\ 0 & 1 \end{bmatrix}"
+
+
+@pytest.mark.parametrize("values", [[], [[[1.0]]], [[np.nan]], "ab"])
+def test_matrix_refuses_bad_values(values):
+    with pytest.raises(InvalidInputError):
+        display.matrix_latex(values)
+
+
+def test_matrix_refuses_bad_decimals_and_names():
+    with pytest.raises(InvalidInputError, match="decimals"):
+        display.matrix_latex([1.0], decimals=-1)
+    with pytest.raises(InvalidInputError, match="named"):
+        display.matrices({})
+
+
+def test_header_words_and_units():
+    assert display.header("desired_fy_n") == "desired Fy [N]"
+    assert display.header("fy_rel_error_pct") == "Fy rel error [%]"
+    assert display.header("xi_rad") == "ξ [rad]"
+    assert display.header("rows") == "rows"
+    assert display.header("spin_deg_s") == "spin [°/s]"  # a two-word unit
+    assert display.header("free_speed_m_s") == "free speed [m/s]"
+    assert display.header("smallest_tip_stiffness_n_per_m") == "smallest tip stiffness [N/m]"
+    assert display.header("Fy vs desired [N]") == "Fy vs desired [N]"  # already worded
+
+
+def test_worded_renames_with_names_first():
+    frame = display.worded(pd.DataFrame({"xk_m": [0.1], "row": [1]}), {"row": "routing"})
+    assert list(frame.columns) == ["xk [m]", "routing"]
+
+
+def test_split_table_repeats_the_key_and_keeps_every_column():
+    frame = pd.DataFrame({"routing": ["a"], **{f"v{i}": [float(i)] for i in range(10)}})
+    shown = display.split_table(frame, "wide", "routing", "{:.1f}", max_columns=4)
+    assert shown.html.count("<table") == 4  # 10 values, 3 per part
+    assert shown.html.count(">routing<") == 4
+    assert all(f">{i}.0<" in shown.html for i in range(10))
+    assert "T_wide-1" in shown.html and "T_wide-4" in shown.html
+    with pytest.raises(InvalidInputError, match="key"):
+        display.split_table(frame, "wide", "name")
+    with pytest.raises(InvalidInputError, match="max_columns"):
+        display.split_table(frame, "wide", "routing", max_columns=1)
+
+
+def test_typeset_matrices_in_text():
+    text = display.typeset_matrices("P = [[0.5, 0.5], [−0.5, -0.5]]: needs 2I; f = [1, 1]")
+    assert r"\begin{bmatrix} 0.5 & 0.5 \\ -0.5 & -0.5 \end{bmatrix}" in text
+    assert "[[" not in text and text.endswith("f = [1, 1]")  # a plain list is no matrix
+    assert display.typeset_matrices("ragged [[1], [1, 2]]") == "ragged [[1], [1, 2]]"
+    assert display.matrix_html([[1]]).startswith('<span class="mathjax_process">')
+    with pytest.raises(InvalidInputError, match="text"):
+        display.typeset_matrices(None)
+
+
+def test_table_writes_no_negative_zero():
+    frame = pd.DataFrame({"x [N]": [-0.001, -1.0], "y": [-0.0, 2.0]})
+    html = display.table(frame, "zeros", "{:.2f}").html
+    assert "-0.00" not in html and ">0.00<" in html and "-1.00" in html
+    html = display.table(frame, "zeros", {"x [N]": "{:.1f}", "y": lambda v: f"{v:.0f}"}).html
+    assert "-0" not in html.replace("-1.0", "")

@@ -1,0 +1,88 @@
+"""A designed Jacobian as a routing (repro.ozawa.routing): sides, radii, sheaths and the
+series property of Ozawa's Example 5.1 and Ozawa Eq. (62)."""
+
+import json
+
+import numpy as np
+import pytest
+
+from repro.cli import main
+from repro.common.errors import InvalidInputError
+from repro.common.plotting import small_texts
+from repro.ozawa.design import design_tdm
+from repro.ozawa.routing import plot_routing, route
+
+
+def test_a_designed_row():
+    routing = route([-1.976, 1.255, 0.721], base_radius=0.004)
+    (tendon,) = routing.tendons
+    assert tendon.sides == ("+", "-", "-")  # τ = −Jᵀ f: a negative entry turns its joint positively
+    assert np.allclose(tendon.radii, [0.007904, 0.00502, 0.002884], rtol=0, atol=1e-15)
+    assert tendon.sheath == () and tendon.inner_sheaths == () and tendon.anchor_link == 3
+    assert routing.series == "TSTM" and routing.drivable_from_base and routing.series_transmission
+
+
+@pytest.mark.parametrize(
+    "matrix, series",
+    [
+        ([[1, 1, 0, 0, 0], [0, 0, 0, 1, -1]], "STM"),
+        ([[1, 1, 0, 0], [0, -1, 1, 0], [-1, 1, 1, 0]], "CSTM"),
+        ([[1, 1, 0, 0], [1, -1, 1, 0], [-1, 1, 1, 0]], "TSTM"),
+        ([[1, 1, 0, 1], [-1, 1, 1, 0]], "none"),
+    ],
+)
+def test_example_5_1(matrix, series):
+    """Ozawa's Example 5.1 (Ozawa Eq. (30)): J1 STM, J2 CSTM, J3 TSTM, J4 none."""
+    routing = route(matrix)
+    assert routing.series == series
+    assert routing.series_transmission == (series in ("TSTM", "CSTM"))
+
+
+def test_sheaths_of_eq_62():
+    """Ozawa Eq. (62): the second and third tendons skip the first joint, so with the actuators
+    at the base they need a sheath over it (the paper's own remark)."""
+    r = 0.004
+    matrix = [[2 * r, 0, 0, 0], [0, 2 * r, 0, 0], [0, r, r, r], [-r, -2 * r, -r, -r]]
+    routing = route(matrix, base_radius=1.0)
+    assert [t.sheath for t in routing.tendons] == [(), (1,), (1,), ()]
+    assert [t.anchor_link for t in routing.tendons] == [1, 2, 4, 4]
+    assert routing.series == "CSTM" and not routing.drivable_from_base
+
+
+def test_a_gap_inside_a_row_needs_an_inner_sheath():
+    (first, second) = route([[1, 1, 0, 1], [-1, 1, 1, 0]]).tendons
+    assert first.inner_sheaths == (3,) and not first.series_row
+    assert second.inner_sheaths == () and second.series_row
+
+
+def test_the_procedures_design_is_routed():
+    jacobian = design_tdm([{"T": [[1, 0, 0], [1, 1, 0], [1, 1, 1]], "tendons": 4}], seed=3)
+    routing = route(jacobian)
+    assert routing.series == "TSTM"
+    assert all(t.sheath == () for t in routing.tendons)
+
+
+def test_bad_input():
+    with pytest.raises(InvalidInputError, match="acts on no joint"):
+        route([[1, 0], [0, 0]])
+    with pytest.raises(InvalidInputError, match="base radius"):
+        route([1, 2], base_radius=0.0)
+    with pytest.raises(InvalidInputError, match="ragged"):
+        route([[1, 2], [1]])
+
+
+def test_schematic():
+    fig = plot_routing(route([[1, 0, 0, 0], [0, 1, 0, 0], [0, 1, 1, 1], [-1, -2, -1, -1]]))
+    assert len(fig.axes) == 1 and not small_texts(fig)
+
+
+def test_cli(capsys):
+    assert main(["route", "--jacobian", "[-1.976, 1.255, 0.721]", "--base-radius", "0.004", "--json"]) == 0
+    payload = json.loads(capsys.readouterr().out)
+    assert payload["series_property"] == "TSTM"
+    assert payload["tendons"][0]["sides"] == ["+", "-", "-"]
+    assert main(["route", "--jacobian", "[[0, 1], [1, 1]]"]) == 0
+    out = capsys.readouterr().out
+    assert "sheath from the base over [1]" in out
+    assert main(["route", "--jacobian", "[[0, 0]]"]) == 2
+    assert "acts on no joint" in capsys.readouterr().err

@@ -1,0 +1,145 @@
+"""The command line on robot description files: design → force → jump round trips
+through the printed text, the paper's monopod unchanged without --robot, and the
+refusals."""
+
+import json
+import math
+
+import numpy as np
+import pytest
+
+from repro.cli import main
+from repro.common.datafiles import REPOSITORY
+from repro.takuma.data import takuma_parameters
+from repro.takuma.design import construct
+from repro.takuma.tables import table_coordinates
+
+LONG_LEG = str(REPOSITORY / "examples" / "robots" / "long_leg.toml")
+TOE_LEG = str(REPOSITORY / "examples" / "robots" / "toe_leg.toml")
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+@pytest.fixture(scope="module")
+def monopod_file(tmp_path_factory):
+    path = tmp_path_factory.mktemp("robots") / "monopod.toml"
+    assert main(["monopod-file", "--out", str(path)]) == 0
+    return str(path)
+
+
+@pytest.mark.parametrize("statics", ["paper", "wire"])
+def test_design_without_robot_is_todays(capsys, statics):
+    code, out, _ = run(capsys, "design", "--fx", "0.25", "--fy", "-5.8", "--statics", statics)
+    assert code == 0
+    params = takuma_parameters()
+    design = construct(params, (0.25, -5.8), statics=statics)
+    knee, hip = table_coordinates(params, design.points)
+    assert json.loads(out) == {
+        "statics": statics, "fx": 0.25, "fy": -5.8, "tension": 10.0, "knee": knee.tolist(), "hip": hip.tolist(),
+        "radii_mm": (design.radii * 1e3).tolist(), "moment_arms_mm": (design.arms * 1e3).tolist(),
+        "p1_along_t1": float((design.points[1] - design.points[0]) @ design.t1.direction),
+    }  # fmt: skip
+
+
+#: ``repro design --fx 0.25 --fy -5.8`` as printed before robot files existed (commit 44e7be9).
+BEFORE_ROBOT_FILES = {
+    "paper": {"knee": [-0.014152623483474474, 0.09075975048985213], "hip": [-0.026685103323454792, 0.2254967857675788],
+              "radii_mm": [12.373042977288483, 0.49099086551775833, 17.400000000000002], "p1_along_t1": 0.054688453180984926},
+    "wire": {"knee": [-0.007564880616893865, 0.10811070461178754], "hip": [-0.016973137253896733, 0.2299854509528969],
+             "radii_mm": [11.882052111770726, 16.909009134482243, 17.400000000000002], "p1_along_t1": 0.04399585917216961},
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("statics", ["paper", "wire"])
+def test_design_without_robot_prints_what_it_printed_before(capsys, statics):
+    code, out, _ = run(capsys, "design", "--fx", "0.25", "--fy", "-5.8", "--statics", statics)
+    assert code == 0
+    printed = json.loads(out)
+    for key, value in BEFORE_ROBOT_FILES[statics].items():
+        assert np.allclose(printed[key], value, rtol=1e-12, atol=0), key
+
+
+@pytest.mark.parametrize("statics", ["paper", "wire"])
+def test_monopod_file_designs_what_the_paper_monopod_designs(capsys, monopod_file, statics):
+    _, plain, _ = run(capsys, "design", "--fx", "0", "--fy", "-6.8", "--statics", statics)
+    code, out, _ = run(capsys, "design", "--robot", monopod_file, "--fx", "0", "--fy", "-6.8", "--statics", statics)
+    assert code == 0
+    plain, robot = json.loads(plain), json.loads(out)
+    # The default P1 of the two differs by the resolution of chain.default_free (10 µm along t1).
+    assert np.allclose(robot["pulleys"], [plain["hip"], plain["knee"]], rtol=0, atol=2e-5)
+    assert np.allclose(robot["radii_mm"], plain["radii_mm"], rtol=0, atol=1e-9)
+
+
+@pytest.mark.parametrize("robot", ["monopod", LONG_LEG, TOE_LEG])
+@pytest.mark.parametrize("statics", ["paper", "wire"])
+def test_design_output_is_force_input_verbatim(capsys, monopod_file, robot, statics):
+    path = monopod_file if robot == "monopod" else robot
+    request = ("--fx", "0", "--fy", "-6.8") if robot == "monopod" else ("--magnitude", "3", "--xi", repr(math.pi / 2))
+    code, out, err = run(capsys, "design", "--robot", path, *request, "--statics", statics)
+    if code:
+        pytest.fail(err)
+    designed = json.loads(out)
+    # The whole printed design, and its pulleys alone, are both accepted by force.
+    for pulleys in (out, json.dumps(designed["pulleys"])):
+        code, forced, err = run(capsys, "force", "--robot", path, "--pulleys", pulleys, "--statics", statics)
+        assert code == 0, err
+        force = json.loads(forced)
+        assert abs(force["fx"] - designed["fx"]) < 1e-9 and abs(force["fy"] - designed["fy"]) < 1e-9
+        assert abs(force["residual"]) < 1e-9 and force["unbalanced"] < 1e-9
+
+
+def test_design_to_jump_round_trip(capsys):
+    code, out, _ = run(capsys, "design", "--robot", LONG_LEG, "--magnitude", "4", "--xi", repr(math.pi / 2), "--statics", "wire")
+    assert code == 0
+    code, jumped, err = run(capsys, "jump", "--robot", LONG_LEG, "--pulleys", out, "--json")
+    assert code == 0, err
+    metrics = json.loads(jumped)
+    assert set(metrics) == {"lifted_off", "liftoff_time_s", "apex_rise_m", "drift_m", "push_angle_deg", "spin_deg_s",
+                            "knee_path_mm", "knee_path_angle_deg"}  # fmt: skip
+    assert metrics["lifted_off"]
+
+
+def test_jump_on_the_monopod_file_is_the_paper_monopods_jump(capsys, monopod_file):
+    knee, hip = ["-0.01", "0.09"], ["-0.03", "0.23"]
+    _, plain, _ = run(capsys, "jump", "--knee", *knee, "--hip", *hip, "--json")
+    pulleys = json.dumps([[-0.03, 0.23], [-0.01, 0.09]])
+    code, robot, err = run(capsys, "jump", "--robot", monopod_file, "--pulleys", pulleys, "--json")
+    assert code == 0, err
+    plain, robot = json.loads(plain), json.loads(robot)
+    assert plain.keys() == robot.keys()
+    for key in plain:
+        if isinstance(plain[key], float):
+            assert robot[key] == pytest.approx(plain[key], rel=1e-6, abs=1e-9)
+        else:
+            assert robot[key] == plain[key]
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["jump", "--robot", TOE_LEG, "--pulleys", "[[0,0.2],[0,0.1],[0,0.02]]"], "jump simulates a chain of 3 joints"),
+        (["force", "--robot", LONG_LEG, "--pulleys", "[[0, 0.2]]"], "--pulleys must hold 2 [x, y] pairs"),
+        (["force", "--robot", LONG_LEG, "--pulleys", "[[0, 0.2], [0, 5]]"], "beyond ±1 m"),
+        (["force", "--robot", LONG_LEG, "--pulleys", '{"tension": 3}'], "the output of design"),
+        (["force", "--robot", LONG_LEG, "--pulleys", "[[0, 0.2], [0, NaN]]"], "--pulleys must be JSON"),
+        (["force", "--robot", LONG_LEG, "--knee", "0", "0.1", "--hip", "0", "0.2"], "with --robot the pulleys are given as"),
+        (["force", "--pulleys", "[[0, 0.2], [0, 0.1]]"], "--pulleys needs --robot"),
+        (["force", "--robot", LONG_LEG], "force --robot needs --pulleys"),
+        (["design", "--robot", LONG_LEG, "--fx", "0"], "design needs the toe force"),
+        (["design", "--robot", LONG_LEG, "--fx", "0", "--fy", "-3", "--magnitude", "3", "--xi", "1"], "one pair, not both"),
+        (["design", "--robot", "/nonexistent.toml", "--fx", "0", "--fy", "-3"], "cannot read the robot file"),
+        (["design", "--fx", "0", "--fy", "-3", "--free", "0.1"], "--free needs --robot"),
+        (["design", "--robot", LONG_LEG, "--fx", "0", "--fy", "-3", "--free", "0.1", "0.2"], "has 1 free distance"),
+        (["design", "--robot", LONG_LEG, "--fx", "0", "--fy", "-1"], "more than its bracket's reach"),
+        (["jump", "--robot", LONG_LEG, "--pulleys", "[[-0.2, 0.2], [0, 0.1]]"], "more than its bracket's reach"),
+        (["monopod-file", "--out", "/tmp/monopod.txt"], "must end in .toml"),
+    ],
+)
+def test_refusals(capsys, argv, message):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and not out
+    assert message in err and err.count("\n") == 1
