@@ -48,7 +48,7 @@ test: figures lint
 	$(PY) -m pytest --nbval --nbval-current-env -p no:cacheprovider --ignore=book/_build book
 
 bench: $(STAMP)
-	cd benchmarks && ../$(PY) jump_speed.py && ../$(PY) atlas_speed.py && ../$(PY) design_speed.py
+	cd benchmarks && ../$(PY) jump_speed.py && ../$(PY) atlas_speed.py && ../$(PY) design_speed.py && ../$(PY) outcome_maps.py
 
 clean:
 	rm -rf book/_build

@@ -272,14 +272,22 @@ if __name__ == "__main__":
             for model, cost in result["wire"].items()
         ],
     )  # fmt: skip
+    # Two tables of at most five columns: one of nine is wider than the book's text column.
     markdown_table(
         "sweep_speed",
-        ["jumps", "serial [s]", "local cluster [s]", "default [s]", "cluster speed-up", "default speed-up",
-         "cluster speed-up, CPU-time bound", "same results", "load average (1 min)"],
+        ["jumps", "serial [s]", "local cluster [s]", "default [s]", "same results"],
         [
             [row["jumps"], f"{row['serial_s']:.1f}", f"{row['cluster_s']:.1f}", f"{row['default_s']:.1f}",
-             f"{row['cluster_speed_up']:.2f}", f"{row['default_speed_up']:.2f}", f"{row['cluster_cpu_bound_speed_up']:.2f}",
-             "yes" if row["identical"] else "NO", f"{row['load_average_1min']:.1f}"]
+             "yes" if row["identical"] else "NO"]
+            for row in result["sweep"]
+        ],
+    )  # fmt: skip
+    markdown_table(
+        "sweep_speed_up",
+        ["jumps", "cluster speed-up", "default speed-up", "cluster speed-up, CPU-time bound", "load average (1 min)"],
+        [
+            [row["jumps"], f"{row['cluster_speed_up']:.2f}", f"{row['default_speed_up']:.2f}",
+             f"{row['cluster_cpu_bound_speed_up']:.2f}", f"{row['load_average_1min']:.1f}"]
             for row in result["sweep"]
         ],
     )  # fmt: skip

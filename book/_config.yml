@@ -54,7 +54,7 @@ sphinx:
     # py:class targets outside repro are ignored; a reference to repro's own
     # code that does not resolve stays an error.
     nitpick_ignore_regex:
-      - [py:class, "(numpy|pandas|matplotlib|sympy)(\\..+)?"]
+      - [py:class, "(numpy|np|pandas|matplotlib|sympy)(\\..+)?"]
       - [py:class, "(pathlib|argparse|collections\\.abc|typing)\\.[A-Za-z]+"]
     nb_execution_raise_on_error: true
     # The book's own equations are (B1), (B2), ... (book/_ext/book_equations.py),

@@ -404,7 +404,7 @@ def test_the_command_line_refuses_a_tension_below_the_tare_without_a_warning():
                              "--knee", "-0.01", "0.09", "--hip", "-0.03", "0.23"],
                             capture_output=True, text=True, timeout=120)  # fmt: skip
     assert result.returncode == 2 and result.stdout == ""
-    assert result.stderr.count("\n") == 1 and result.stderr.startswith("error: tension must lie in [1e-12, 50] N")
+    assert result.stderr.count("\n") == 1 and "--tension: 5e-324 N is outside [1e-12, 50] N" in result.stderr
     from repro import cli
 
     helps = [action.help for action in cli.build_parser()._subparsers._group_actions[0].choices["force"]._actions]

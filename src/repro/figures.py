@@ -48,6 +48,10 @@ FIGURES = {
 }
 
 
+#: Positions per side of the outcome maps' grids (41 × 41 over ±35 mm: a 1.75 mm step).
+MAP_COUNT = 41
+
+
 def computed_figures(out) -> list:
     """Write the figures that need a simulation or a sweep (the jumps, their
     animations, the map, the robustness study, the atlas) into ``out``; returns the paths."""
@@ -62,7 +66,10 @@ def computed_figures(out) -> list:
         written.append(path)
     jumps = load("takuma2020_jumps.csv").set_index("trial")
     printed = (jumps.loc["successful", "xk_m"], jumps.loc["successful", "yk_m"])
-    save(figure_outcome_map(outcome_map(progress=False), design_knees(), printed), out / "jump_outcome_map.png")
+    save(figure_outcome_map(outcome_map(count=MAP_COUNT, progress=False), design_knees(), printed), out / "jump_outcome_map.png")
+    printed_hip = (jumps.loc["successful", "xh_m"], jumps.loc["successful", "yh_m"])
+    hip_map = outcome_map(pulley="hip", count=MAP_COUNT, progress=False)
+    save(figure_outcome_map(hip_map, printed_knee=printed_hip, pulley="hip"), out / "jump_outcome_map_hip.png")
     save(figure_robustness(robustness(progress=False)), out / "jump_robustness.png")
     save(figure_atlas(atlas(3)), out / "tdm_atlas.png")
     _, grasps = grasp_table()
@@ -73,6 +80,7 @@ def computed_figures(out) -> list:
         out / name
         for name in (
             "jump_outcome_map.png",
+            "jump_outcome_map_hip.png",
             "jump_robustness.png",
             "tdm_atlas.png",
             "finger_grasp.png",

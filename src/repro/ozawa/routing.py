@@ -29,6 +29,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from matplotlib.lines import Line2D
 from matplotlib.patches import Circle
 
 from repro.common.errors import InvalidInputError
@@ -143,7 +144,7 @@ def plot_routing(routing: Routing, title: str | None = None):
     '+') or below it ('-'); sheaths as thick grey bands; the anchor as a dot."""
     tendons = routing.tendons
     n = routing.jacobian.shape[1]
-    fig, ax = subplots(figsize=(min(1.2 + 1.1 * n, 7.3), 0.9 + 0.8 * len(tendons)))
+    fig, ax = subplots(figsize=(min(max(1.2 + 1.1 * n, 4.8), 7.3), 0.9 + 0.8 * len(tendons) + 1.2))
     largest = max(max(t.radii) for t in tendons)
     for row, tendon in enumerate(tendons):
         y = -row
@@ -165,8 +166,15 @@ def plot_routing(routing: Routing, title: str | None = None):
     ax.set_xlim(-0.4, n + 0.9)
     ax.set_ylim(-len(tendons) + 0.4, 0.6)
     ax.set_aspect("equal")
-    ax.set_title(title or f"{routing.series}: pulleys to scale (largest {largest * 1e3:.1f} mm); grey: sheath", fontsize=9)
-    fig.tight_layout()
+    ax.set_title(title or f"{routing.series}: pulleys to scale (largest {largest * 1e3:.1f} mm)", fontsize=9)
+    legend = [
+        Line2D([], [], color=WIRE_COLOUR, lw=1.5, label="tendon (above a pulley: side +, below: side −)"),
+        Line2D([], [], ls="", marker="o", mfc="none", mec="0.3", ms=9, label="joint pulley, radius to scale"),
+        Line2D([], [], color="0.6", lw=7, alpha=0.6, label="sheath over a joint the tendon skips"),
+        Line2D([], [], ls="", marker="o", color=WIRE_COLOUR, label="anchor on the link"),
+    ]
+    fig.legend(handles=legend, loc="lower center", ncol=1, fontsize=9, frameon=False)
+    fig.tight_layout(rect=(0, 0.9 / (0.9 + 0.8 * len(tendons) + 1.2), 1, 1))
     return fig
 
 

@@ -71,7 +71,7 @@ def figure_construction(params: MonopodParameters | None = None, fy: float = -7.
     """Fig. 3: the circles Ci and the tangent lines ti of one construction."""
     params = parameters_or_default(params)
     design = construct(params, (0.0, fy), statics=statics)
-    fig, ax = subplots(figsize=(4.6, 6.4))
+    fig, ax = subplots(figsize=(5.6, 7.4))
     draw_design(ax, design, params)
     ax.set_title(f"Construction, $F_y$ = {fy:g} N, {statics} statics", fontsize=10)
     fig.tight_layout()
@@ -101,7 +101,7 @@ def figure_p1_family(params: MonopodParameters | None = None, fy: float = -6.8, 
     params = parameters_or_default(params)
     reference = construct(params, (0.0, fy), statics=statics)
     s0 = float((reference.points[1] - reference.points[0]) @ reference.t1.direction)
-    fig, ax = subplots(figsize=(4.6, 6.4))
+    fig, ax = subplots(figsize=(5.6, 7.4))
     draw_design(ax, reference, params)
     theta, lengths = reference.theta, params.lengths
     for s in np.linspace(0.5 * s0, 1.5 * s0, count):
@@ -491,14 +491,21 @@ def jump_gif(trajectory, path, title: str = "", routing=None, params: MonopodPar
     save_gif(images, path, 80)
 
 
-def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None) -> Figure:
-    """Push direction and apex height over the knee pulley position, with the lines on
-    which each statics says the geometric condition holds."""
-    xs = np.unique(frame["xk_m"])
-    ys = np.unique(frame["yk_m"])
+def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None, *, pulley: str = "knee") -> Figure:
+    """Push direction and apex height over the position of one pulley (``pulley``, the
+    knee's or the hip's, as :func:`repro.takuma.experiments.outcome_map` made the
+    frame), with the lines on which each statics says the geometric condition holds;
+    ``knees`` marks the constructed knee pulleys (knee map only), ``printed_knee`` the
+    printed position of the pulley that moves."""
+    if pulley not in ("knee", "hip"):
+        raise InvalidInputError(f"pulley must be 'knee' or 'hip', got {pulley!r}")
+    k = "k" if pulley == "knee" else "h"
+    x_name, y_name = f"x{k}_m", f"y{k}_m"
+    xs = np.unique(frame[x_name])
+    ys = np.unique(frame[y_name])
 
     def grid(column):
-        return frame.pivot(index="yk_m", columns="xk_m", values=column).reindex(index=ys, columns=xs).to_numpy()
+        return frame.pivot(index=y_name, columns=x_name, values=column).reindex(index=ys, columns=xs).to_numpy()
 
     fig, axes = subplots(1, 2, figsize=(TEXT_WIDTH_IN, 4.9), sharey=True)
     panels = (
@@ -520,17 +527,18 @@ def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None) -> F
         for model, style in (("paper", "-"), ("wire", "--")):
             ax.contour(xs * 1e3, ys * 1e3, grid(f"{model}_moment_nm"), levels=[0.0], colors="k", linestyles=style, linewidths=1.2)
             ax.contour(xs * 1e3, ys * 1e3, grid(f"{model}_fx_n"), levels=[0.0], colors="w", linestyles=style, linewidths=1.2)
-        if knees:
+        if knees and pulley == "knee":
             for model, marker in (("paper", "o"), ("wire", "s")):
                 ax.plot(*(knees[model] * 1e3), marker, mfc="none", mec="k", ms=9, mew=1.5, label=f"construction, {model}")
         if printed_knee is not None:
             ax.plot(*(np.asarray(printed_knee) * 1e3), "x", color="k", ms=9, mew=2, label="printed, designed")
-        ax.set_xlabel("knee pulley $x_k$ [mm]")
+        ax.set_xlabel(f"{pulley} pulley $x_{k}$ [mm]")
         ax.set_aspect("equal")
-    axes[0].set_ylabel("knee pulley $y_k$ [mm]")
+    axes[0].set_ylabel(f"{pulley} pulley $y_{k}$ [mm]")
     fig.legend(*axes[0].get_legend_handles_labels(), fontsize=9, loc="lower center", ncol=3, frameon=False)
     fig.suptitle(
-        "Hip pulley as designed.  Black: contact moment M = 0; white: $F_x$ = 0\n(solid: paper statics, dashed: wire statics)",
+        f"{'Hip' if pulley == 'knee' else 'Knee'} pulley as designed.  Black: contact moment M = 0; white: $F_x$ = 0\n"
+        "(solid: paper statics, dashed: wire statics)",
         fontsize=9,
     )
     fig.tight_layout(rect=(0, 0.07, 1, 1))

@@ -7,7 +7,7 @@ posture, the tension from the wire's length and the cylinder's state
 (thigh), P2 (shank) and P3 (foot) along the wire's straight segments
 (:func:`pulley_forces`).  Those forces are equal and opposite along each segment,
 so they put no net force or moment on the robot; their generalised forces are the
-first-principles torques ``T R`` of the static model (tests check both).
+first-principles torques ``T ρ`` of the static model (tests check both).
 ``"torques"`` applies those generalised forces directly, as joint torques on hip,
 knee and ankle, in one call per step; the tests show that whole jumps of the two
 agree to round-off.  The chapters' single jumps use the reference, the sweeps of
@@ -494,7 +494,7 @@ class Monopod(World):
         the joint of the forces on the links beyond it, which is that of segment i's
         pull T e_i on P_i alone (e_i the unit vector from P_i to P_(i−1); each later
         segment pulls both its ends, on links beyond the joint, along one line):
-        T (P_i − J_i) × e_i, the torques ``T R`` of
+        T (P_i − J_i) × e_i, the torques ``T ρ`` of
         :func:`repro.takuma.statics.wire_torques`.
 
         Segment i joins P_(i−1) on link i−1 to P_i on link i, so in link i's frame,

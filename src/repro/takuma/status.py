@@ -270,17 +270,17 @@ def force_traces_entry(params=None) -> Entry:
     parts = []
     for _, row in chosen.iterrows():
         points = routing_points(params, row.knee, row.hip)
-        steady = {mount: -float(force_trace(params, points, mount=mount)[1][-1, 0]) for mount in ("welded", "resting")}
-        parts.append(
-            f"desired {row.desired_fx_n:g} N (measured {row.measured_fx_n:g} N): welded plate {steady['welded']:+.2f} N, "
-            f"resting {steady['resting']:+.2f} N"
-        )
+        welded = -float(force_trace(params, points, mount="welded")[1][-1, 0])
+        parts.append(f"desired {row.desired_fx_n:g} N (measured {row.measured_fx_n:g} N): welded plate {welded:+.2f} N")
     return Entry(
         PAPER,
         "Fig. 8, horizontal force over time",
         REGENERATED,
         "the traces are missing from the extraction; simulated, the reaction's horizontal component settles at: "
-        + "; ".join(parts),
+        + "; ".join(parts)
+        + "; a foot resting on the plate runs the rod to its stop within about 20 ms, and what it reads after that is "
+        "set by the contact solver (it changes by more than three times with the time step and solver iterations), "
+        "not by the wire",
         "simulation",
         "takuma-fig8",
     )
