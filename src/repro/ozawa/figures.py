@@ -131,10 +131,13 @@ def _draw_routing(ax, active, passive, springs=None, *, labels: bool = True) -> 
         # A tendon starts on the link before the first joint it acts on (the base for
         # joint 1) and ends on the link after the last.
         start = 0.3 if nonzero[0] == 0 else nonzero[0] + 0.45
-        xs, ys = [start], [np.sign(row[nonzero[0]]) * offset]
+        # Drawn on the side where pulling it turns the joint: τ = −Jᵀf (Ozawa Eq. (3)), so a
+        # negative entry turns the joint counter-clockwise and runs above the pulley (the
+        # links point right), as in repro.ozawa.routing.plot_routing.
+        xs, ys = [start], [-np.sign(row[nonzero[0]]) * offset]
         for j in range(nonzero[0], nonzero[-1] + 1):
             xs.append(j + 1)
-            ys.append(np.sign(row[j]) * (offset + 0.15 * abs(row[j]) / scale) if abs(row[j]) > ENTRY_TOLERANCE else 0.0)
+            ys.append(-np.sign(row[j]) * (offset + 0.15 * abs(row[j]) / scale) if abs(row[j]) > ENTRY_TOLERANCE else 0.0)
         xs.append(nonzero[-1] + 1.45)
         ys.append(ys[-1])
         colour = ACTIVE_COLOUR if is_active else PASSIVE_COLOUR
@@ -163,7 +166,8 @@ def routing_legend_handles() -> list:
         Line2D([], [], ls="none", marker="o", mfc="white", mec=LINK_COLOUR, mew=1.5, ms=9, label="joint pulley"),
         Line2D([], [], ls="none", marker="o", color="0.3", ms=3.5, label="tendon end (anchored on the link)"),
         Line2D([], [], ls="none", marker="x", color="0.3", ms=7, mew=1.6, label="tendon crosses the link"),
-        Line2D([], [], **blank, label="above the pulley: entry > 0; below: entry < 0"),
+        Line2D([], [], **blank, label="above the pulley: entry < 0; below: entry > 0"),
+        Line2D([], [], **blank, label="(τ = −Jᵀf: pulling turns the joint to its side)"),
         Line2D([], [], **blank, label="distance from the axis grows with |entry| (radius)"),
         Line2D([], [], **blank, label="on the axis: entry 0 (passes the joint)"),
     ]
@@ -174,7 +178,8 @@ def figure_routing(active, passive, title: str = "", springs=None) -> Figure:
 
     Joints are pulleys on a line, the base (hatched) on the left.  Each tendon is a
     horizontal track: where its entry for a joint is nonzero it passes that pulley
-    above (positive) or below (negative), the size of the entry setting how far
+    above (negative entry: pulling turns the joint counter-clockwise, since
+    τ = −Jᵀf) or below (positive), the size of the entry setting how far
     from the joint's centre (the pulley radius, with a small offset per tendon so
     that tracks stay apart); it runs from the link before the first joint it acts
     on (the base for joint 1) to the link after its last one, and passes on the

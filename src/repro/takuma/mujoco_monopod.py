@@ -58,6 +58,7 @@ import numpy as np
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
 from repro.common.validate import as_bounded
+from repro.takuma import simulation
 from repro.takuma.model import MIN_TENSION, MonopodParameters, toe_position
 from repro.takuma.robot import JOINT_LIMITS, BodyParameters, heel_length, link_coms, pulley_locals, trunk_com_distance
 from repro.takuma.simulation import MOUNTS, Actuator, JumpMetrics, Settings, Trajectory, metrics, wire_tension
@@ -376,9 +377,7 @@ def simulate_jump_with(engine: str, params: MonopodParameters, routing_points, *
         raise InvalidInputError(f"engine must be one of {ENGINES}, got {engine!r}")
     if engine == "mujoco":
         return simulate_jump(params, routing_points, **kwargs)
-    from repro.takuma.simulation import simulate_jump as bullet_jump
-
-    return bullet_jump(params, routing_points, **kwargs)
+    return simulation.simulate_jump(params, routing_points, **kwargs)
 
 
 def plate_runs(params: MonopodParameters, routing_points, *, mount: str = "welded", **kwargs) -> tuple[Trajectory, Trajectory]:

@@ -30,7 +30,7 @@ from repro.common.bullet import World, configure, free_link, load_urdf, pybullet
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
 from repro.common.validate import MAX_COORDINATE, MAX_SCALAR, MAX_STIFFNESS, as_array, as_bounded, as_count, as_points, describe
-from repro.takuma.model import MonopodParameters, toe_position
+from repro.takuma.model import MIN_TENSION, MonopodParameters, toe_position
 from repro.takuma.robot import BodyParameters, heel_length, pulley_locals, urdf
 from repro.takuma.statics import check_tension
 
@@ -769,7 +769,7 @@ def plate_runs(params: MonopodParameters, routing_points, *, mount: str = "welde
     kwargs.pop("settings", None)
     actuator = kwargs.pop("actuator", None) or Actuator(tension=params.tension)
     runs = []
-    for used in (actuator, replace(actuator, tension=1e-12)):
+    for used in (actuator, replace(actuator, tension=MIN_TENSION)):
         with Monopod(params, routing_points, clamped=True, settings=settings, actuator=used, **kwargs) as robot:
             # Either probe reads the force on the foot: the weld's, or the ground contacts'.
             if mount == "welded":
