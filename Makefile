@@ -4,7 +4,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
-.PHONY: setup figures notebooks book check-book determinism test lint bench clean
+.PHONY: setup figures notebooks book render check-book determinism test lint bench clean
 
 setup: $(STAMP)
 
@@ -25,6 +25,10 @@ notebooks: figures
 # -W: a Sphinx warning fails the build; -n: nitpicky references; --keep-going: list them all.
 # execute.raise_on_error in book/_config.yml makes a notebook that raises fail it too.
 book: figures
+	$(MAKE) render
+
+# The build alone, on the figures/ already there (.ci/run runs it beside `make test`).
+render: $(STAMP)
 	$(VENV)/bin/jupyter-book build book --all -W -n --keep-going
 
 # Open every page in headless Chromium (Debian's package, installed when missing).
