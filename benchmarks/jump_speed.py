@@ -17,15 +17,18 @@ time the process waited for a core.
   :class:`repro.takuma.simulation.Settings`: a whole run without recording, split into
   the time spent inside ``stepSimulation`` (the bare step: same motion, same
   contacts) and the rest of the loop;
-* complete jumps per second on one core (building the world, 0.2 s settle, 0.6 s
-  run, recording, metrics), for both wire models;
+* complete jumps per second on one core, for both wire models: a lone jump (building
+  the world, 0.2 s settle, 0.6 s run, recording, metrics) and a jump of a sweep
+  (:func:`repro.takuma.simulation.jump_metrics`: the settled state of the sweep's
+  first jump restored instead of the build and the settle);
 * sweeps of 20…800 jumps (:func:`repro.common.sweep.run`, no cache): serially, on the
-  local cluster forced (``serial=False``) and as the default chooses, with the
-  results compared; wall clock, and the CPU seconds of the calling process and of
-  the workers, whose sum over two cores bounds the cluster's wall time on two
-  otherwise idle cores;
-* what a local two-worker cluster costs to start, to run its first task and to close,
-  with forked workers (the default here) and with spawned ones (Dask's default).
+  local pool forced (``serial=False``), as the default chooses, and on a local Dask
+  cluster of two forked workers (through ``address``, its start and close
+  included), with the results compared; wall clock, and the CPU seconds of the
+  calling process and of the workers, whose sum over two cores bounds the pool's
+  wall time on two otherwise idle cores;
+* what the local pool and a local Dask cluster (forked workers, and spawned ones,
+  Dask's default) cost to start, to run a first jump on each worker and to close.
 """
 
 from __future__ import annotations
@@ -39,7 +42,7 @@ from importlib.metadata import version
 from repro.common import sweep
 from repro.common.bullet import pybullet
 from repro.takuma.data import takuma_parameters
-from repro.takuma.simulation import WIRE_MODELS, Monopod, Settings, simulate_jump
+from repro.takuma.simulation import WIRE_MODELS, Monopod, Settings, jump_metrics, metrics
 from repro.takuma.tables import routing_points
 
 REPEATS = 5
@@ -132,65 +135,128 @@ def sweep_tasks(count: int) -> list[dict]:
     return [{"knee": [-0.01, round(0.06 + 0.06 * i / count, 9)], "hip": [-0.03, 0.23]} for i in range(count)]
 
 
+def lone_jump(params, points, settings: Settings) -> None:
+    """A jump in a world built and settled for it alone."""
+    with Monopod(params, points, settings=settings) as robot:
+        metrics(robot.run(), robot.total_mass)
+
+
+def local_dask_cluster(method: str = "fork"):
+    """A local Dask cluster of two one-thread workers started with ``method``, its
+    profiler off, and a client of it."""
+    import dask
+    from dask.distributed import Client, LocalCluster
+
+    settings = {"distributed.worker.multiprocessing-method": method, "distributed.worker.profile.enabled": False}
+    with dask.config.set(settings):
+        cluster = LocalCluster(
+            n_workers=2, threads_per_worker=1, processes=True, dashboard_address="127.0.0.1:0",
+            worker_dashboard_address=None, silence_logs=40,
+        )  # fmt: skip
+    return cluster, Client(cluster)
+
+
+def sweep_on_local_dask(tasks: list[dict]) -> list[dict]:
+    """The sweep on a local Dask cluster started for it and closed after."""
+    cluster, client = local_dask_cluster()
+    try:
+        return sweep.run(JUMP, tasks, cache_dir=None, address=cluster.scheduler_address, progress=False)
+    finally:
+        client.close()
+        cluster.close()
+
+
+#: How a sweep is run: serially, on the local pool forced, as the default chooses,
+#: and on a local Dask cluster.
+MODES = {
+    "serial": lambda tasks: sweep.run(JUMP, tasks, cache_dir=None, serial=True, progress=False),
+    "pool": lambda tasks: sweep.run(JUMP, tasks, cache_dir=None, serial=False, workers=2, progress=False),
+    "default": lambda tasks: sweep.run(JUMP, tasks, cache_dir=None, workers=2, progress=False),
+    "dask": sweep_on_local_dask,
+}
+
+
 def sweep_scaling() -> list[dict]:
     rows = []
     for count in SWEEP_SIZES:
         tasks = sweep_tasks(count)
         walls, cpu, workers, results = {}, {}, {}, {}
-        for mode, serial in (("serial", True), ("cluster", False), ("default", None)):
+        for mode, evaluate in MODES.items():
             start, start_cpu, start_children = time.perf_counter(), time.process_time(), children_cpu()
-            results[mode] = sweep.run(JUMP, tasks, cache_dir=None, serial=serial, workers=2, progress=False)
+            results[mode] = evaluate(tasks)
             walls[mode] = time.perf_counter() - start
             cpu[mode] = time.process_time() - start_cpu
             workers[mode] = children_cpu() - start_children
-        rows.append(
+        row = {"jumps": count}
+        row.update({f"{mode}_s": walls[mode] for mode in MODES})
+        row.update({f"{mode}_speed_up": walls["serial"] / walls[mode] for mode in MODES if mode != "serial"})
+        row.update(
             {
-                "jumps": count,
-                "serial_s": walls["serial"],
-                "cluster_s": walls["cluster"],
-                "default_s": walls["default"],
                 "serial_jumps_per_s": count / walls["serial"],
-                "cluster_jumps_per_s": count / walls["cluster"],
-                "cluster_speed_up": walls["serial"] / walls["cluster"],
-                "default_speed_up": walls["serial"] / walls["default"],
+                "serial_jumps_per_cpu_s": count / cpu["serial"],
                 "serial_cpu_s": cpu["serial"],
-                "cluster_main_cpu_s": cpu["cluster"],
-                "cluster_workers_cpu_s": workers["cluster"],
-                # With the two cores to themselves, the cluster's processes could not finish
+                "pool_main_cpu_s": cpu["pool"],
+                "pool_workers_cpu_s": workers["pool"],
+                # With the two cores to themselves, the pool's processes could not finish
                 # sooner than their CPU seconds shared over two cores.
-                "cluster_cpu_bound_speed_up": cpu["serial"] / ((cpu["cluster"] + workers["cluster"]) / 2),
-                "identical": results["cluster"] == results["serial"] == results["default"],
+                "pool_cpu_bound_speed_up": cpu["serial"] / ((cpu["pool"] + workers["pool"]) / 2),
+                "identical": all(results[mode] == results["serial"] for mode in MODES),
                 "load_average_1min": os.getloadavg()[0],
             }
         )
-        print(json.dumps(rows[-1]), flush=True)
+        rows.append(row)
+        print(json.dumps(row), flush=True)
     return rows
 
 
-def cluster_overhead(method: str) -> dict:
-    """Seconds to start a two-worker local cluster with ``method`` workers, to run one
-    jump on each worker (imports and world creation included) and to close it."""
-    import dask
-    from dask.distributed import Client, LocalCluster
+def pool_overhead() -> dict:
+    """Seconds to start the local pool of two forked processes, to run one jump on each
+    and to close it."""
+    import multiprocessing
+    from concurrent.futures import ProcessPoolExecutor
 
     task = sweep_tasks(1)
-    settings = {"distributed.worker.multiprocessing-method": method, "distributed.worker.profile.enabled": False}
-    with dask.config.set(settings):
-        start = time.perf_counter()
-        cluster = LocalCluster(
-            n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-            worker_dashboard_address=None, silence_logs=40,
-        )  # fmt: skip
-        client = Client(cluster)
-        started = time.perf_counter()
-        workers = list(client.scheduler_info()["workers"])
-        futures = [client.submit(sweep._evaluate_batch, JUMP, task, workers=[w], pure=False) for w in workers]
-        client.gather(futures)
-        first = time.perf_counter()
-        client.close()
-        cluster.close()
-        closed = time.perf_counter()
+    sweep._resolve(JUMP)  # imported before the workers fork, as sweep.run does
+    start = time.perf_counter()
+    pool = ProcessPoolExecutor(2, mp_context=multiprocessing.get_context("fork"))
+    started = time.perf_counter()
+    for future in [pool.submit(sweep._evaluate_batch, JUMP, task) for _ in range(2)]:
+        future.result()
+    first = time.perf_counter()
+    pool.shutdown(wait=True)
+    closed = time.perf_counter()
     return {"start_s": started - start, "first_task_s": first - started, "close_s": closed - first, "total_s": closed - start}
+
+
+def cluster_overhead(method: str) -> dict:
+    """Seconds to start a two-worker local Dask cluster with ``method`` workers, to run
+    one jump on each worker (imports and world creation included) and to close it."""
+    task = sweep_tasks(1)
+    start = time.perf_counter()
+    cluster, client = local_dask_cluster(method)
+    started = time.perf_counter()
+    workers = list(client.scheduler_info()["workers"])
+    futures = [client.submit(sweep._evaluate_batch, JUMP, task, workers=[w], pure=False) for w in workers]
+    client.gather(futures)
+    first = time.perf_counter()
+    client.close()
+    cluster.close()
+    closed = time.perf_counter()
+    return {"start_s": started - start, "first_task_s": first - started, "close_s": closed - first, "total_s": closed - start}
+
+
+def jump_rates(params, points, clock) -> dict:
+    """Jumps per second of ``clock`` on one core, per wire model: a lone jump, and a jump
+    of a sweep (its world settled by the sweep's first jump)."""
+    rates = {}
+    for model in WIRE_MODELS:
+        settings = Settings(wire=model)
+        jump_metrics(params, points, settings=settings)
+        rates[model] = {
+            "lone": 1.0 / best(lambda: lone_jump(params, points, settings), clock=clock),
+            "sweep": 1.0 / best(lambda: jump_metrics(params, points, settings=settings), clock=clock),
+        }
+    return rates
 
 
 def main() -> dict:
@@ -198,12 +264,8 @@ def main() -> dict:
     points = routing_points(params, (-0.01, 0.09), (-0.03, 0.23))
     load_before = os.getloadavg()[0]
     wire = {model: wire_cost(params, points, model) for model in WIRE_MODELS}
-    jumps = {model: 1.0 / best(lambda: simulate_jump(params, points, settings=Settings(wire=model))) for model in WIRE_MODELS}
-    jumps_wall = {
-        model: 1.0 / best(lambda: simulate_jump(params, points, settings=Settings(wire=model)), clock=time.perf_counter)
-        for model in WIRE_MODELS
-    }
-    overhead = {method: cluster_overhead(method) for method in ("fork", "spawn")}
+    rates, rates_wall = jump_rates(params, points, CLOCK), jump_rates(params, points, time.perf_counter)
+    overhead = {"pool": pool_overhead(), **{f"dask_{method}": cluster_overhead(method) for method in ("fork", "spawn")}}
     scaling = sweep_scaling()
     return {
         "machine": {
@@ -217,18 +279,23 @@ def main() -> dict:
         },
         "wire": wire,
         "torques_over_points_wire_cost": wire["torques"]["wire_per_step_us"] / wire["points"]["wire_per_step_us"],
-        "jumps_per_second_one_core": jumps,
-        "jumps_per_wall_second_one_core": jumps_wall,
+        "jumps_per_second_one_core": rates,
+        "jumps_per_wall_second_one_core": rates_wall,
         "sweep_wire": "torques",
-        "cluster_overhead_s": overhead,
+        "overhead_s": overhead,
         "sweep": scaling,
-        "min_cluster_seconds": sweep.MIN_CLUSTER_SECONDS,
+        "min_pool_seconds": sweep.MIN_POOL_SECONDS,
         "goals": {
             "jumps_per_second_per_core": 50,
             "wire_overhead_ratio_at_most": 0.25,
-            "cluster_speed_up_at_least_400_jumps": 1.7,
+            "speed_up_at_least_400_jumps": 1.7,
         },
     }
+
+
+#: Names of the ways a sweep runs, and of the start-up measurements, for the tables.
+MODE_NAMES = {"pool": "local pool", "default": "default", "dask": "local Dask cluster"}
+OVERHEAD_NAMES = {"pool": "local pool, forked", "dask_fork": "Dask, forked workers", "dask_spawn": "Dask, spawned workers"}
 
 
 if __name__ == "__main__":
@@ -239,16 +306,19 @@ if __name__ == "__main__":
     write(
         "jump_speed",
         result,
-        {
-            f"wire as {NAMES[model]}": result["wire"][model]["wire_overhead_ratio"] for model in WIRE_MODELS
-        },
+        {f"wire as {NAMES[model]}": result["wire"][model]["wire_overhead_ratio"] for model in WIRE_MODELS},
         "ratio to a bare PyBullet step",
         "The wire's cost per step (goal: at most 0.25 of a bare step)",
         goal=0.25,
     )
+    rates = result["jumps_per_second_one_core"]
     bar_chart(
         "jump_rate",
-        {f"wire as {NAMES[model]}": rate for model, rate in result["jumps_per_second_one_core"].items()},
+        {
+            f"{kind}, wire as {NAMES[model]}": rates[model][key]
+            for model in WIRE_MODELS
+            for key, kind in (("lone", "lone jump"), ("sweep", "jump of a sweep"))
+        },
         "complete jumps per CPU second, one core",
         "Complete jumps per CPU second (goal: 50 per core)",
         goal=50,
@@ -263,47 +333,59 @@ if __name__ == "__main__":
     )  # fmt: skip
     markdown_table(
         "jump_speed",
-        ["wire model", "bare step [µs]", "wire per step [µs]", "wire / bare step", "complete jumps per CPU second",
-         "complete jumps per wall second"],
+        ["wire model", "bare step [µs]", "wire per step [µs]", "wire / bare step"],
         [
             [NAMES[model], f"{cost['bare_step_us']:.1f}", f"{cost['wire_per_step_us']:.1f}",
-             f"{cost['wire_overhead_ratio']:.2f}", f"{result['jumps_per_second_one_core'][model]:.1f}",
-             f"{result['jumps_per_wall_second_one_core'][model]:.1f}"]
+             f"{cost['wire_overhead_ratio']:.2f}"]
             for model, cost in result["wire"].items()
         ],
     )  # fmt: skip
-    # Two tables of at most five columns: one of nine is wider than the book's text column.
+    wall = result["jumps_per_wall_second_one_core"]
+    markdown_table(
+        "jump_rate",
+        ["wire model", "jump", "jumps per CPU second", "jumps per wall second"],
+        [
+            [NAMES[model], kind, f"{rates[model][key]:.1f}", f"{wall[model][key]:.1f}"]
+            for model in WIRE_MODELS
+            for key, kind in (("lone", "lone (built and settled)"), ("sweep", "of a sweep (settled state restored)"))
+        ],
+    )  # fmt: skip
+    # Tables of at most six columns: one of nine is wider than the book's text column.
     markdown_table(
         "sweep_speed",
-        ["jumps", "serial [s]", "local cluster [s]", "default [s]", "same results"],
+        ["jumps", "serial [s]", *(f"{name} [s]" for name in MODE_NAMES.values()), "same results"],
         [
-            [row["jumps"], f"{row['serial_s']:.1f}", f"{row['cluster_s']:.1f}", f"{row['default_s']:.1f}",
+            [row["jumps"], f"{row['serial_s']:.1f}", *(f"{row[f'{mode}_s']:.1f}" for mode in MODE_NAMES),
              "yes" if row["identical"] else "NO"]
             for row in result["sweep"]
         ],
     )  # fmt: skip
     markdown_table(
         "sweep_speed_up",
-        ["jumps", "cluster speed-up", "default speed-up", "cluster speed-up, CPU-time bound", "load average (1 min)"],
+        ["jumps", *(f"{name} speed-up" for name in MODE_NAMES.values()), "local pool, CPU-time bound",
+         "load average (1 min)"],
         [
-            [row["jumps"], f"{row['cluster_speed_up']:.2f}", f"{row['default_speed_up']:.2f}",
-             f"{row['cluster_cpu_bound_speed_up']:.2f}", f"{row['load_average_1min']:.1f}"]
+            [row["jumps"], *(f"{row[f'{mode}_speed_up']:.2f}" for mode in MODE_NAMES),
+             f"{row['pool_cpu_bound_speed_up']:.2f}", f"{row['load_average_1min']:.1f}"]
             for row in result["sweep"]
         ],
     )  # fmt: skip
     goals = result["goals"]
-    large = [row["cluster_speed_up"] for row in result["sweep"] if row["jumps"] >= 400]
-    large_cpu = [row["cluster_cpu_bound_speed_up"] for row in result["sweep"] if row["jumps"] >= 400]
+    large = [row for row in result["sweep"] if row["jumps"] >= 400]
+    least = goals["speed_up_at_least_400_jumps"]
     checks = [
         ("wire as joint torques, per step / bare step", f"at most {goals['wire_overhead_ratio_at_most']:g}",
          result["wire"]["torques"]["wire_overhead_ratio"], lambda v: v <= goals["wire_overhead_ratio_at_most"]),
-        ("complete jumps per CPU second, joint torques", f"at least {goals['jumps_per_second_per_core']:g}",
-         result["jumps_per_second_one_core"]["torques"], lambda v: v >= goals["jumps_per_second_per_core"]),
-        ("smallest cluster speed-up from 400 jumps, wall clock", f"at least {goals['cluster_speed_up_at_least_400_jumps']:g}",
-         min(large), lambda v: v >= goals["cluster_speed_up_at_least_400_jumps"]),
-        ("smallest cluster speed-up from 400 jumps, CPU-time bound",
-         f"at least {goals['cluster_speed_up_at_least_400_jumps']:g}", min(large_cpu),
-         lambda v: v >= goals["cluster_speed_up_at_least_400_jumps"]),
+        ("jumps of a sweep per CPU second, joint torques, best of 5", f"at least {goals['jumps_per_second_per_core']:g}",
+         rates["torques"]["sweep"], lambda v: v >= goals["jumps_per_second_per_core"]),
+        ("jumps per CPU second over the serial sweep of 800 jumps", f"at least {goals['jumps_per_second_per_core']:g}",
+         result["sweep"][-1]["serial_jumps_per_cpu_s"], lambda v: v >= goals["jumps_per_second_per_core"]),
+        ("smallest local pool speed-up from 400 jumps, wall clock", f"at least {least:g}",
+         min(row["pool_speed_up"] for row in large), lambda v: v >= least),
+        ("smallest default speed-up from 400 jumps, wall clock", f"at least {least:g}",
+         min(row["default_speed_up"] for row in large), lambda v: v >= least),
+        ("smallest local pool speed-up from 400 jumps, CPU-time bound", f"at least {least:g}",
+         min(row["pool_cpu_bound_speed_up"] for row in large), lambda v: v >= least),
     ]  # fmt: skip
     markdown_table(
         "goals",
@@ -314,8 +396,8 @@ if __name__ == "__main__":
         "cluster_overhead",
         ["workers", "start [s]", "first jump on each worker [s]", "close [s]", "total [s]"],
         [
-            [f"{method}ed" if method == "fork" else "spawned", f"{o['start_s']:.2f}", f"{o['first_task_s']:.2f}",
-             f"{o['close_s']:.2f}", f"{o['total_s']:.2f}"]
-            for method, o in result["cluster_overhead_s"].items()
+            [OVERHEAD_NAMES[name], f"{o['start_s']:.2f}", f"{o['first_task_s']:.2f}", f"{o['close_s']:.2f}",
+             f"{o['total_s']:.2f}"]
+            for name, o in result["overhead_s"].items()
         ],
     )  # fmt: skip

@@ -45,15 +45,16 @@ def bar_chart(name: str, bars: dict[str, float], unit: str, title: str, goal: fl
 
 def speed_up_chart(name: str, rows: list[dict], goal: float | None = None) -> None:
     """Speed-up over the serial sweep (one axis) against the sweep's size: wall clock
-    for the forced local cluster and for the default choice, and the cluster's
-    CPU-time bound."""
-    fig, ax = plt.subplots(figsize=(6.5, 3.4))
+    for the forced local pool, the default choice and a local Dask cluster, and the
+    pool's CPU-time bound."""
+    fig, ax = plt.subplots(figsize=(6.5, 3.6))
     jumps = [row["jumps"] for row in rows]
-    ax.plot(jumps, [row["cluster_speed_up"] for row in rows], "o-", color="#2980b9", label="local cluster, 2 workers")
+    ax.plot(jumps, [row["pool_speed_up"] for row in rows], "o-", color="#2980b9", label="local pool, 2 processes")
     ax.plot(jumps, [row["default_speed_up"] for row in rows], "s--", color="#27ae60", label="default (serial when small)")
+    ax.plot(jumps, [row["dask_speed_up"] for row in rows], "D-.", color="#d35400", label="local Dask cluster, 2 workers")
     ax.plot(
-        jumps, [row["cluster_cpu_bound_speed_up"] for row in rows], "^:", color="#8e44ad",
-        label="local cluster, CPU-time bound on two idle cores",
+        jumps, [row["pool_cpu_bound_speed_up"] for row in rows], "^:", color="#8e44ad",
+        label="local pool, CPU-time bound on two idle cores",
     )  # fmt: skip
     ax.axhline(1.0, color="grey", lw=0.8)
     if goal is not None:

@@ -193,6 +193,22 @@ def test_every_form_of_bad_input_gives_one_line(capfd, argv):
     one_error_line(capfd, main(list(argv)))
 
 
+@pytest.mark.parametrize(
+    "text, message",
+    [
+        ("[[1e400, 1]]", "--active entries must be finite numbers (1e400 is too large for a float)"),
+        ("[[" + "9" * 400 + ", 1]]", "has 400 digits"),
+        ("[[NaN, 1]]", "--active entries must be finite numbers (NaN is not a number)"),
+        ("[[1, 1", '--active must be a JSON matrix such as "[[1,1],[1,-1]]"'),
+        ("[1, 1]", "--active must be a JSON list of rows"),
+    ],
+)
+def test_a_json_matrix_is_read_as_the_data_files_are(capfd, text, message):
+    """The JSON of --active/--passive/--jacobian goes through the data files' parser
+    (repro.common.datafiles.strict_json), with the command line's own messages."""
+    assert message in one_error_line(capfd, main(["classify", "--active", text]))
+
+
 def test_the_tiny_tension_leaks_no_warning(capfd):
     # 5e-324 N made the design divide by zero: a RuntimeWarning on stderr before the error line.
     err = one_error_line(capfd, main(["design", "--fx", "0", "--fy", "-6", "--tension", "5e-324"]))

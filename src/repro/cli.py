@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from repro.common.datafiles import REPOSITORY
+from repro.common.datafiles import REPOSITORY, strict_json
 from repro.common.errors import ReproError
 from repro.common.geometry import distance_to_segment
 from repro.common.validate import MAX_ENTRY, MAX_JOINT_ANGLE
@@ -440,13 +440,14 @@ def _refuse_constant(name: str):
 
 
 def _matrix_argument(text: str | None, name: str):
-    """The JSON rows of ``--active``/``--passive`` as lists of floats (integers of any
-    length are read as floats, so that one too large for a float is refused as such)."""
+    """The JSON rows of ``--active``/``--passive``/``--jacobian`` as lists of floats, parsed
+    as the data files are (:func:`repro.common.datafiles.strict_json`: no NaN, no infinity,
+    no number too large for a float, no integer of more than 18 digits)."""
     if text is None:
         return None
     shown = text if len(text) <= 60 else text[:59] + "…"
     try:
-        value = json.loads(text, parse_int=float, parse_constant=_refuse_constant)
+        value = strict_json(text)
     except json.JSONDecodeError as exc:
         raise ReproError(f'{name} must be a JSON matrix such as "[[1,1],[1,-1]]" ({exc.msg})') from exc
     except RecursionError as exc:
@@ -457,9 +458,7 @@ def _matrix_argument(text: str | None, name: str):
         raise ReproError(f"{name} must be a JSON list of rows, got {shown!r}")
     if any(isinstance(v, bool) or not isinstance(v, (int, float)) for row in value for v in row):
         raise ReproError(f"{name} entries must be numbers, got {shown!r}")
-    if not all(math.isfinite(v) for row in value for v in row):
-        raise ReproError(f"{name} entries must be finite numbers (too large for a float?), got {shown!r}")
-    return value
+    return [[float(v) for v in row] for row in value]
 
 
 def _classify(args) -> None:

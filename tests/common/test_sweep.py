@@ -13,21 +13,27 @@ TASKS = [{"knee": [-0.01, 0.09 + 0.01 * i], "hip": [-0.03, 0.23]} for i in range
 JUMP = "repro.takuma.experiments.jump_task"
 
 
-def test_two_worker_cluster_equals_serial(tmp_path):
+def test_two_worker_pool_equals_serial(tmp_path):
     serial = sweep.run(JUMP, TASKS, cache_dir=None, serial=True, progress=False)
     parallel = sweep.run(JUMP, TASKS, cache_dir=None, serial=False, workers=2, progress=False)
     assert parallel == serial
 
 
+def test_a_failing_task_in_the_pool_ends_the_sweep_with_its_error():
+    bad = [*TASKS[:2], {"knee": [-0.01, float("nan")], "hip": [-0.03, 0.23]}, *TASKS[2:]]
+    with pytest.raises(InvalidInputError, match="task knee"):
+        sweep.run(JUMP, bad, cache_dir=None, serial=False, workers=2, progress=False)
+
+
 def test_a_small_sweep_runs_serially_unasked(monkeypatch):
-    """Four jumps (a fraction of a second) are below :data:`MIN_CLUSTER_SECONDS`: no cluster
+    """Four jumps (a fraction of a second) are below :data:`MIN_POOL_SECONDS`: no pool
     starts; a sweep whose tasks are slow enough does start one."""
     started = []
-    monkeypatch.setattr(sweep, "_run_on_dask", lambda *args: started.append(args[2]))
+    monkeypatch.setattr(sweep, "_run_locally", lambda *args: started.append(args[2]))
     serial = sweep.run(JUMP, TASKS, cache_dir=None, serial=True, progress=False)
     assert sweep.run(JUMP, TASKS, cache_dir=None, progress=False) == serial
     assert started == []
-    monkeypatch.setattr(sweep, "MIN_CLUSTER_SECONDS", 1e-6)
+    monkeypatch.setattr(sweep, "MIN_POOL_SECONDS", 1e-6)
     sweep.run(JUMP, TASKS, cache_dir=None, progress=False)
     assert started == [list(range(sweep.PROBE_TASKS, len(TASKS)))]  # the probes ran here, the rest went out
 
@@ -37,7 +43,7 @@ def test_batches_hold_about_batch_seconds_and_cover_every_task():
     for count, seconds in [(2, 0.04), (2, None), (3, 10.0), (2, 1e-9)]:
         batches = sweep._batches(missing, count, seconds)
         assert sorted(i for batch in batches for i in batch) == missing
-        assert len(batches) >= 4 * count
+        assert len(batches) >= min(len(missing), sweep.BATCHES_PER_WORKER * count)
         if seconds is not None and seconds < sweep.BATCH_SECONDS:
             assert len(batches[0]) * seconds <= sweep.BATCH_SECONDS * 1.5
     assert len(sweep._batches(missing, 2, 0.04)[0]) == round(sweep.BATCH_SECONDS / 0.04)

@@ -10,7 +10,7 @@ from repro.cli import main
 from repro.common.errors import InvalidInputError
 from repro.common.plotting import small_texts
 from repro.ozawa.design import design_tdm
-from repro.ozawa.routing import plot_routing, route
+from repro.ozawa.routing import SHEATH_COLOUR, plot_routing, route
 
 
 def test_a_designed_row():
@@ -73,7 +73,37 @@ def test_bad_input():
 
 def test_schematic():
     fig = plot_routing(route([[1, 0, 0, 0], [0, 1, 0, 0], [0, 1, 1, 1], [-1, -2, -1, -1]]))
-    assert len(fig.axes) == 1 and not small_texts(fig)
+    assert len(fig.axes) == 2 and fig.axes[1].get_legend() is not None and not small_texts(fig)
+    assert fig.axes[0].get_title() == "CSTM; largest pulley radius 10.0 mm"
+
+
+def _sheaths(ax) -> list[tuple[float, float, float]]:
+    """The sheaths drawn on ``ax`` as (x from, x to, y)."""
+    return [(*line.get_xdata(), line.get_ydata()[0]) for line in ax.lines if line.get_color() == SHEATH_COLOUR]
+
+
+def test_the_schematic_draws_the_routing_it_is_given():
+    """Side from the sign (τ = −Jᵀf), a sheath from the base for a tendon that starts past
+    joint 1, one on the axis for a gap, the anchor after the last joint, passive rows dashed."""
+    fig = plot_routing(route([[-1, 0, 0], [0, 1, 0], [1, 0, 1]]), active=2)
+    ax = fig.axes[0]
+    tracks = [line for line in ax.lines if line.get_linewidth() == 1.4]
+    assert [line.get_linestyle() for line in tracks] == ["-", "-", "--"]
+    first, second, third = ([float(v) for v in line.get_ydata()] for line in tracks)
+    assert first[1] > 0 and tracks[0].get_xdata()[-1] == pytest.approx(1.45)  # above q1, anchored on link 1
+    assert second[2] < 0 and list(tracks[1].get_xdata()[:3]) == pytest.approx([0.3, 1, 2])
+    assert third[2] == 0.0 and third[3] < 0  # on the axis of q2, below q3
+    assert _sheaths(ax) == [pytest.approx((0.35, 1.4, second[0])), pytest.approx((1.6, 2.4, 0.0))]
+    names = [text.get_text() for text in ax.texts if text.get_text()[0] in "ap"]
+    assert names == ["a1", "a2", "p3"]
+
+
+def test_schematic_bad_input():
+    routing = route([[1, 1], [1, -1]])
+    with pytest.raises(InvalidInputError, match="active"):
+        plot_routing(routing, active=3)
+    with pytest.raises(InvalidInputError, match="springs"):
+        plot_routing(routing, springs=[1.0])
 
 
 def test_cli(capsys):

@@ -109,23 +109,61 @@ def test_no_tension_no_jump(params):
     assert not result.lifted_off
 
 
-def test_a_reused_world_gives_the_fresh_worlds_run(params):
-    """Worlds are reused within a process; a run must not depend on what ran before."""
-    import repro.takuma.simulation as jump
+def _fresh_jump(params, points, **kwargs):
+    """A jump in a world built for it and settled from scratch (no saved state)."""
+    with Monopod(params, points, **kwargs) as robot:
+        trajectory = robot.run()
+        return metrics(trajectory, robot.total_mass), trajectory
 
-    designed = routing_points(params, (-0.01, 0.09), (-0.03, 0.23))
-    other = routing_points(params, (-0.01, 0.06), (-0.03, 0.23))
+
+def _recorded(trajectory) -> tuple:
+    return (trajectory.com, trajectory.com_velocity, trajectory.knee, trajectory.sole_height, trajectory.tension,
+            trajectory.angular_momentum, trajectory.frames)  # fmt: skip
+
+
+def test_a_jump_from_a_saved_settled_state_is_the_fresh_worlds_jump(params, monkeypatch):
+    """Jumps reuse worlds within a process (the idle worlds, and ``simulate_jump``'s
+    settled states); a jump must not depend on what ran before."""
+    import repro.takuma.simulation as jump
+    from repro.takuma.simulation import force_plate, jump_metrics
+
+    for robot, state in list(jump._SETTLED.values()):
+        jump._discard(robot, state)
+    jump._SETTLED.clear()
     for client, _ in jump._IDLE_WORLDS:
         pybullet.disconnect(client)
     jump._IDLE_WORLDS.clear()
-    fresh = simulate_jump(params, designed)[1]
-    assert jump._IDLE_WORLDS  # the world went back to the pool
-    simulate_jump(params, other, settings=Settings(timestep=5e-4))
-    from repro.takuma.simulation import force_plate
-
-    force_plate(params, other, settings=Settings(duration=0.05), average_over=0.05)
-    again = simulate_jump(params, designed)[1]
-    assert again.com == fresh.com and again.tension == fresh.tension and again.knee == fresh.knee
+    settles = []
+    settle = jump.Monopod.settle
+    monkeypatch.setattr(jump.Monopod, "settle", lambda robot: (settles.append(robot), settle(robot))[1])
+    designed = routing_points(params, (-0.01, 0.09), (-0.03, 0.23))
+    other = routing_points(params, (-0.01, 0.06), (-0.03, 0.23))
+    slow = Actuator(tension=8.0, rise_time=0.01, free_speed=0.5)
+    cases = [  # the first three share a settled state, the next two have their own and push out the first
+        (designed, {}),
+        (other, {"actuator": slow}),
+        (other, {"settings": Settings(wire="torques", duration=0.3, frame_every=7)}),
+        (designed, {"settings": Settings(timestep=5e-4)}),
+        (designed, {"body": BodyParameters(friction=0.6)}),
+        (other, {}),
+    ]
+    expected_settles = [1, 0, 0, 1, 1, 1]
+    with Monopod(params, designed) as robot:
+        total_mass = robot.total_mass
+    for (points, kwargs), settled in zip(cases, expected_settles):
+        fresh_metrics, fresh = _fresh_jump(params, points, **kwargs)
+        force_plate(params, other, settings=Settings(duration=0.05), average_over=0.05)  # other worlds in between
+        settles.clear()
+        result, trajectory = simulate_jump(params, points, **kwargs)
+        assert len(settles) == settled
+        assert result == fresh_metrics and _recorded(trajectory) == _recorded(fresh)
+        assert jump_metrics(params, points, **kwargs) == fresh_metrics
+        assert metrics(trajectory, total_mass) == fresh_metrics
+    # The settled worlds have moved on since they were saved (their robots jumped): a jump
+    # that did not restore the saved state would start from elsewhere.
+    for robot, _ in jump._SETTLED.values():
+        pitch = pybullet.getJointState(robot.robot, 2, robot.client)[0]
+        assert abs(pitch - robot.initial[2]) > 1e-3
 
 
 def _joint_trajectory(params, points, **kwargs):

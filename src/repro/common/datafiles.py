@@ -122,12 +122,20 @@ def _refuse_constant(name: str):
     raise ValueError(f"{name} is not a number")
 
 
+def strict_json(text: str):
+    """``text`` parsed as JSON, stricter than ``json.loads``: ``NaN``, ``Infinity``, numbers
+    too large for a float and integers of more than 18 digits raise ``ValueError``; malformed
+    JSON raises ``json.JSONDecodeError`` (a ``ValueError`` too) and nesting deeper than Python
+    can parse ``RecursionError``.  The one JSON parser of the data files (:func:`json_cell`) and
+    of the command line's matrices; each turns these errors into its own messages."""
+    return json.loads(text, parse_float=_strict_float, parse_int=_strict_int, parse_constant=_refuse_constant)
+
+
 def json_cell(text: str, where: str):
-    """The JSON of one cell, or :class:`~repro.common.errors.DataFileError` at ``where``.
-    Stricter than ``json.loads``: ``NaN``, ``Infinity``, numbers too large for a float
-    and integers of more than 18 digits are refused, as is nesting deeper than Python can parse."""
+    """The JSON of one cell (:func:`strict_json`), or :class:`~repro.common.errors.DataFileError`
+    at ``where``."""
     try:
-        return json.loads(text, parse_float=_strict_float, parse_int=_strict_int, parse_constant=_refuse_constant)
+        return strict_json(text)
     except json.JSONDecodeError as exc:
         raise DataFileError(f"{where}: {_short(text)} is not valid JSON ({exc.msg}, at character {exc.pos + 1})") from exc
     except RecursionError as exc:

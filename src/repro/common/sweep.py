@@ -1,15 +1,21 @@
-"""Parameter sweeps: cached, with a progress bar, on Dask.
+"""Parameter sweeps: cached, with a progress bar, on this machine's cores or on Dask.
 
 :func:`run` evaluates a function of one JSON-serialisable task over a list of
 tasks.  Each result is cached on disk under a key that hashes the function's
 name, the task, every module of the ``repro`` package and every data file
 together with the PyBullet version, so a rerun with the same inputs reuses it and a change of any
-input (or of the code that computes it) recomputes it.  The evaluation runs on
-``dask.distributed``: a local cluster of forked workers on this machine's cores
-by default, or the scheduler at ``address`` (for instance ``tcp://10.0.0.5:8786``),
-so a sweep that outgrows one machine runs on a cluster unchanged.  A sweep too
-small for a local cluster to pay for its start (:data:`MIN_CLUSTER_SECONDS`) runs
-in this process; the results are the same either way.
+input (or of the code that computes it) recomputes it.  The evaluation runs, by
+default, on a local pool of forked worker processes, one per core; given the
+``address`` of a ``dask.distributed`` scheduler (for instance
+``tcp://10.0.0.5:8786``), on that scheduler's workers, so a sweep that outgrows
+one machine runs on a cluster unchanged.  A sweep too small for the pool to pay for
+its start (:data:`MIN_POOL_SECONDS`) runs in this process; the results are the
+same wherever they ran.
+
+Why not a local Dask cluster by default: on this 2-core machine its scheduler, nannies
+and workers' event loops took about 7 % of the two cores during a sweep, and starting
+and closing it 0.3 s (``benchmarks/jump_speed.py`` measures both beside the pool),
+which kept a sweep of 400 jumps below 1.7 times the serial speed.
 """
 
 from __future__ import annotations
@@ -20,6 +26,7 @@ import json
 import multiprocessing
 import os
 import time
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from functools import lru_cache
 from importlib.metadata import version
 from pathlib import Path
@@ -84,19 +91,25 @@ def _evaluate_batch(function_name: str, batch: list[dict]) -> list[dict]:
     return [function(task) for task in batch]
 
 
-#: Serial work (s) below which :func:`run` does not start a local cluster.  Measured
-#: here (``benchmarks/jump_speed.py``, 2 cores): starting two forked workers,
-#: running a first jump on each and closing them costs C = 0.6–1.1 s (the more, the
-#: busier the machine), and a worker does a jump in the CPU time of a serial one.
-#: A cluster of two then finishes serial work W in about C + W / 2, which beats W
-#: from W = 2 C, 1.2–2.2 s; at 3 s it is expected 1.1–1.4 times faster, and the
-#: margin covers a machine busier than the one measured.
-MIN_CLUSTER_SECONDS = 3.0
+#: Serial work (s) below which :func:`run` does not start the local pool.  Measured
+#: here (``benchmarks/jump_speed.py``, 2 cores): starting two forked processes,
+#: running a first jump on each and closing them costs C of about 0.1 s (0.08 s on
+#: a quiet machine), and a worker does a jump in the CPU time of a serial one.  A
+#: pool of two then finishes serial work W in about C + W / 2, plus the last task
+#: or batch of the slower process, which beats W from W of about 0.25 s; at 0.5 s it
+#: is expected about 1.4 times faster, and still no slower if starting the pool
+#: takes 0.2 s on a busier machine.
+MIN_POOL_SECONDS = 0.5
 
-#: Serial work (s) that one batch of tasks sent to a worker should hold: Dask's
-#: own cost of a task (a few ms) is then negligible, and batches stay small
-#: enough for the workers to finish within a batch of one another.
-BATCH_SECONDS = 0.5
+#: Serial work (s) that one batch of tasks sent to a worker should hold: the pool's
+#: own cost of a batch (pickling the tasks and results, well under a millisecond
+#: for jumps) is then negligible, and the workers finish within a quarter of a
+#: second of one another.
+BATCH_SECONDS = 0.25
+
+#: Fewest batches per worker: with tasks of unknown cost, the workers then finish
+#: within about a sixteenth of the sweep's time of one another.
+BATCHES_PER_WORKER = 16
 
 #: Tasks timed in this process before the choice between serial and cluster
 #: (the first task also pays one-off imports, so the faster of two counts).
@@ -119,12 +132,12 @@ def run(
     ``cache_dir=None`` disables the cache.  Where the tasks run:
 
     * ``address`` given: on that Dask scheduler's workers;
-    * ``serial=True``: in this process, without Dask (the reference the tests
-      compare the cluster with); ``serial=False``: on a local cluster of
-      ``workers`` processes (default: one per core), whatever the sweep's size;
+    * ``serial=True``: in this process (the reference the tests compare the others
+      with); ``serial=False``: on a local pool of ``workers`` forked processes
+      (default: one per core), whatever the sweep's size;
     * ``serial=None`` (the default): the first tasks run in this process and are
-      timed; if the rest would take less than :data:`MIN_CLUSTER_SECONDS` serially,
-      they run here too, otherwise on the local cluster.
+      timed; if the rest would take less than :data:`MIN_POOL_SECONDS` serially,
+      they run here too, otherwise on the local pool.
 
     The results do not depend on where the tasks ran (the tests check it).
     """
@@ -169,13 +182,15 @@ def run(
                 bar.update()
             missing = missing[len(timings) :]
             seconds_per_task = min(timings, default=None)
-            if seconds_per_task is not None and len(missing) * seconds_per_task < MIN_CLUSTER_SECONDS:
+            if seconds_per_task is not None and len(missing) * seconds_per_task < MIN_POOL_SECONDS:
                 for index in missing:
                     store(index, _evaluate(function_name, tasks[index]))
                     bar.update()
                 missing = []
-        if missing:
-            _run_on_dask(function_name, tasks, missing, store, bar, address, workers, seconds_per_task)
+        if missing and address is not None:
+            _run_on_dask(function_name, tasks, missing, store, bar, address, seconds_per_task)
+        elif missing:
+            _run_locally(function_name, tasks, missing, store, bar, workers, seconds_per_task)
         bar.close()
     return results  # type: ignore[return-value]
 
@@ -185,51 +200,51 @@ MAX_WORKERS = 1024
 
 
 def _batches(missing: list[int], count: int, seconds_per_task: float | None) -> list[list[int]]:
-    """``missing`` cut into batches of about :data:`BATCH_SECONDS` of work each (a few
-    per worker when the cost of a task is unknown), at least four per worker."""
-    most = max(1, -(-len(missing) // (4 * count)))
+    """``missing`` cut into batches of about :data:`BATCH_SECONDS` of work each, and
+    at least :data:`BATCHES_PER_WORKER` per worker (all the cut there is when the cost
+    of a task is unknown)."""
+    most = max(1, -(-len(missing) // (BATCHES_PER_WORKER * count)))
     size = most if seconds_per_task is None else max(1, min(most, round(BATCH_SECONDS / max(seconds_per_task, 1e-6))))
     return [missing[start : start + size] for start in range(0, len(missing), size)]
 
 
-def _run_on_dask(function_name, tasks, missing, store, bar, address, workers, seconds_per_task) -> None:
-    # Imported here: dask.distributed takes about a second to import, which a cached
-    # or serial sweep (and every caller that never sweeps) should not pay.
-    import dask
-    from dask.distributed import Client, LocalCluster, as_completed
-
-    if address is not None:
-        client, cluster = Client(address), None
-    else:
-        # Forked workers start in a fraction of a second and inherit the imported
-        # modules; spawned ones (Dask's default) start a fresh interpreter and import
-        # dask, numpy and PyBullet again, 2–5 s here, as much as 100 jumps.  Dask's
-        # statistical profiler, which samples every worker thread every 10 ms, is off.
-        method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
-        with dask.config.set({"distributed.worker.multiprocessing-method": method, "distributed.worker.profile.enabled": False}):
-            cluster = LocalCluster(
-                n_workers=workers or os.cpu_count() or 1,
-                threads_per_worker=1,
-                processes=True,
-                # Dask serves its HTTP routes even without a dashboard, on port 8787 unless
-                # told otherwise, and warns on stderr when that port is taken (by any
-                # other scheduler on the machine): a free port on the loopback instead.
-                dashboard_address="127.0.0.1:0",
-                worker_dashboard_address=None,
-                silence_logs=40,
-            )
-        client = Client(cluster)
+def _run_locally(function_name, tasks, missing, store, bar, workers, seconds_per_task) -> None:
+    """``missing`` on a pool of ``workers`` processes (one per core by default), forked
+    from this one where the system can (they start in milliseconds and inherit the
+    imported modules; spawned ones import numpy and PyBullet again)."""
+    method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
+    count = workers or os.cpu_count() or 1
+    pool = ProcessPoolExecutor(count, mp_context=multiprocessing.get_context(method))
     try:
-        count = len(client.scheduler_info()["workers"]) or 1
-        batches = _batches(missing, count, seconds_per_task)
         futures = {
-            client.submit(_evaluate_batch, function_name, [tasks[i] for i in batch], pure=False): batch for batch in batches
+            pool.submit(_evaluate_batch, function_name, [tasks[i] for i in batch]): batch
+            for batch in _batches(missing, count, seconds_per_task)
         }
         for future in as_completed(futures):
             for index, result in zip(futures[future], future.result()):
                 store(index, result)
             bar.update(len(futures[future]))
     finally:
+        # A failed task ends the sweep: the batches not yet started are dropped.
+        pool.shutdown(wait=True, cancel_futures=True)
+
+
+def _run_on_dask(function_name, tasks, missing, store, bar, address, seconds_per_task) -> None:
+    # Imported here: dask.distributed takes about a second to import, which a sweep
+    # that never leaves this machine (and every caller that never sweeps) should not pay.
+    from dask.distributed import Client
+    from dask.distributed import as_completed as dask_completed
+
+    client = Client(address)
+    try:
+        count = len(client.scheduler_info()["workers"]) or 1
+        futures = {
+            client.submit(_evaluate_batch, function_name, [tasks[i] for i in batch], pure=False): batch
+            for batch in _batches(missing, count, seconds_per_task)
+        }
+        for future in dask_completed(futures):
+            for index, result in zip(futures[future], future.result()):
+                store(index, result)
+            bar.update(len(futures[future]))
+    finally:
         client.close()
-        if cluster is not None:
-            cluster.close()

@@ -1,6 +1,6 @@
 """Figures of Ozawa et al. 2014: the classification as a decision tree, the atlas,
-routing schematics drawn from a Jacobian, and the fingers in PyBullet.  Each
-function returns a matplotlib ``Figure``.
+routing schematics drawn from a Jacobian (by :func:`repro.ozawa.routing.draw_routing`),
+and the fingers in PyBullet.  Each function returns a matplotlib ``Figure``.
 """
 
 from __future__ import annotations
@@ -8,9 +8,11 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
-from matplotlib.patches import Circle, Polygon, Rectangle
+from matplotlib.patches import Circle, Polygon
 
-from repro.common.plotting import LINK_COLOUR, TEXT_WIDTH_IN, WIRE_COLOUR, gif_frame, save_gif, subplots, thousands
+from repro.common.plotting import LINK_COLOUR, TEXT_WIDTH_IN, gif_frame, save_gif, subplots, thousands
+from repro.common.validate import as_jacobian
+from repro.ozawa.routing import Routing, draw_routing, legend_height, plot_routing, route, routing_legend_handles
 
 
 def figure_decision_tree() -> Figure:
@@ -88,117 +90,25 @@ def figure_atlas(rows) -> Figure:
     return fig
 
 
-#: Colour of an active tendon in the routing schematics.
-ACTIVE_COLOUR = WIRE_COLOUR
-#: Colour of a passive tendon in the routing schematics.
-PASSIVE_COLOUR = "#2980b9"
-#: Colour of a torsion spring in the routing schematics.
-SPRING_COLOUR = "#8e44ad"
-#: A Jacobian entry smaller than this (in its own unit) is zero: the tendon does not act on that joint.
-ENTRY_TOLERANCE = 1e-12
-
-
-def _blocks(active, passive) -> tuple[np.ndarray, np.ndarray, int]:
-    active = np.atleast_2d(np.asarray(active, dtype=float)) if np.size(active) else np.zeros((0, 0))
-    passive = np.atleast_2d(np.asarray(passive, dtype=float)) if np.size(passive) else np.zeros((0, 0))
-    joints = max(active.shape[1] if active.size else 0, passive.shape[1] if passive.size else 0)
-    return active, passive, joints
-
-
-def _draw_routing(ax, active, passive, springs=None, *, labels: bool = True) -> None:
-    """The schematic of :func:`figure_routing` on ``ax``."""
-    active, passive, joints = _blocks(active, passive)
-    rows = [(r, True) for r in active] + [(r, False) for r in passive]
-    scale = max(1e-12, max((np.abs(r).max() for r, _ in rows), default=1.0))
-    ax.plot([0.2, joints + 0.6], [0, 0], color="0.85", lw=6, zorder=0, solid_capstyle="butt")
-    ax.add_patch(Rectangle((0.0, -0.3), 0.2, 0.6, fc="0.8", ec="0.5", hatch="///", zorder=0))
-    # Markers, not patches: a pulley stays round in a cell of any aspect.
-    ax.plot(np.arange(1, joints + 1), np.zeros(joints), "o", mfc="white", mec=LINK_COLOUR, mew=1.5, ms=18 if labels else 10,
-            ls="none", zorder=3)  # fmt: skip
-    for j in range(joints):
-        if labels:
-            ax.annotate(f"q{j + 1}", (j + 1, 0), ha="center", va="center", fontsize=9, zorder=4)
-    for j, stiffness in enumerate(springs if springs is not None else []):
-        if stiffness > 0:
-            turns = np.linspace(0, 6 * np.pi, 60)
-            ax.plot(j + 1 + 0.05 * np.sin(turns), -0.14 - 0.08 * turns / turns[-1], color=SPRING_COLOUR, lw=1)
-            ax.annotate("$k_s$", (j + 1.08, -0.2), fontsize=9, color=SPRING_COLOUR, va="center")
-    for index, (row, is_active) in enumerate(rows):
-        nonzero = np.flatnonzero(np.abs(row) > ENTRY_TOLERANCE)
-        if nonzero.size == 0:
-            continue
-        offset = 0.16 + 0.05 * index
-        # A tendon starts on the link before the first joint it acts on (the base for
-        # joint 1) and ends on the link after the last.
-        start = 0.3 if nonzero[0] == 0 else nonzero[0] + 0.45
-        # Drawn on the side where pulling it turns the joint: τ = −Jᵀf (Ozawa Eq. (3)), so a
-        # negative entry turns the joint counter-clockwise and runs above the pulley (the
-        # links point right), as in repro.ozawa.routing.plot_routing.
-        xs, ys = [start], [-np.sign(row[nonzero[0]]) * offset]
-        for j in range(nonzero[0], nonzero[-1] + 1):
-            xs.append(j + 1)
-            ys.append(-np.sign(row[j]) * (offset + 0.15 * abs(row[j]) / scale) if abs(row[j]) > ENTRY_TOLERANCE else 0.0)
-        xs.append(nonzero[-1] + 1.45)
-        ys.append(ys[-1])
-        colour = ACTIVE_COLOUR if is_active else PASSIVE_COLOUR
-        ax.plot(xs, ys, "-" if is_active else "--", color=colour, lw=1.4, zorder=2)
-        ax.plot(xs[-1], ys[-1], "o", color=colour, ms=3.5, zorder=2)
-        for (x0, y0), (x1, y1) in zip(zip(xs[1:-1], ys[1:-1]), zip(xs[2:-1], ys[2:-1])):
-            if y0 * y1 < 0:  # the tendon changes side between two pulleys: it crosses the link
-                ax.plot(x0 + (x1 - x0) * y0 / (y0 - y1), 0.0, "x", color=colour, ms=7, mew=1.6, zorder=5)
-        if labels:
-            name = f"{'a' if is_active else 'p'}{index + 1}"
-            at = (-0.04 if nonzero[0] == 0 else start - 0.04, ys[0])
-            ax.annotate(name, at, fontsize=9, va="center", ha="right", color=colour)
-    ax.set_xlim(-0.35 if labels else -0.05, joints + 0.8)
-    ax.set_ylim(-0.62, 0.62)
-    ax.set_aspect("auto")
-    ax.axis("off")
-
-
-def routing_legend_handles() -> list:
-    """Legend entries that explain every routing schematic (:func:`figure_routing`,
-    :func:`figure_example_mechanisms`)."""
-    blank = {"ls": "none", "marker": "none"}
-    return [
-        Line2D([], [], color=ACTIVE_COLOUR, lw=1.4, label="active tendon (row of $J_a$)"),
-        Line2D([], [], color=PASSIVE_COLOUR, lw=1.4, ls="--", label="passive tendon (row of $J_e$)"),
-        Line2D([], [], ls="none", marker="o", mfc="white", mec=LINK_COLOUR, mew=1.5, ms=9, label="joint pulley"),
-        Line2D([], [], ls="none", marker="o", color="0.3", ms=3.5, label="tendon end (anchored on the link)"),
-        Line2D([], [], ls="none", marker="x", color="0.3", ms=7, mew=1.6, label="tendon crosses the link"),
-        Line2D([], [], **blank, label="above the pulley: entry < 0; below: entry > 0"),
-        Line2D([], [], **blank, label="(τ = −Jᵀf: pulling turns the joint to its side)"),
-        Line2D([], [], **blank, label="distance from the axis grows with |entry| (radius)"),
-        Line2D([], [], **blank, label="on the axis: entry 0 (passes the joint)"),
-    ]
+def _routed(active, passive) -> tuple[Routing, int]:
+    """The routing (:func:`repro.ozawa.routing.route`, entries as ratios of a unit
+    radius) of the stacked rows of ``active`` and ``passive``, and how many of them
+    are active.  A row of zeros is left out: it acts on no joint, so there is no
+    tendon to draw (the reconstruction of UF-3 has one)."""
+    active = as_jacobian(active, "active")
+    passive = as_jacobian(passive, "passive", active.shape[1] if len(active) else None)
+    joints = max(active.shape[1], passive.shape[1])
+    kept = [block[np.abs(block).max(axis=1) > 0] if len(block) else np.zeros((0, joints)) for block in (active, passive)]
+    return route(np.vstack(kept), base_radius=1.0), len(kept[0])
 
 
 def figure_routing(active, passive, title: str = "", springs=None) -> Figure:
-    """A schematic of a tendon routing drawn from its Jacobian.
-
-    Joints are pulleys on a line, the base (hatched) on the left.  Each tendon is a
-    horizontal track: where its entry for a joint is nonzero it passes that pulley
-    above (negative entry: pulling turns the joint counter-clockwise, since
-    τ = −Jᵀf) or below (positive), the size of the entry setting how far
-    from the joint's centre (the pulley radius, with a small offset per tendon so
-    that tracks stay apart); it runs from the link before the first joint it acts
-    on (the base for joint 1) to the link after its last one, and passes on the
-    axis of a joint between them whose entry is zero.  Where it changes side
-    between two pulleys it crosses the link (×).  Active tendons are solid,
-    passive ones dashed.  ``springs`` (one stiffness per joint) marks the joints
-    that carry a torsion spring with a coil.  A legend explains the symbols.
-    """
-    active_, passive_, joints = _blocks(active, passive)
-    rows = len(active_) + len(passive_)
-    # 0.45 in per tendon keeps the tendons' labels (0.05 apart in y) 10 pt apart.
-    fig, axes = subplots(2, 1, figsize=(max(TEXT_WIDTH_IN, 1.6 + 1.3 * joints), 1.9 + 0.45 * rows),
-                         gridspec_kw={"height_ratios": (0.9 + 0.45 * rows, 1.0)})  # fmt: skip
-    _draw_routing(axes[0], active_, passive_, springs)
-    axes[0].set_title(title, fontsize=10)
-    axes[1].axis("off")
-    axes[1].legend(handles=routing_legend_handles(), loc="center", ncol=2, fontsize=9, frameon=False)
-    fig.tight_layout()
-    return fig
+    """The routing of the active rows ``active`` (J_a) and passive rows ``passive`` (J_e)
+    drawn by :func:`repro.ozawa.routing.plot_routing` (solid and dashed, named a… and
+    p…; ``springs``, one stiffness per joint, as coils), with a legend of every
+    symbol."""
+    routing, count = _routed(active, passive)
+    return plot_routing(routing, title, active=count, springs=springs)
 
 
 def _example_mechanisms() -> list[tuple[str, np.ndarray, np.ndarray, bool]]:
@@ -221,24 +131,28 @@ def _example_mechanisms() -> list[tuple[str, np.ndarray, np.ndarray, bool]]:
 def figure_example_mechanisms(columns: int = 5) -> Figure:
     """Ozawa Figs. 2–4: the 23 example mechanisms of Tables I–III drawn from their
     Jacobians (the reconstruction where a printed row needed one, marked with an asterisk), in the
-    order of the tables, with one legend (:func:`figure_routing` explains the
-    drawing)."""
+    order of the tables, with one legend (:func:`repro.ozawa.routing.draw_routing`
+    explains the drawing)."""
     from repro.ozawa.tables import label_class
 
     mechanisms = _example_mechanisms()
     grid_rows = -(-len(mechanisms) // columns)
-    fig, axes = subplots(grid_rows, columns, figsize=(TEXT_WIDTH_IN, 1.2 * grid_rows + 1.6), squeeze=False)
+    note = Line2D([], [], ls="none", marker="none", label="* reconstructed row (damaged in the extraction)")
+    handles = routing_legend_handles() + [note]
+    key = legend_height(handles) + 0.3
+    height = 1.2 * grid_rows + key + 0.3
+    fig, axes = subplots(grid_rows, columns, figsize=(TEXT_WIDTH_IN, height), squeeze=False)
     flat = axes.ravel()
     for ax, (label, active, passive, rebuilt) in zip(flat, mechanisms):
-        _draw_routing(ax, active, passive, labels=False)
+        routing, count = _routed(active, passive)
+        draw_routing(ax, routing, active=count, labels=False)
         klass = label_class(label)
         ax.set_title(f"{label}{'*' if rebuilt else ''}" + ("" if klass == "non-drivable" else f"  ({klass})"), fontsize=9)
     for ax in flat[len(mechanisms) :]:
         ax.axis("off")
-    note = Line2D([], [], ls="none", marker="none", label="* reconstructed row (damaged in the extraction)")
-    fig.legend(handles=routing_legend_handles() + [note], loc="lower center", ncol=2, fontsize=9, frameon=False)
+    fig.legend(handles=handles, loc="lower center", ncol=2, fontsize=9, frameon=False)
     fig.suptitle("Tables I–III (Figs. 2–4) drawn from their Jacobians (N: non-drivable)", fontsize=10)
-    fig.tight_layout(rect=(0, 1.3 / (1.2 * grid_rows + 1.6), 1, 1))
+    fig.tight_layout(rect=(0, key / height, 1, 1))
     return fig
 
 

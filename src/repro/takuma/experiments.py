@@ -19,7 +19,15 @@ from repro.takuma.data import load, parameters_or_default, takuma_parameters
 from repro.takuma.design import construct
 from repro.takuma.model import MonopodParameters
 from repro.takuma.robot import BodyParameters
-from repro.takuma.simulation import MAX_TIMESTEP, MIN_TIMESTEP, Actuator, Settings, force_plate, simulate_jump
+from repro.takuma.simulation import (
+    MAX_TIMESTEP,
+    MIN_TIMESTEP,
+    Actuator,
+    Settings,
+    force_plate,
+    jump_metrics,
+    simulate_jump,
+)
 from repro.takuma.tables import design_near_printed, printed_routings, routing_points, statics_columns, table_coordinates
 
 #: A push counts as vertical when the ground-reaction impulse is within this
@@ -63,7 +71,7 @@ JUMP_TASK_OPTIONS = ("params", "mass_scale", "friction", "tension", "rise_time",
 
 #: How a sweep's jumps apply the wire unless a task says otherwise: as joint torques,
 #: which the tests show to give the reference point-force model's jumps to round-off
-#: (``repro.takuma.simulation.Monopod._run_joint_torques``) at a fraction of its
+#: (``repro.takuma.simulation.Monopod._steps``) at a fraction of its
 #: cost per step.  The book's single jumps keep the reference.
 SWEEP_WIRE = "torques"
 
@@ -111,8 +119,7 @@ def jump_task(task: dict) -> dict:
         points = as_points(task["points"], 4, "task points")
     else:
         points = routing_points(params, as_point(task["knee"], "task knee"), as_point(task["hip"], "task hip"))
-    result, _ = simulate_jump(params, points, **_task_settings(task, params))
-    return result.as_dict()
+    return jump_metrics(params, points, **_task_settings(task, params)).as_dict()
 
 
 def jump_table(params=None) -> pd.DataFrame:

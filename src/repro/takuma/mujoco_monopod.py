@@ -50,7 +50,6 @@ Choices not shared with PyBullet (stated because the comparison depends on them)
 from __future__ import annotations
 
 import math
-from dataclasses import replace
 
 import mujoco
 import numpy as np
@@ -59,7 +58,7 @@ from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
 from repro.common.validate import as_bounded
 from repro.takuma import simulation
-from repro.takuma.model import MIN_TENSION, MonopodParameters, toe_position
+from repro.takuma.model import MonopodParameters, toe_position
 from repro.takuma.robot import JOINT_LIMITS, BodyParameters, heel_length, link_coms, pulley_locals, trunk_com_distance
 from repro.takuma.simulation import MOUNTS, Actuator, JumpMetrics, Settings, Trajectory, metrics, wire_tension
 
@@ -175,9 +174,7 @@ def mjcf(
         f'<body name="shank" pos="{_xyz((0.0, -l2))}">{hinge("knee", JOINT_LIMITS[1])}{inertial(2, l3)}{bar(l3)}{site[2]}'
         f'<body name="foot" pos="{_xyz((0.0, -l3))}">{hinge("ankle", JOINT_LIMITS[2])}{inertial(3, heel)}{sole}{site[3]}'
         "</body></body></body></body></worldbody>"
-        '<tendon><spatial name="wire">'
-        + "".join(f'<site site="p{i}"/>' for i in range(4))
-        + "</spatial></tendon>"
+        '<tendon><spatial name="wire">' + "".join(f'<site site="p{i}"/>' for i in range(4)) + "</spatial></tendon>"
         '<actuator><motor name="cylinder" tendon="wire" gear="-1"/></actuator>'
         f'<equality>{holds}<weld name="plate" body1="foot" active="false"/></equality>'
         "</mujoco>"
@@ -261,6 +258,17 @@ class MujocoMonopod:
         rows = np.flatnonzero((d.efc_type == mujoco.mjtConstraint.mjCNSTR_EQUALITY) & (d.efc_id == self.plate))
         force = d.efc_force[rows[:3]]
         return float(force[0]), float(force[2])
+
+    def plate_probe(self, mount: str):
+        """What reads the force plate on a foot mounted so (:data:`~repro.takuma.simulation.MOUNTS`):
+        :meth:`plate_force` when welded, :meth:`ground_force` when resting."""
+        return self.plate_force if mount == "welded" else self.ground_force
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc) -> None:
+        """Nothing to release: the model and its data are freed with the object."""
 
     def plate_force(self) -> tuple[float, float]:
         """World (x, z) force of the plate on a welded foot: the weld's and, where the soft
@@ -392,18 +400,9 @@ def plate_runs(params: MonopodParameters, routing_points, *, mount: str = "welde
     :data:`RESTING_PLATE_SETTINGS` unless told otherwise.
     """
     if not isinstance(mount, str) or mount not in MOUNTS:
-        raise InvalidInputError(f"mount must be one of {MOUNTS}, got {mount!r}")
+        raise InvalidInputError(f"mount must be one of {', '.join(MOUNTS)}, got {mount!r}")
     settings = kwargs.pop("settings", None) or (PLATE_SETTINGS if mount == "welded" else RESTING_PLATE_SETTINGS)
-    actuator = kwargs.pop("actuator", None) or Actuator(tension=params.tension)
-    runs = []
-    for used in (actuator, replace(actuator, tension=MIN_TENSION)):
-        robot = MujocoMonopod(params, routing_points, clamped=True, settings=settings, actuator=used, **kwargs)
-        if mount == "welded":
-            robot.weld_foot()
-            runs.append(robot.run(probe=robot.plate_force))
-        else:
-            runs.append(robot.run(probe=robot.ground_force))
-    return runs[0], runs[1]
+    return simulation.run_plate(MujocoMonopod, params, routing_points, mount, settings, **kwargs)
 
 
 def force_plate(
@@ -413,9 +412,5 @@ def force_plate(
     exerts on the plate (Σk, Fy < 0 pushes down), averaged over the last ``average_over``
     s, the zero reading subtracted (as :func:`repro.takuma.simulation.force_plate`)."""
     settings = kwargs.get("settings") or (PLATE_SETTINGS if mount == "welded" else RESTING_PLATE_SETTINGS)
-    average_over = as_bounded(average_over, "average_over", 0.0, settings.duration, " s (the run's duration)", low_open=True)
-    loaded, zero = plate_runs(params, routing_points, mount=mount, **kwargs)
-    count = max(1, int(round(average_over / settings.timestep)))
-    readings = [np.mean(np.asarray(run.ground_force[-count:]), axis=0) for run in (loaded, zero)]
-    reaction = readings[0] - readings[1]
-    return float(-reaction[0]), float(-reaction[1])
+    as_bounded(average_over, "average_over", 0.0, settings.duration, " s (the run's duration)", low_open=True)
+    return simulation.plate_reading(*plate_runs(params, routing_points, mount=mount, **kwargs), average_over, settings)

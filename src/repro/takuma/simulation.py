@@ -132,7 +132,7 @@ class Settings:
     ``wire`` is how the tension acts: ``"points"`` (the reference) as forces at
     P0…P3 along the wire's segments, ``"torques"`` as the same forces' generalised
     force on the joints, one call per step (faster; the tests show that whole jumps
-    agree to round-off, see ``Monopod._run_joint_torques``).
+    agree to round-off, see ``Monopod._steps``).
     """
 
     timestep: float = 1e-3
@@ -274,6 +274,31 @@ def _return_world(client: int, ground: int, robot: int | None) -> None:
         pybullet.disconnect(client)
 
 
+def _arguments(params, routing_points, body, actuator, settings, clamped) -> dict:
+    """:class:`Monopod`'s arguments, checked, with their defaults, and the pulleys in
+    their links' frames (``locals``)."""
+    for name, value, kind in (
+        ("params", params, MonopodParameters),
+        ("body", body, BodyParameters),
+        ("actuator", actuator, Actuator),
+        ("settings", settings, Settings),
+    ):
+        if value is not None and not isinstance(value, kind) or (value is None and name == "params"):
+            raise InvalidInputError(f"{name} must be a {kind.__name__}, got {describe(value)}")
+    if not isinstance(clamped, (bool, np.bool_)):
+        raise InvalidInputError(f"clamped must be true or false, got {describe(clamped)}")
+    points = as_points(routing_points, 4, "routing points")
+    theta = np.asarray(params.jump_posture, dtype=float)
+    return {
+        "params": params,
+        "body": BodyParameters() if body is None else body,
+        "actuator": Actuator(tension=params.tension) if actuator is None else actuator,
+        "settings": Settings() if settings is None else settings,
+        "clamped": bool(clamped),
+        "locals": [tuple(map(float, p)) for p in pulley_locals(params, points, theta)],
+    }
+
+
 class Monopod(World):
     """A PyBullet world with the monopod standing at the jumping posture.
 
@@ -292,24 +317,9 @@ class Monopod(World):
         settings: Settings | None = None,
         clamped: bool = False,
     ):
-        for name, value, kind in (
-            ("params", params, MonopodParameters),
-            ("body", body, BodyParameters),
-            ("actuator", actuator, Actuator),
-            ("settings", settings, Settings),
-        ):
-            if value is not None and not isinstance(value, kind) or (value is None and name == "params"):
-                raise InvalidInputError(f"{name} must be a {kind.__name__}, got {describe(value)}")
-        if not isinstance(clamped, (bool, np.bool_)):
-            raise InvalidInputError(f"clamped must be true or false, got {describe(clamped)}")
-        self.params = params
-        self.body = BodyParameters() if body is None else body
-        self.actuator = Actuator(tension=params.tension) if actuator is None else actuator
-        self.settings = Settings() if settings is None else settings
-        self.clamped = clamped
+        for name, value in _arguments(params, routing_points, body, actuator, settings, clamped).items():
+            setattr(self, name, value)
         theta = np.asarray(params.jump_posture, dtype=float)
-        points = as_points(routing_points, 4, "routing points")
-        self.locals = [tuple(map(float, p)) for p in pulley_locals(params, points, theta)]
         self.client, self.ground = _take_world()
         self.robot = None
         self.weld = None
@@ -385,13 +395,37 @@ class Monopod(World):
         )  # fmt: skip
         return self.weld
 
+    def plate_probe(self, mount: str):
+        """What reads the force plate on a foot mounted so (:data:`MOUNTS`): the weld's
+        force, or the ground contacts'."""
+        return self.weld_force if mount == "welded" else self.ground_force
+
     def weld_force(self) -> tuple[float, float]:
         """World (x, z) components of the force the weld carries."""
         force = pybullet.getConstraintState(self.weld, physicsClientId=self.client)
         return float(force[0]), float(force[2])
 
     def run(self, *, record: bool = True, probe=None) -> Trajectory:
-        """Settle with the boards, fire, and simulate ``duration``; returns the trajectory.
+        """Settle with the boards (:meth:`settle`), fire, and simulate ``duration``
+        (:meth:`fire`); returns the trajectory."""
+        self.settle()
+        return self.fire(record=record, probe=probe)
+
+    def settle(self) -> None:
+        """The boards hold the joints at the jumping posture (and the clamp the trunk,
+        if ``clamped``) while the robot settles for ``settle_time``; the wire does not
+        pull yet.  Nothing of it depends on the routing or the actuator."""
+        if self.client is None:
+            raise InvalidInputError("this Monopod is closed: its world went back to the pool")
+        if self.clamped:
+            self._hold(BASE_JOINTS, True)
+        self._hold(LEG_JOINTS, True)
+        for _ in range(int(round(self.settings.settle_time / self.settings.timestep))):
+            pybullet.stepSimulation(physicsClientId=self.client)
+
+    def fire(self, *, record: bool = True, probe=None) -> Trajectory:
+        """Release the boards, supply the air and simulate ``duration``; returns the
+        trajectory (after :meth:`settle`).
 
         ``probe`` (e.g. :meth:`ground_force` or :meth:`weld_force`) is called every
         step and its (x, z) result kept in ``ground_force``.  ``record=False`` keeps
@@ -400,7 +434,7 @@ class Monopod(World):
         While it runs, the trajectory keeps only the six joint coordinates and
         velocities of every step (PyBullet's double-precision state) with the tension;
         the centre of mass, momenta, knee, sole and frames follow from them at the
-        end, in one pass over all steps (``_fill``).
+        end, in one pass over all steps (``_series``).
         """
         if not isinstance(record, (bool, np.bool_)):
             raise InvalidInputError(f"record must be true or false, got {describe(record)}")
@@ -408,130 +442,114 @@ class Monopod(World):
             raise InvalidInputError(f"probe must be a function of no arguments or None, got {describe(probe)}")
         if self.client is None:
             raise InvalidInputError("this Monopod is closed: its world went back to the pool")
-        c, settings = self.client, self.settings
-        dt = settings.timestep
-        if self.clamped:
-            self._hold(BASE_JOINTS, True)
-        self._hold(LEG_JOINTS, True)
-        for _ in range(int(round(settings.settle_time / dt))):
-            pybullet.stepSimulation(physicsClientId=c)
-        self._hold(LEG_JOINTS, False)
         trajectory = Trajectory()
-        steps = int(round(settings.duration / dt))
-        log: list | None = [] if record else None
-        run = self._run_point_forces if settings.wire == "points" else self._run_joint_torques
-        run(trajectory, steps, log, probe)
+        log = self._record(trajectory, record, probe)
         if record:
-            self._fill(trajectory, log)
+            self._fill(trajectory, self._series(log), log)
         return trajectory
 
-    def _run_point_forces(self, trajectory: Trajectory, steps: int, log: list | None, probe) -> None:
-        """The reference wire: every step, P0…P3 on the simulated links and the tension
-        applied as four point forces (:func:`pulley_forces`).
+    def _record(self, trajectory: Trajectory, record: bool, probe) -> list | None:
+        """Release the boards and run ``duration``; the log of joint states and tensions
+        (None if not ``record``), the probe's readings in ``trajectory.ground_force``."""
+        self._hold(LEG_JOINTS, False)
+        log: list | None = [] if record else None
+        self._steps(trajectory, int(round(self.settings.duration / self.settings.timestep)), log, probe)
+        return log
 
-        The points follow from the six joint coordinates (base x, z, pitch and the
-        leg's joints), which PyBullet keeps in double precision; the link poses that
-        ``getLinkStates`` reports are rounded to single precision (errors of about
-        1e-8 m and 1e-7 rad here), which would put that error into every lever arm.
-        ``getLinkStates`` is still called before the forces are applied: it refreshes
-        the link poses from which ``applyExternalForce`` takes the lever arms.
+    def _steps(self, trajectory: Trajectory, steps: int, log: list | None, probe) -> None:
+        """The run after firing: every step, the wire's length and direction from the
+        joint coordinates, its tension (:func:`wire_tension`), and the tension applied
+        as ``Settings.wire`` says.
+
+        ``"points"``, the reference: P0…P3 on the simulated links and the tension as
+        four point forces (:func:`pulley_forces`).  The points follow from the six joint
+        coordinates (base x, z, pitch and the leg's joints), which PyBullet keeps in
+        double precision; the link poses that ``getLinkStates`` reports are rounded to
+        single precision (errors of about 1e-8 m and 1e-7 rad here), which would put
+        that error into every lever arm.  ``getLinkStates`` is still called before the
+        forces are applied: it refreshes the link poses from which
+        ``applyExternalForce`` takes the lever arms.
+
+        ``"torques"``: the same wire as its generalised force, the torques on hip, knee
+        and ankle from the three leg joint angles, in one call.  The wire's forces are
+        internal (each segment pulls its two ends towards each other along one line),
+        so their generalised force J^T f on the base coordinates (x, z, pitch) is their
+        net force and net moment, zero.  On leg joint i (hip 1, knee 2, ankle 3) it is
+        the moment about the joint of the forces on the links beyond it, which is that
+        of segment i's pull T e_i on P_i alone (e_i the unit vector from P_i to P_(i−1);
+        each later segment pulls both its ends, on links beyond the joint, along one
+        line): T (P_i − J_i) × e_i, the torques ``T ρ`` of
+        :func:`repro.takuma.statics.wire_torques`.  Segment i joins P_(i−1) on link i−1
+        to P_i on link i, so in link i's frame, with its origin at J_i, it depends on
+        joint i alone: P_i is fixed there and P_(i−1) is the point u_i = P_(i−1) − J_i of
+        link i−1's frame turned by −q_i.  The tests compare whole jumps of the two.
+
+        One loop serves both models (a branch costs a few tens of nanoseconds; the
+        step, about 20 µs).  The tension of an actuator without pressure rise or speed
+        limit, the book's, is :func:`wire_tension`'s arithmetic written out in the loop
+        (the same operations in the same order: the tests compare whole jumps with an
+        actuator that takes the general path).
         """
         c, robot, actuator, dt = self.client, self.robot, self.actuator, self.settings.timestep
-        step, apply_force, world = pybullet.stepSimulation, pybullet.applyExternalForce, pybullet.WORLD_FRAME
-        joint_states, link_states = pybullet.getJointStates, pybullet.getLinkStates
-        l1, l2, l3 = self.params.lengths[:3]
-        (l0x, l0z), (l1x, l1z), (l2x, l2z), (l3x, l3z) = self.locals
-        coordinates = list(BASE_JOINTS + LEG_JOINTS)
-        rest_length = previous_length = None
-        for k in range(steps + 1):
-            states = joint_states(robot, coordinates, c)
-            (x, _, _, _), (z, _, _, _), (pitch, _, _, _), (q1, _, _, _), (q2, _, _, _), (q3, _, _, _) = states
-            # World poses of the link frames: the trunk's at (x, z), each next one a link
-            # length down the previous one's axis (−y of the body frame).
-            tc, ts = math.cos(pitch), math.sin(pitch)
-            hc, hs = math.cos(pitch + q1), math.sin(pitch + q1)
-            kc, ks = math.cos(pitch + q1 + q2), math.sin(pitch + q1 + q2)
-            ac, as_ = math.cos(pitch + q1 + q2 + q3), math.sin(pitch + q1 + q2 + q3)
-            tx, tz = x, z
-            hx, hz = tx + ts * l1, tz - tc * l1
-            kx, kz = hx + hs * l2, hz - hc * l2
-            ax, az = kx + ks * l3, kz - kc * l3
-            points = (
-                (tx + tc * l0x - ts * l0z, tz + ts * l0x + tc * l0z),
-                (hx + hc * l1x - hs * l1z, hz + hs * l1x + hc * l1z),
-                (kx + kc * l2x - ks * l2z, kz + ks * l2x + kc * l2z),
-                (ax + ac * l3x - as_ * l3z, az + as_ * l3x + ac * l3z),
-            )
-            time = k * dt
-            forces, length = _segment_forces(points, 1.0)
-            if rest_length is None:
-                rest_length = previous_length = length
-            rod_speed = (previous_length - length) / dt
-            previous_length = length
-            tension = _tension(length, rest_length, rod_speed, time, actuator)
-            link_states(robot, LEG_LINKS, computeForwardKinematics=1, physicsClientId=c)
-            if log is not None:
-                log.append((states, tension))
-                if probe is not None:
-                    trajectory.ground_force.append(probe())
-            if k == steps:
-                break
-            if tension > 0.0:
-                for link, point, (fx, fz) in zip(LEG_LINKS, points, forces):
-                    apply_force(
-                        robot, link, (tension * fx, 0.0, tension * fz), (point[0], 0.0, point[1]), world, physicsClientId=c
-                    )
-            step(physicsClientId=c)
-
-    def _run_joint_torques(self, trajectory: Trajectory, steps: int, log: list | None, probe) -> None:
-        """The same wire applied as its generalised force: every step, the tension's
-        torques on hip, knee and ankle from the three leg joint angles, in one call.
-
-        Which coordinates get a torque: the wire's forces are internal (each segment
-        pulls its two ends towards each other along one line), so their generalised
-        force J^T f on the base coordinates (x, z, pitch) is their net force and net
-        moment, zero.  On leg joint i (hip 1, knee 2, ankle 3) it is the moment about
-        the joint of the forces on the links beyond it, which is that of segment i's
-        pull T e_i on P_i alone (e_i the unit vector from P_i to P_(i−1); each later
-        segment pulls both its ends, on links beyond the joint, along one line):
-        T (P_i − J_i) × e_i, the torques ``T ρ`` of
-        :func:`repro.takuma.statics.wire_torques`.
-
-        Segment i joins P_(i−1) on link i−1 to P_i on link i, so in link i's frame,
-        with its origin at J_i, it depends on joint i alone: P_i is fixed there and
-        P_(i−1) is the point u_i = P_(i−1) − J_i of link i−1's frame turned by −q_i.
-        The wire's length is the sum of the three segments.  The tests compare whole
-        jumps with ``_run_point_forces``.
-        """
-        c, robot, actuator, dt = self.client, self.robot, self.actuator, self.settings.timestep
-        step, joint_states = pybullet.stepSimulation, pybullet.getJointStates
+        step, joint_states, link_states = pybullet.stepSimulation, pybullet.getJointStates, pybullet.getLinkStates
+        apply_force, world = pybullet.applyExternalForce, pybullet.WORLD_FRAME
         set_torques, torque_control = pybullet.setJointMotorControlArray, pybullet.TORQUE_CONTROL
+        point_forces = self.settings.wire == "points"
         l1, l2, l3 = self.params.lengths[:3]
         (p0x, p0z), (p1x, p1z), (p2x, p2z), (p3x, p3z) = self.locals
         # u_i: P_(i−1) from joint i, in link i−1's frame (joint i lies a link length down its −y axis).
         u1x, u1z, u2x, u2z, u3x, u3z = p0x, p0z + l1, p1x, p1z + l2, p2x, p2z + l3
         joints = list(LEG_JOINTS)
-        # A recorded run reads the base's coordinates too, in the same call.
-        read = list(BASE_JOINTS + LEG_JOINTS) if log is not None else joints
+        # The point forces need the base's coordinates, and so does a recorded run.
+        read = list(BASE_JOINTS + LEG_JOINTS) if point_forces or log is not None else joints
+        plain = actuator.rise_time == 0.0 and actuator.free_speed == math.inf
+        full, stroke, taper, stiffness = actuator.tension, actuator.stroke, actuator.end_taper, actuator.stop_stiffness
         rest_length = previous_length = None
         for k in range(steps + 1):
             states = joint_states(robot, read, c)
-            (q1, _, _, _), (q2, _, _, _), (q3, _, _, _) = states[-3:]
-            c1, s1, c2, s2, c3, s3 = math.cos(q1), math.sin(q1), math.cos(q2), math.sin(q2), math.cos(q3), math.sin(q3)
-            # d_i = P_(i−1) − P_i in link i's frame.
-            d1x, d1z = c1 * u1x + s1 * u1z - p1x, c1 * u1z - s1 * u1x - p1z
-            d2x, d2z = c2 * u2x + s2 * u2z - p2x, c2 * u2z - s2 * u2x - p2z
-            d3x, d3z = c3 * u3x + s3 * u3z - p3x, c3 * u3z - s3 * u3x - p3z
-            n1, n2, n3 = math.hypot(d1x, d1z), math.hypot(d2x, d2z), math.hypot(d3x, d3z)
-            if n1 < 1e-9 or n2 < 1e-9 or n3 < 1e-9:
-                raise InvalidInputError("two consecutive wire points coincide: the wire has no direction there")
-            length = n1 + n2 + n3
-            time = k * dt
+            if point_forces:
+                (x, _, _, _), (z, _, _, _), (pitch, _, _, _), (q1, _, _, _), (q2, _, _, _), (q3, _, _, _) = states
+                # World poses of the link frames: the trunk's at (x, z), each next one a link
+                # length down the previous one's axis (−y of the body frame).
+                tc, ts = math.cos(pitch), math.sin(pitch)
+                hc, hs = math.cos(pitch + q1), math.sin(pitch + q1)
+                kc, ks = math.cos(pitch + q1 + q2), math.sin(pitch + q1 + q2)
+                ac, as_ = math.cos(pitch + q1 + q2 + q3), math.sin(pitch + q1 + q2 + q3)
+                hx, hz = x + ts * l1, z - tc * l1
+                kx, kz = hx + hs * l2, hz - hc * l2
+                ax, az = kx + ks * l3, kz - kc * l3
+                points = (
+                    (x + tc * p0x - ts * p0z, z + ts * p0x + tc * p0z),
+                    (hx + hc * p1x - hs * p1z, hz + hs * p1x + hc * p1z),
+                    (kx + kc * p2x - ks * p2z, kz + ks * p2x + kc * p2z),
+                    (ax + ac * p3x - as_ * p3z, az + as_ * p3x + ac * p3z),
+                )
+                forces, length = _segment_forces(points, 1.0)
+                link_states(robot, LEG_LINKS, computeForwardKinematics=1, physicsClientId=c)
+            else:
+                (q1, _, _, _), (q2, _, _, _), (q3, _, _, _) = states[-3:]
+                c1, s1, c2, s2, c3, s3 = math.cos(q1), math.sin(q1), math.cos(q2), math.sin(q2), math.cos(q3), math.sin(q3)
+                # d_i = P_(i−1) − P_i in link i's frame.
+                d1x, d1z = c1 * u1x + s1 * u1z - p1x, c1 * u1z - s1 * u1x - p1z
+                d2x, d2z = c2 * u2x + s2 * u2z - p2x, c2 * u2z - s2 * u2x - p2z
+                d3x, d3z = c3 * u3x + s3 * u3z - p3x, c3 * u3z - s3 * u3x - p3z
+                n1, n2, n3 = math.hypot(d1x, d1z), math.hypot(d2x, d2z), math.hypot(d3x, d3z)
+                if n1 < 1e-9 or n2 < 1e-9 or n3 < 1e-9:
+                    raise InvalidInputError("two consecutive wire points coincide: the wire has no direction there")
+                length = n1 + n2 + n3
             if rest_length is None:
                 rest_length = previous_length = length
-            rod_speed = (previous_length - length) / dt
-            previous_length = length
-            tension = _tension(length, rest_length, rod_speed, time, actuator)
+            if plain:
+                travel = rest_length - length
+                if travel < 0.0:
+                    tension = full + stiffness * -travel
+                else:
+                    remaining = stroke - travel
+                    tension = 0.0 if remaining <= 0.0 else full * remaining / taper if remaining < taper else full
+            else:
+                rod_speed = (previous_length - length) / dt
+                previous_length = length
+                tension = _tension(length, rest_length, rod_speed, k * dt, actuator)
             if log is not None:
                 log.append((states, tension))
                 if probe is not None:
@@ -539,19 +557,26 @@ class Monopod(World):
             if k == steps:
                 break
             if tension > 0.0:
-                torques = (
-                    tension * (p1x * d1z - p1z * d1x) / n1,
-                    tension * (p2x * d2z - p2z * d2x) / n2,
-                    tension * (p3x * d3z - p3z * d3x) / n3,
-                )
-                set_torques(robot, joints, torque_control, forces=torques, physicsClientId=c)
+                if point_forces:
+                    for link, point, (fx, fz) in zip(LEG_LINKS, points, forces):
+                        apply_force(
+                            robot, link, (tension * fx, 0.0, tension * fz), (point[0], 0.0, point[1]), world,
+                            physicsClientId=c,
+                        )  # fmt: skip
+                else:
+                    torques = (
+                        tension * (p1x * d1z - p1z * d1x) / n1,
+                        tension * (p2x * d2z - p2z * d2x) / n2,
+                        tension * (p3x * d3z - p3z * d3x) / n3,
+                    )
+                    set_torques(robot, joints, torque_control, forces=torques, physicsClientId=c)
             step(physicsClientId=c)
 
-    def _fill(self, trajectory: Trajectory, log: list) -> None:
-        """The trajectory's series from the logged joint states and tensions: the
+    def _series(self, log: list) -> dict[str, np.ndarray]:
+        """The run's series, every step, from the logged joint states: time, the
         whole-body centre of mass, its velocity, the angular momentum about it and the
-        inertia, the knee, the lowest point of the sole, the tension and, every
-        ``frame_every`` steps, a stick-figure frame (joint chain, world x, z).
+        inertia, the knee, the lowest point of the sole, and the joint chain with the
+        toe (world x, z), as arrays.
 
         Forward kinematics of the planar chain: the trunk frame at the base's (x, z)
         turned by its pitch, each next frame a link length down the previous one's
@@ -559,9 +584,9 @@ class Monopod(World):
         at its body-frame point c_i as PyBullet loaded it, moving with the frame's origin
         and ω_i × (C_i − O_i).
         """
-        joints = [joint for step, _ in log for joint in step]  # steps × 6 joint states, flat
-        q = np.fromiter((joint[0] for joint in joints), float, len(joints)).reshape(-1, 6)
-        qd = np.fromiter((joint[1] for joint in joints), float, len(joints)).reshape(-1, 6)
+        # Each step's six joint states: (position, velocity, reactions, motor torque).
+        q = np.array([(j0[0], j1[0], j2[0], j3[0], j4[0], j5[0]) for (j0, j1, j2, j3, j4, j5), _ in log])
+        qd = np.array([(j0[1], j1[1], j2[1], j3[1], j4[1], j5[1]) for (j0, j1, j2, j3, j4, j5), _ in log])
         phi = q[:, 2:3] + np.concatenate((np.zeros((len(q), 1)), np.cumsum(q[:, 3:], axis=1)), axis=1)
         omega = qd[:, 2:3] + np.concatenate((np.zeros((len(q), 1)), np.cumsum(qd[:, 3:], axis=1)), axis=1)
         cos, sin = np.cos(phi), np.sin(phi)
@@ -594,19 +619,24 @@ class Monopod(World):
         toe = ankle + np.stack((foot_sin * l4, -foot_cos * l4), axis=1)
         heel_z = ankle[:, 1] + foot_cos * (heel - l4)
         sole = np.minimum(toe[:, 1], heel_z) - foot_sin * self.body.sole_thickness
-        time = np.arange(len(q)) * self.settings.timestep
-        trajectory.time = time.tolist()
-        trajectory.com = list(map(tuple, com.tolist()))
-        trajectory.com_velocity = list(map(tuple, com_velocity.tolist()))
-        trajectory.knee = list(map(tuple, origin[:, 2].tolist()))
-        trajectory.sole_height = sole.tolist()
+        chain = np.concatenate((origin, toe[:, None, :]), axis=1)
+        return {
+            "time": np.arange(len(q)) * self.settings.timestep, "com": com, "com_velocity": com_velocity,
+            "knee": origin[:, 2], "sole_height": sole, "angular_momentum": momentum, "inertia": inertia, "chain": chain,
+        }  # fmt: skip
+
+    def _fill(self, trajectory: Trajectory, series: dict[str, np.ndarray], log: list) -> None:
+        """The trajectory's lists from :meth:`_series` and the logged tensions; a
+        stick-figure frame every ``frame_every`` steps."""
+        trajectory.time = series["time"].tolist()
+        for name in ("com", "com_velocity", "knee"):
+            setattr(trajectory, name, list(map(tuple, series[name].tolist())))
+        for name in ("sole_height", "angular_momentum", "inertia"):
+            setattr(trajectory, name, series[name].tolist())
         trajectory.tension = [tension for _, tension in log]
-        trajectory.angular_momentum = momentum.tolist()
-        trajectory.inertia = inertia.tolist()
         every = self.settings.frame_every
-        chain = np.concatenate((origin, toe[:, None, :]), axis=1)[::every]
-        trajectory.frames = [tuple(map(tuple, frame)) for frame in chain.tolist()]
-        trajectory.frame_times = time[::every].tolist()
+        trajectory.frames = [tuple(map(tuple, frame)) for frame in series["chain"][::every].tolist()]
+        trajectory.frame_times = series["time"][::every].tolist()
 
 
 #: Height (m) the sole must clear for the robot to count as airborne.
@@ -698,12 +728,24 @@ def metrics(trajectory: Trajectory, total_mass: float) -> JumpMetrics:
         raise InvalidInputError("the trajectory has no recorded step")
     if time[0] < 0 or np.any(np.diff(time) <= 0):
         raise InvalidInputError("trajectory.time must start at or after firing and increase step by step")
-    sole = _series(trajectory, "sole_height", 1, steps)
-    com = _series(trajectory, "com", 2, steps)
-    velocity = _series(trajectory, "com_velocity", 2, steps)
-    knee = _series(trajectory, "knee", 2, steps)
-    momentum = _series(trajectory, "angular_momentum", 1, steps)
-    inertia = _series(trajectory, "inertia", 1, steps)
+    series = {"time": time}
+    for name, width in (
+        ("sole_height", 1),
+        ("com", 2),
+        ("com_velocity", 2),
+        ("knee", 2),
+        ("angular_momentum", 1),
+        ("inertia", 1),
+    ):
+        series[name] = _series(trajectory, name, width, steps)
+    return _metrics(series, total_mass)
+
+
+def _metrics(series: dict[str, np.ndarray], total_mass: float) -> JumpMetrics:
+    """:func:`metrics` of checked series (as arrays: ``Monopod._series``)."""
+    time, sole, com, velocity = series["time"], series["sole_height"], series["com"], series["com_velocity"]
+    knee, momentum, inertia = series["knee"], series["angular_momentum"], series["inertia"]
+    steps = len(time)
     candidates = np.flatnonzero((sole > LIFT_CLEARANCE) & (velocity[:, 1] > 0))
     index = 0
     while index < candidates.size:
@@ -734,11 +776,107 @@ def metrics(trajectory: Trajectory, total_mass: float) -> JumpMetrics:
     )
 
 
-def simulate_jump(params: MonopodParameters, routing_points, **kwargs) -> tuple[JumpMetrics, Trajectory]:
-    """Run one jump and return its metrics and trajectory (keywords as :class:`Monopod`)."""
-    with Monopod(params, routing_points, **kwargs) as robot:
-        trajectory = robot.run()
-        return metrics(trajectory, robot.total_mass), trajectory
+def simulate_jump(
+    params: MonopodParameters,
+    routing_points,
+    *,
+    body: BodyParameters | None = None,
+    actuator: Actuator | None = None,
+    settings: Settings | None = None,
+    clamped: bool = False,
+) -> tuple[JumpMetrics, Trajectory]:
+    """Run one jump and return its metrics and trajectory (arguments as :class:`Monopod`).
+
+    Building the world and the settle do not depend on the routing nor on the
+    actuator (:meth:`Monopod.settle`), so a jump whose robot, body, clamp and settle
+    settings are those of an earlier one in this process starts from that jump's
+    settled state, saved and restored with PyBullet's ``saveState``/``restoreState``
+    (about a third of a jump's cost, saved in a sweep).  The tests check that such a
+    jump is bit for bit the jump in a freshly built world, whatever ran in between.
+    """
+    return _jump(params, routing_points, body, actuator, settings, clamped, keep=True)
+
+
+def jump_metrics(
+    params: MonopodParameters,
+    routing_points,
+    *,
+    body: BodyParameters | None = None,
+    actuator: Actuator | None = None,
+    settings: Settings | None = None,
+    clamped: bool = False,
+) -> JumpMetrics:
+    """The metrics of :func:`simulate_jump`'s jump, without its trajectory's lists
+    (what a sweep keeps)."""
+    return _jump(params, routing_points, body, actuator, settings, clamped, keep=False)[0]
+
+
+def _jump(params, routing_points, body, actuator, settings, clamped, *, keep: bool) -> tuple[JumpMetrics, Trajectory | None]:
+    """A jump from a settled world of ``_SETTLED`` or a new one; the trajectory's lists
+    are filled if ``keep``."""
+    arguments = _arguments(params, routing_points, body, actuator, settings, clamped)
+    key = _settle_key(arguments)
+    robot, state = _SETTLED.pop(key, (None, None))
+    if robot is not None:
+        for name in ("actuator", "settings", "locals"):
+            setattr(robot, name, arguments[name])
+        pybullet.restoreState(stateId=state, physicsClientId=robot.client)
+    else:
+        robot = Monopod(params, routing_points, body=body, actuator=actuator, settings=settings, clamped=clamped)
+        try:
+            robot.settle()
+            state = pybullet.saveState(physicsClientId=robot.client)
+        except BaseException:
+            robot.close()
+            raise
+    try:
+        trajectory = Trajectory()
+        log = robot._record(trajectory, True, None)
+        series = robot._series(log)
+        for name, values in series.items():
+            # A diverged simulation shows here, before any metric is computed from it.
+            as_array(values, values.shape, f"the simulated {name.replace('_', ' ')}", MAX_SCALAR)
+        result = _metrics(series, robot.total_mass)
+        if keep:
+            robot._fill(trajectory, series, log)
+    except BaseException:
+        _discard(robot, state)
+        raise
+    _SETTLED[key] = (robot, state)
+    while len(_SETTLED) > _MAX_SETTLED:
+        _discard(*_SETTLED.pop(next(iter(_SETTLED))))
+    return result, trajectory if keep else None
+
+
+#: Settled robots of this process that :func:`simulate_jump` built, each with its saved
+#: settled state, by :func:`_settle_key`; only :func:`simulate_jump` ever holds them,
+#: so nothing else can have changed their worlds.  The oldest beyond
+#: ``_MAX_SETTLED`` is closed (a sweep uses one key; two leave room for a sweep that
+#: alternates two time steps).
+_SETTLED: dict[tuple, tuple[Monopod, int]] = {}
+_MAX_SETTLED = 2
+
+
+#: The fields of :class:`Settings` that only the run after firing uses; every other
+#: one (a field added later too) is part of a settled world's key.
+RUN_SETTINGS = ("duration", "frame_every", "wire")
+
+
+def _settle_key(arguments: dict) -> tuple:
+    """What the world and its settled state depend on: the robot, its body, the clamp,
+    and the settings other than :data:`RUN_SETTINGS`."""
+    settings = arguments["settings"]
+    kept = tuple((name, getattr(settings, name)) for name in settings.__dataclass_fields__ if name not in RUN_SETTINGS)
+    return (arguments["params"], arguments["body"], arguments["clamped"], kept)
+
+
+def _discard(robot: Monopod, state: int) -> None:
+    if robot.client is not None:
+        try:
+            pybullet.removeState(state, physicsClientId=robot.client)
+        except pybullet.error:
+            pass  # the world is gone already, and its saved states with it
+    robot.close()
 
 
 #: How the virtual force plate holds the foot (:func:`plate_runs`).
@@ -763,38 +901,58 @@ def plate_runs(params: MonopodParameters, routing_points, *, mount: str = "welde
     change; ``"resting"``: the foot stands on the plate, held only by contact and
     friction, and may tip.
     """
-    if mount not in MOUNTS:
-        raise InvalidInputError(f"mount must be 'welded' or 'resting', got {mount!r}")
     settings = _plate_settings(kwargs)
     kwargs.pop("settings", None)
-    actuator = kwargs.pop("actuator", None) or Actuator(tension=params.tension)
+    return run_plate(Monopod, params, routing_points, mount, settings, **kwargs)
+
+
+def run_plate(
+    world,
+    params: MonopodParameters,
+    routing_points,
+    mount: str,
+    settings: Settings,
+    *,
+    actuator: Actuator | None = None,
+    **kwargs,
+) -> tuple[Trajectory, Trajectory]:
+    """The force plate's two runs (:func:`plate_runs`) in ``world``, a model class that
+    takes :class:`Monopod`'s arguments and has its ``weld_foot``, ``plate_probe`` and
+    ``run`` (this module's :class:`Monopod`, or
+    :class:`repro.takuma.mujoco_monopod.MujocoMonopod`)."""
+    if mount not in MOUNTS:
+        raise InvalidInputError(f"mount must be one of {', '.join(MOUNTS)}, got {mount!r}")
+    actuator = Actuator(tension=params.tension) if actuator is None else actuator
     runs = []
     for used in (actuator, replace(actuator, tension=MIN_TENSION)):
-        with Monopod(params, routing_points, clamped=True, settings=settings, actuator=used, **kwargs) as robot:
-            # Either probe reads the force on the foot: the weld's, or the ground contacts'.
+        with world(params, routing_points, clamped=True, settings=settings, actuator=used, **kwargs) as robot:
             if mount == "welded":
                 robot.weld_foot()
-                runs.append(robot.run(probe=robot.weld_force))
-            else:
-                runs.append(robot.run(probe=robot.ground_force))
+            runs.append(robot.run(probe=robot.plate_probe(mount)))
     return runs[0], runs[1]
 
 
-def force_plate(
-    params: MonopodParameters, routing_points, *, mount: str = "welded", average_over: float = 0.2, **kwargs
-) -> tuple[float, float]:
-    """The virtual force plate's reading (:func:`plate_runs`): the force (Fx, Fy) the toe
-    exerts on the plate in the paper's convention (Σk, which is the world frame with
-    the foot flat; Fy < 0 pushes down), averaged over the last ``average_over`` s of
-    the run, the zero reading subtracted."""
-    settings = _plate_settings(kwargs)
+def plate_reading(loaded: Trajectory, zero: Trajectory, average_over: float, settings: Settings) -> tuple[float, float]:
+    """The plate's reading from its two runs (:func:`run_plate`): the force (Fx, Fy) the
+    toe exerts on the plate in the paper's convention (Σk, which is the world frame with
+    the foot flat; Fy < 0 pushes down), averaged over the last ``average_over`` s of the
+    runs, the zero reading subtracted."""
     average_over = as_bounded(average_over, "average_over", 0.0, settings.duration, " s (the run's duration)", low_open=True)
-    loaded, zero = plate_runs(params, routing_points, mount=mount, **kwargs)
     count = max(1, int(round(average_over / settings.timestep)))
     readings = [np.mean(np.asarray(run.ground_force[-count:]), axis=0) for run in (loaded, zero)]
     reaction = readings[0] - readings[1]
     # The plate's reaction on the foot is minus the toe's push.
     return float(-reaction[0]), float(-reaction[1])
+
+
+def force_plate(
+    params: MonopodParameters, routing_points, *, mount: str = "welded", average_over: float = 0.2, **kwargs
+) -> tuple[float, float]:
+    """The virtual force plate's reading (:func:`plate_runs`, :func:`plate_reading`), over
+    the last ``average_over`` s of the runs."""
+    settings = _plate_settings(kwargs)
+    as_bounded(average_over, "average_over", 0.0, settings.duration, " s (the run's duration)", low_open=True)
+    return plate_reading(*plate_runs(params, routing_points, mount=mount, **kwargs), average_over, settings)
 
 
 def force_trace(
