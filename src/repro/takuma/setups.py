@@ -27,7 +27,7 @@ import numpy as np
 import pandas as pd
 
 from repro.common import sweep
-from repro.common.bullet import free_link, load_urdf, pybullet
+from repro.common.bullet import pybullet
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
 from repro.common.validate import MAX_SCALAR, as_array, as_bounded, as_finite, as_points, describe
@@ -240,21 +240,10 @@ class Rig(Monopod):
 
     # ------------------------------------------------------------ set-up
 
-    def _build(self, theta) -> None:
-        super()._build(theta)
-        if self.com_offset is None:
-            return
-        # The same robot with the trunk's centre of mass moved: reload it and give it
-        # the dynamics and the pose that Monopod._build gave the first one.
-        c = self.client
-        pybullet.removeBody(self.robot, physicsClientId=c)
-        self.robot = None
-        self.robot = load_urdf(self._urdf_text, c)
-        for link in range(pybullet.getNumJoints(self.robot, physicsClientId=c)):
-            free_link(self.robot, link, c, 1.0)  # 1.0: the ground's coefficient is the pair's
-        for joint, value in enumerate(self.initial):
-            pybullet.resetJointState(self.robot, joint, value, 0.0, physicsClientId=c)
-            pybullet.setJointMotorControl2(self.robot, joint, pybullet.VELOCITY_CONTROL, force=0.0, physicsClientId=c)
+    def _urdf(self) -> str:
+        """The monopod's URDF, with the trunk's centre of mass moved if ``com_offset``
+        is given (:func:`body_urdf`)."""
+        return super()._urdf() if self.com_offset is None else self._urdf_text
 
     def _link_point(self, link: int, local_xz) -> tuple[list, tuple]:
         """A point given in a link's URDF frame (x, z): its offset from the link's centre

@@ -342,7 +342,7 @@ class Monopod(World):
         c = self.client
         configure(c, self.settings.timestep, self.settings.solver_iterations, -self.settings.gravity)
         pybullet.changeDynamics(self.ground, -1, lateralFriction=self.body.friction, restitution=0.0, physicsClientId=c)
-        self.robot = load_urdf(urdf(self.params, self.body), c)
+        self.robot = load_urdf(self._urdf(), c)
         for link in range(pybullet.getNumJoints(self.robot, physicsClientId=c)):
             free_link(self.robot, link, c, 1.0)  # 1.0: the ground's coefficient is the pair's
         self.masses = [pybullet.getDynamicsInfo(self.robot, link, physicsClientId=c)[0] for link in LEG_LINKS]
@@ -357,6 +357,10 @@ class Monopod(World):
         for joint, value in enumerate(self.initial):
             pybullet.resetJointState(self.robot, joint, value, 0.0, physicsClientId=c)
             pybullet.setJointMotorControl2(self.robot, joint, pybullet.VELOCITY_CONTROL, force=0.0, physicsClientId=c)
+
+    def _urdf(self) -> str:
+        """The robot's URDF (a subclass may load a variant)."""
+        return urdf(self.params, self.body)
 
     def _hold(self, joints, on: bool) -> None:
         for joint in joints:
