@@ -371,7 +371,7 @@ def _robot_routing(args, command: str):
     robot = _load_robot(args.robot)
     shown = args.pulleys if len(args.pulleys) <= 60 else args.pulleys[:59] + "…"
     try:
-        value = json.loads(args.pulleys, parse_int=float, parse_constant=_refuse_constant)
+        value = strict_json(args.pulleys)
     except (json.JSONDecodeError, RecursionError, ValueError) as exc:
         raise ReproError(f"--pulleys must be JSON: a list of [x, y] pairs or the output of design, got {shown!r}") from exc
     defaults = {}
@@ -385,10 +385,11 @@ def _robot_routing(args, command: str):
         not isinstance(value, list)
         or len(value) != n - 1
         or not all(
-            isinstance(p, list) and len(p) == 2 and all(isinstance(v, float) and math.isfinite(v) for v in p) for p in value
+            isinstance(p, list) and len(p) == 2 and all(type(v) in (int, float) for v in p) for p in value
         )
     ):
         raise ReproError(f"--pulleys must hold {n - 1} [x, y] pairs of finite numbers (m) for {robot.path}, got {shown!r}")
+    value = [[float(v) for v in p] for p in value]
     for i, p in enumerate(value, start=1):
         if max(abs(p[0]), abs(p[1])) > MAX_LENGTH:
             raise ReproError(f"--pulleys: P{i} {p} m has a coordinate beyond ±{MAX_LENGTH:g} m")
@@ -433,10 +434,6 @@ def _route(args) -> None:
         sheath = f", sheath from the base over {list(tendon.sheath)}" if tendon.sheath else ""
         inner = f", inner sheath over {list(tendon.inner_sheaths)}" if tendon.inner_sheaths else ""
         print(f"tendon {tendon.tendon}  {joints}  anchored on link {tendon.anchor_link}{sheath}{inner}")
-
-
-def _refuse_constant(name: str):
-    raise ValueError(f"{name} is not a number")
 
 
 def _matrix_argument(text: str | None, name: str):
