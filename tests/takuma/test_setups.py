@@ -70,13 +70,15 @@ def test_the_book_mounts_are_reproduced(params, table2_row2):
     assert (resting.fx, resting.fy) == force_plate(params, table2_row2, mount="resting")
 
 
-def test_a_rig_leaves_its_world_clean(params, designed):
+def test_a_world_a_rig_used_is_clean_when_reused(params, designed):
     for setup in setups.SETUPS:
         with setups.Rig(params, designed, setup=setup, settings=Settings(settle_time=0.01, duration=0.01)) as rig:
             rig.run(probe=rig.rig_force)
             client = rig.client
-        assert pybullet.getNumBodies(physicsClientId=client) == 1  # the ground only
-        assert pybullet.getNumConstraints(physicsClientId=client) == 0
+        with Monopod(params, designed) as robot:
+            assert robot.client == client  # the pool hands back the world closed last
+            assert pybullet.getNumBodies(physicsClientId=client) == 2  # the ground and this robot
+            assert pybullet.getNumConstraints(physicsClientId=client) == 0
     _, reference = simulate_jump(params, designed)
     with Monopod(params, designed) as robot:
         assert robot.run().com == reference.com

@@ -110,7 +110,11 @@ def test_no_tension_no_jump(params):
 
 
 def _fresh_jump(params, points, **kwargs):
-    """A jump in a world built for it and settled from scratch (no saved state)."""
+    """A jump in a newly connected world, settled from scratch (no saved state)."""
+    import repro.takuma.simulation as jump
+
+    while jump._IDLE_WORLDS:
+        pybullet.disconnect(jump._IDLE_WORLDS.pop())
     with Monopod(params, points, **kwargs) as robot:
         trajectory = robot.run()
         return metrics(trajectory, robot.total_mass), trajectory
@@ -123,16 +127,15 @@ def _recorded(trajectory) -> tuple:
 
 def test_a_jump_from_a_saved_settled_state_is_the_fresh_worlds_jump(params, monkeypatch):
     """Jumps reuse worlds within a process (the idle worlds, and ``simulate_jump``'s
-    settled states); a jump must not depend on what ran before."""
+    settled states); a jump must not depend on what ran before, nor on engine
+    parameters changed in a world before it went back to the pool (a contactERP of 0
+    moves the plate's reading by tens of newtons)."""
     import repro.takuma.simulation as jump
     from repro.takuma.simulation import force_plate, jump_metrics
 
     for robot, state in list(jump._SETTLED.values()):
         jump._discard(robot, state)
     jump._SETTLED.clear()
-    for client, _ in jump._IDLE_WORLDS:
-        pybullet.disconnect(client)
-    jump._IDLE_WORLDS.clear()
     settles = []
     settle = jump.Monopod.settle
     monkeypatch.setattr(jump.Monopod, "settle", lambda robot: (settles.append(robot), settle(robot))[1])
@@ -153,6 +156,8 @@ def test_a_jump_from_a_saved_settled_state_is_the_fresh_worlds_jump(params, monk
     for (points, kwargs), settled in zip(cases, expected_settles):
         fresh_metrics, fresh = _fresh_jump(params, points, **kwargs)
         force_plate(params, other, settings=Settings(duration=0.05), average_over=0.05)  # other worlds in between
+        for client in jump._IDLE_WORLDS:  # and what a user may do to a world before closing it
+            pybullet.setPhysicsEngineParameter(contactERP=0.0, globalCFM=0.01, physicsClientId=client)
         settles.clear()
         result, trajectory = simulate_jump(params, points, **kwargs)
         assert len(settles) == settled

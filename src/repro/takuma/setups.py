@@ -227,17 +227,6 @@ class Rig(Monopod):
             self.close()
             raise
 
-    def close(self) -> None:
-        """Remove the rig's constraints and bodies, then release the world as
-        :meth:`repro.takuma.simulation.Monopod.close` does."""
-        if self.client is not None:
-            for constraint in self.constraints:
-                pybullet.removeConstraint(constraint, physicsClientId=self.client)
-            for body in self.bodies:
-                pybullet.removeBody(body, physicsClientId=self.client)
-            self.constraints, self.bodies = [], []
-        super().close()
-
     # ------------------------------------------------------------ set-up
 
     def _urdf(self) -> str:

@@ -244,32 +244,36 @@ class Trajectory:
     frame_times: list = field(default_factory=list)
 
 
-#: Idle PyBullet clients of this process with their ground body, reused by the
-#: next :class:`Monopod` (connecting and creating the ground plane cost about as
-#: much as a whole jump).  A closed robot is removed from its world before the
-#: world goes back here; the tests check that a run in a reused world is bit for
-#: bit the run in a fresh one.
-_IDLE_WORLDS: list[tuple[int, int]] = []
+#: Idle PyBullet clients of this process, reused by the next :class:`Monopod`:
+#: connecting costs about 30 ms here, more than a jump of a sweep, and
+#: ``resetSimulation`` under 1 ms.  A world taken from here is reset first, which
+#: removes every body, constraint and saved state and restores every engine
+#: parameter (such as ``contactERP``, which :func:`repro.common.bullet.configure`
+#: does not set and a user may have changed): the tests check that a run in a reused
+#: world is bit for bit the run in a fresh one, whatever was done to it before.
+_IDLE_WORLDS: list[int] = []
 _MAX_IDLE_WORLDS = 2
 
 
 def _take_world() -> tuple[int, int]:
-    if _IDLE_WORLDS:
-        return _IDLE_WORLDS.pop()
-    client = pybullet.connect(pybullet.DIRECT)
+    """A world holding nothing but the ground: an idle one, reset, or a new one; the
+    client and the ground's body."""
+    client = None
+    while _IDLE_WORLDS and client is None:
+        client = _IDLE_WORLDS.pop()
+        try:
+            pybullet.resetSimulation(physicsClientId=client)
+        except pybullet.error:
+            client = None  # its connection is gone: try the next, or connect
+    if client is None:
+        client = pybullet.connect(pybullet.DIRECT)
     plane = pybullet.createCollisionShape(pybullet.GEOM_PLANE, physicsClientId=client)
     return client, pybullet.createMultiBody(0, plane, physicsClientId=client)
 
 
-def _return_world(client: int, ground: int, robot: int | None) -> None:
-    try:
-        if robot is not None:
-            pybullet.removeBody(robot, physicsClientId=client)
-    except pybullet.error:
-        pybullet.disconnect(client)
-        return
+def _return_world(client: int) -> None:
     if len(_IDLE_WORLDS) < _MAX_IDLE_WORLDS:
-        _IDLE_WORLDS.append((client, ground))
+        _IDLE_WORLDS.append(client)
     else:
         pybullet.disconnect(client)
 
@@ -331,9 +335,7 @@ class Monopod(World):
 
     def close(self) -> None:
         if self.client is not None:
-            if self.weld is not None:
-                pybullet.removeConstraint(self.weld, physicsClientId=self.client)
-            _return_world(self.client, self.ground, self.robot)
+            _return_world(self.client)
             self.client = None
 
     # ------------------------------------------------------------ set-up
@@ -795,8 +797,9 @@ def simulate_jump(
     actuator (:meth:`Monopod.settle`), so a jump whose robot, body, clamp and settle
     settings are those of an earlier one in this process starts from that jump's
     settled state, saved and restored with PyBullet's ``saveState``/``restoreState``
-    (about a third of a jump's cost, saved in a sweep).  The tests check that such a
-    jump is bit for bit the jump in a freshly built world, whatever ran in between.
+    (this saves the build and the settle, over a third of a lone jump's cost:
+    ``benchmarks/jump_speed.py``).  The tests check that such a jump is bit for bit
+    the jump in a freshly built world, whatever ran in between.
     """
     return _jump(params, routing_points, body, actuator, settings, clamped, keep=True)
 
