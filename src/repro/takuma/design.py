@@ -28,13 +28,14 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import lru_cache
 
 import numpy as np
 from scipy.optimize import minimize_scalar
 
 from repro.common.errors import InfeasibleDesignError, InvalidInputError, NoTangentError, ParallelLinesError, PulleyOffLinkError
 from repro.common.geometry import Line, distance_to_segment, intersect, tangent_directions
-from repro.common.validate import MAX_COORDINATE, as_array, as_bounded, as_finite, as_points, as_posture
+from repro.common.validate import MAX_COORDINATE, as_array, as_bounded, as_finite, as_points, as_posture, describe
 from repro.takuma.model import (
     FOOT,
     MAX_LENGTH,
@@ -85,6 +86,15 @@ class Design:
 def wire_ends(params: MonopodParameters, theta) -> tuple[np.ndarray, np.ndarray]:
     """P0 and P3 in Σ0 at posture ``theta``, carried on the trunk and foot from the
     posture at which the paper states them."""
+    if not isinstance(params, MonopodParameters):
+        raise InvalidInputError(f"params must be MonopodParameters, got {describe(params)}")
+    p0, p3 = _wire_ends(params, tuple(as_posture(theta).tolist()))
+    return p0.copy(), p3.copy()
+
+
+@lru_cache(maxsize=64)
+def _wire_ends(params: MonopodParameters, theta: tuple) -> tuple[np.ndarray, np.ndarray]:
+    # Kept: every jump of a sweep over the pulleys asks for the same two ends (0.6 ms each time).
     ref = params.reference_posture
     p0 = sigma_k_to_sigma0(carry_k(params.p0_k, TRUNK, ref, theta, params.lengths), theta, params.lengths)
     p3 = sigma_k_to_sigma0(carry_k(params.p3_k, FOOT, ref, theta, params.lengths), theta, params.lengths)
