@@ -1,5 +1,5 @@
 """Wall time of the outcome maps over the knee and over the hip pulley, 41 × 41 positions
-each, computed through the cached sweep on the default local cluster.
+each, computed through the cached sweep on the default local pool.
 
 Run with ``make bench`` (or ``.venv/bin/python benchmarks/outcome_maps.py``); prints
 JSON and writes ``benchmarks/results/outcome_maps.json``.  The maps go into the

@@ -22,7 +22,7 @@ from repro.takuma.simulation import GRAVITY, Trajectory
 #: registry entry would have to repeat that computation); every other figure_* of
 #: the two figure modules must be in the registry.
 CHAPTER_ONLY = {
-    "figure_routing": "the fingers chapter draws each finger design from its own matrices",
+    "figure_routing": "a (J_a, J_e) pair drawn by repro.ozawa.routing.plot_routing, which the chapters call directly",
     "figure_gripper_tensions": "the fingers chapter computes the tensions over the bend",
     "figure_force_trace": "the simulation chapter runs the 5 s force traces of Fig. 8",
 }

@@ -12,14 +12,15 @@ one machine runs on a cluster unchanged.  A sweep too small for the pool to pay 
 its start (:data:`MIN_POOL_SECONDS`) runs in this process; the results are the
 same wherever they ran.
 
-Why not a local Dask cluster by default: on this 2-core machine its scheduler, nannies
-and workers' event loops took about 7 % of the two cores during a sweep, and starting
-and closing it 0.3 s (``benchmarks/jump_speed.py`` measures both beside the pool),
-which kept a sweep of 400 jumps below 1.7 times the serial speed.
+Why not a local Dask cluster by default: besides its workers it starts a scheduler
+and a nanny per worker, whose event loops run beside the jumps, and it takes several
+times as long as the pool to start and close; ``benchmarks/jump_speed.py`` runs the
+same sweeps on both and on none (the book's benchmarks appendix gives the figures).
 """
 
 from __future__ import annotations
 
+import gc
 import hashlib
 import importlib
 import json
@@ -214,6 +215,11 @@ def _run_locally(function_name, tasks, missing, store, bar, workers, seconds_per
     imported modules; spawned ones import numpy and PyBullet again)."""
     method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
     count = workers or os.cpu_count() or 1
+    # A forked worker starts with every object of this process, and its garbage
+    # collector would walk them all, again and again (and copy the pages it touches):
+    # frozen, they are left out of its collections.  With a parent as heavy as a
+    # notebook's (2 million objects), 400 jumps took 10 % less CPU in the workers.
+    gc.freeze()
     pool = ProcessPoolExecutor(count, mp_context=multiprocessing.get_context(method))
     try:
         futures = {
@@ -227,6 +233,7 @@ def _run_locally(function_name, tasks, missing, store, bar, workers, seconds_per
     finally:
         # A failed task ends the sweep: the batches not yet started are dropped.
         pool.shutdown(wait=True, cancel_futures=True)
+        gc.unfreeze()
 
 
 def _run_on_dask(function_name, tasks, missing, store, bar, address, seconds_per_task) -> None:
