@@ -172,28 +172,42 @@ def run(
             temporary.replace(path)
 
     if missing:
-        bar = tqdm(total=len(missing), disable=not progress, desc=function_name.rpartition(".")[2], leave=False)
-        seconds_per_task = None
-        if address is None and serial is not False:
-            timings = []
-            for index in missing[: len(missing) if serial else PROBE_TASKS]:
-                start = time.perf_counter()
-                store(index, _evaluate(function_name, tasks[index]))
-                timings.append(time.perf_counter() - start)
-                bar.update()
-            missing = missing[len(timings) :]
-            seconds_per_task = min(timings, default=None)
-            if seconds_per_task is not None and len(missing) * seconds_per_task < MIN_POOL_SECONDS:
-                for index in missing:
-                    store(index, _evaluate(function_name, tasks[index]))
-                    bar.update()
-                missing = []
-        if missing and address is not None:
-            _run_on_dask(function_name, tasks, missing, store, bar, address, seconds_per_task)
-        elif missing:
-            _run_locally(function_name, tasks, missing, store, bar, workers, seconds_per_task)
-        bar.close()
+        # The objects that exist before the sweep are left out of the garbage collector's
+        # passes while it runs, here and in the forked workers, which inherit them: a
+        # sweep's jumps make garbage, and every full collection would walk the whole
+        # heap (in a worker, copying the pages it touches).  With a caller as heavy as a
+        # notebook's (2 million objects), 400 jumps took 10 % less CPU on the pool.
+        gc.freeze()
+        try:
+            _evaluate_missing(function_name, tasks, missing, store, address, workers, progress, serial)
+        finally:
+            gc.unfreeze()
     return results  # type: ignore[return-value]
+
+
+def _evaluate_missing(function_name, tasks, missing, store, address, workers, progress, serial) -> None:
+    """The tasks ``missing`` evaluated where :func:`run` says, each result ``store`` d."""
+    bar = tqdm(total=len(missing), disable=not progress, desc=function_name.rpartition(".")[2], leave=False)
+    seconds_per_task = None
+    if address is None and serial is not False:
+        timings = []
+        for index in missing[: len(missing) if serial else PROBE_TASKS]:
+            start = time.perf_counter()
+            store(index, _evaluate(function_name, tasks[index]))
+            timings.append(time.perf_counter() - start)
+            bar.update()
+        missing = missing[len(timings) :]
+        seconds_per_task = min(timings, default=None)
+        if seconds_per_task is not None and len(missing) * seconds_per_task < MIN_POOL_SECONDS:
+            for index in missing:
+                store(index, _evaluate(function_name, tasks[index]))
+                bar.update()
+            missing = []
+    if missing and address is not None:
+        _run_on_dask(function_name, tasks, missing, store, bar, address, seconds_per_task)
+    elif missing:
+        _run_locally(function_name, tasks, missing, store, bar, workers, seconds_per_task)
+    bar.close()
 
 
 #: Most local workers accepted: far more than the cores of any one machine.
@@ -215,11 +229,6 @@ def _run_locally(function_name, tasks, missing, store, bar, workers, seconds_per
     imported modules; spawned ones import numpy and PyBullet again)."""
     method = "fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn"
     count = workers or os.cpu_count() or 1
-    # A forked worker starts with every object of this process, and its garbage
-    # collector would walk them all, again and again (and copy the pages it touches):
-    # frozen, they are left out of its collections.  With a parent as heavy as a
-    # notebook's (2 million objects), 400 jumps took 10 % less CPU in the workers.
-    gc.freeze()
     pool = ProcessPoolExecutor(count, mp_context=multiprocessing.get_context(method))
     try:
         futures = {
@@ -233,7 +242,6 @@ def _run_locally(function_name, tasks, missing, store, bar, workers, seconds_per
     finally:
         # A failed task ends the sweep: the batches not yet started are dropped.
         pool.shutdown(wait=True, cancel_futures=True)
-        gc.unfreeze()
 
 
 def _run_on_dask(function_name, tasks, missing, store, bar, address, seconds_per_task) -> None:
