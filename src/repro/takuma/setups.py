@@ -182,7 +182,8 @@ class Rig(Monopod):
       :meth:`repro.takuma.simulation.Monopod.run` does).
 
     The remaining arguments are those of :class:`repro.takuma.simulation.Monopod`.
-    The rig's constraints and bodies are removed again on :meth:`close`.
+    Its constraints and bodies go with the world: the next robot to take that world
+    finds it reset (:meth:`repro.takuma.simulation.Monopod.close`).
     """
 
     def __init__(

@@ -334,6 +334,8 @@ class Monopod(World):
             raise
 
     def close(self) -> None:
+        """Give the world back to this process's pool of idle worlds, which resets it
+        (bodies, constraints, saved states and engine parameters) before it serves again."""
         if self.client is not None:
             _return_world(self.client)
             self.client = None
