@@ -104,7 +104,12 @@ class QuietHandler(http.server.SimpleHTTPRequestHandler):
 
 
 def pages(html: Path) -> list[Path]:
-    return sorted(p for p in html.glob("*.html") if p.name not in ("genindex.html",))
+    """The built pages, without the index and the redirect that jupyter-book writes as
+    index.html: a redirect loads its target while the checks run, which then read a
+    page whose equations MathJax has not typeset yet (the target is checked itself)."""
+    return sorted(
+        p for p in html.glob("*.html") if p.name != "genindex.html" and 'http-equiv="Refresh"' not in p.read_text()[:300]
+    )
 
 
 def main(argv: list[str] | None = None) -> int:
