@@ -1,7 +1,7 @@
 import pytest
 
 from repro.common.bullet import free_link, pybullet
-from repro.ozawa.finger_simulation import GRASP_CYLINDER, FingerWorld
+from repro.ozawa.finger_simulation import GRASP_CYLINDER, OBSTACLE_FRICTION, FingerWorld
 from repro.ozawa.fingers import gripper_designs
 from repro.takuma.robot import BodyParameters
 from repro.takuma.simulation import LEG_LINKS, Monopod
@@ -47,4 +47,4 @@ def test_the_finger_touches_the_cylinder_with_the_stated_friction():
         phalanges = {pybullet.getDynamicsInfo(world.robot, j, physicsClientId=world.client)[1] for j in world.joints}
         obstacle = pybullet.getDynamicsInfo(world.obstacle, -1, physicsClientId=world.client)[1]
     assert phalanges == {world.body.friction}
-    assert obstacle == 1.0
+    assert obstacle == 1.0 == OBSTACLE_FRICTION

@@ -223,6 +223,15 @@ def _batches(missing: list[int], count: int, seconds_per_task: float | None) -> 
     return [missing[start : start + size] for start in range(0, len(missing), size)]
 
 
+def _collect(completed, futures: dict, store, bar) -> None:
+    """Each batch's results ``store`` d as its future completes (``futures``: future → batch)."""
+    for future in completed:
+        batch = futures[future]
+        for index, result in zip(batch, future.result()):
+            store(index, result)
+        bar.update(len(batch))
+
+
 def _run_locally(function_name, tasks, missing, store, bar, workers, seconds_per_task) -> None:
     """``missing`` on a pool of ``workers`` processes (one per core by default), forked
     from this one where the system can (they start in milliseconds and inherit the
@@ -235,10 +244,7 @@ def _run_locally(function_name, tasks, missing, store, bar, workers, seconds_per
             pool.submit(_evaluate_batch, function_name, [tasks[i] for i in batch]): batch
             for batch in _batches(missing, count, seconds_per_task)
         }
-        for future in as_completed(futures):
-            for index, result in zip(futures[future], future.result()):
-                store(index, result)
-            bar.update(len(futures[future]))
+        _collect(as_completed(futures), futures, store, bar)
     finally:
         # A failed task ends the sweep: the batches not yet started are dropped.
         pool.shutdown(wait=True, cancel_futures=True)
@@ -257,9 +263,6 @@ def _run_on_dask(function_name, tasks, missing, store, bar, address, seconds_per
             client.submit(_evaluate_batch, function_name, [tasks[i] for i in batch], pure=False): batch
             for batch in _batches(missing, count, seconds_per_task)
         }
-        for future in dask_completed(futures):
-            for index, result in zip(futures[future], future.result()):
-                store(index, result)
-            bar.update(len(futures[future]))
+        _collect(dask_completed(futures), futures, store, bar)
     finally:
         client.close()

@@ -55,6 +55,11 @@ MAX_DENSITY = 2.3e4
 #: finger that millimetre tendons move.
 MAX_PHALANX_MASS = 10.0
 
+#: Friction coefficient of the obstacle (cylinder) body.  Bullet multiplies the two
+#: bodies' coefficients, so with 1.0 the pair's coefficient is the phalanges'
+#: (``FingerBody.friction``).
+OBSTACLE_FRICTION = 1.0
+
 #: Largest contact friction coefficient: real pairs of materials stay below about 2
 #: (as the monopod's :data:`repro.takuma.robot.MAX_FRICTION`).
 MAX_FRICTION = 10.0
@@ -371,8 +376,7 @@ class FingerWorld(World):
         if cylinder is not None:
             shape = pybullet.createCollisionShape(pybullet.GEOM_CYLINDER, radius=cylinder.radius, height=0.05, physicsClientId=c)
             self.obstacle = pybullet.createMultiBody(0, shape, basePosition=(cylinder.x, cylinder.y, 0.0), physicsClientId=c)
-            # Bullet multiplies the two coefficients: 1.0 here makes the pair's the body's.
-            pybullet.changeDynamics(self.obstacle, -1, lateralFriction=1.0, restitution=0.0, physicsClientId=c)
+            pybullet.changeDynamics(self.obstacle, -1, lateralFriction=OBSTACLE_FRICTION, restitution=0.0, physicsClientId=c)
 
     def _grooves(self, row) -> list[tuple[int, float, float]]:
         """(joint, radius, side) of each pulley a tendon passes; side −1 is the −(a × e) side."""
