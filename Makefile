@@ -3,8 +3,13 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
+# pytest's workers: one per core of this 2-core machine (pytest-xdist).
+JOBS ?= 2
+# Every file a figure depends on; figures/ is regenerated only when one of them changed.
+SOURCES := $(shell find src data -type f \( -name '*.py' -o -name '*.csv' \) 2>/dev/null)
+FIGURES_STAMP := .cache/figures.stamp
 
-.PHONY: setup figures notebooks book render check-book determinism test lint bench clean
+.PHONY: setup figures notebooks book render render-committed check-book determinism test lint bench clean
 
 setup: $(STAMP)
 
@@ -14,42 +19,58 @@ $(STAMP): environment.txt pyproject.toml
 	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
 	touch $(STAMP)
 
-figures: $(STAMP)
+# `python -m repro figures` when the package, its data or the environment changed
+# since the last run (`make -B figures` forces it).
+figures: $(FIGURES_STAMP)
+
+$(FIGURES_STAMP): $(STAMP) $(SOURCES)
 	$(PY) -m repro figures
+	mkdir -p $(dir $@) && touch $@
 
 # Re-execute every chapter in place (after a change of src/repro) so that nbval
 # compares against current outputs.
 notebooks: figures
 	$(PY) scripts/execute_notebooks.py
 
-# -W: a Sphinx warning fails the build; -n: nitpicky references; --keep-going: list them all.
-# execute.raise_on_error in book/_config.yml makes a notebook that raises fail it too.
+# Execute the chapters whose code, or whose package, changed since their last
+# execution (two at a time, into the build's execution cache), then render.
 book: figures
+	$(PY) scripts/execute_notebooks.py --cache
 	$(MAKE) render
 
-# The build alone, on the figures/ already there (.ci/run runs it beside `make test`).
+# -W: a Sphinx warning fails the build; -n: nitpicky references; --keep-going: list them all.
+# The build reads the chapters' outputs from the execution cache (execute_notebooks:
+# cache in book/_config.yml); a chapter missing from it is executed by the build.
 render: $(STAMP)
-	$(VENV)/bin/jupyter-book build book --all -W -n --keep-going
+	$(VENV)/bin/jupyter-book build book -W -n --keep-going
+
+# CI: render the committed outputs, which nbval compares with a fresh execution in
+# the same run (images included, book/conftest.py), instead of executing twice.
+render-committed: $(STAMP)
+	$(PY) scripts/execute_notebooks.py --committed
+	$(MAKE) render
 
 # Open every page in headless Chromium (Debian's package, installed when missing).
 check-book: $(STAMP)
 	test -x /usr/bin/chromium || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium)
 	$(PY) scripts/check_book.py
 
-# The outputs of the book build's execution equal the committed ones, images included.
+# After `make book`: the outputs of its executions equal the committed ones, images included.
 determinism: $(STAMP)
 	$(PY) scripts/compare_outputs.py
 
 lint: $(STAMP)
-	$(VENV)/bin/ruff check src tests scripts benchmarks book/_ext
+	$(VENV)/bin/ruff check src tests scripts benchmarks book/_ext book/conftest.py
 
 # figures/ is committed: regenerating it on a clean checkout must change no byte.
 # The docstrings' >>> examples run as doctests (src/repro, with pyproject's warnings as errors).
+# nbval executes every chapter once and compares every output with the committed
+# one, images included (book/conftest.py); a chapter runs whole on one worker.
 test: figures lint
 	if git rev-parse --git-dir >/dev/null 2>&1; then git diff --stat --exit-code -- figures; fi
-	$(PY) -m pytest tests
+	$(PY) -m pytest -n $(JOBS) --dist loadfile tests
 	$(PY) -m pytest --doctest-modules -p no:cacheprovider src/repro
-	$(PY) -m pytest --nbval --nbval-current-env -p no:cacheprovider --ignore=book/_build book
+	$(PY) -m pytest -n $(JOBS) --dist loadfile --nbval --nbval-current-env -p no:cacheprovider --ignore=book/_build book
 
 bench: $(STAMP)
 	cd benchmarks && ../$(PY) jump_speed.py && ../$(PY) atlas_speed.py && ../$(PY) design_speed.py && ../$(PY) outcome_maps.py

@@ -4,7 +4,7 @@ copyright: "2026"
 only_build_toc_files: true
 
 execute:
-  execute_notebooks: force
+  execute_notebooks: cache
   raise_on_error: true
   timeout: 600
   allow_errors: false

@@ -8,15 +8,19 @@ import pytest
 
 from repro import status
 from repro.common import status as common_status
+from repro.common.memo import DISABLE_VARIABLE
 from repro.ozawa import status as ozawa_status
 from repro.takuma import status as takuma_status
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 
-
 @pytest.fixture(scope="module")
 def table():
-    return status.status_table()
+    # The status table runs the studies that the chapters show, on the same code and
+    # arguments: it reads and fills their store instead of simulating them again.
+    with pytest.MonkeyPatch.context() as patch:
+        patch.delenv(DISABLE_VARIABLE)
+        return status.status_table()
 
 
 def test_every_entry_function_is_in_the_table(table):

@@ -89,14 +89,12 @@ def scheduler(tmp_path):
             client.wait_for_workers(2, timeout=25)
         yield address
     finally:
+        # Killed, not terminated: a Dask worker asked to stop closes gracefully for
+        # about ten seconds, and these processes hold nothing worth closing.
         for process in processes:
-            process.terminate()
+            process.kill()
         for process in processes:
-            try:
-                process.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                process.kill()
-                process.wait()
+            process.wait()
         log.close()
 
 

@@ -1,6 +1,6 @@
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from repro.common.errors import InfeasibleDesignError, InvalidInputError, NoTangentError, PulleyOffLinkError, ReproError
@@ -23,18 +23,36 @@ def test_construction_returns_the_requested_force(params, statics, force, s):
     assert abs(wrench.moment) < 1e-9
 
 
-@pytest.mark.parametrize("statics", ["paper", "wire"])
-@given(force=forces)
-def test_tangent_lines_touch_their_circles(params, statics, force):
-    try:
-        design = construct(params, force, statics=statics, margin=np.inf)
-    except (InfeasibleDesignError, NoTangentError):
-        return  # reported, never returned
+def _assert_tangent_lines_touch_their_circles(params, design):
     for line, joint, arm in zip((design.t1, design.t2, design.t3), design.joints, design.arms):
         assert np.isclose(abs(signed_distance(joint, line.point, line.direction)), abs(arm), atol=1e-12)
     assert np.allclose(moment_arms(design.points, design.joints), design.arms, atol=1e-9)
     p0, p3 = wire_ends(params, design.theta)
     assert np.allclose(design.points[0], p0) and np.allclose(design.points[3], p3)
+
+
+# The tangents are the same construction wherever P1 sits along t1: the free distance is
+# drawn here (200 examples); the default choice of P1 (a search over that distance, 70
+# times as long per design) is exercised by the second test on fewer examples.
+@pytest.mark.parametrize("statics", ["paper", "wire"])
+@given(force=forces, s=st.floats(0.02, 0.2))
+def test_tangent_lines_touch_their_circles(params, statics, force, s):
+    try:
+        design = construct(params, force, statics=statics, p1_along_t1=s, margin=np.inf)
+    except (InfeasibleDesignError, NoTangentError):
+        return  # reported, never returned
+    _assert_tangent_lines_touch_their_circles(params, design)
+
+
+@pytest.mark.parametrize("statics", ["paper", "wire"])
+@settings(max_examples=20)
+@given(force=forces)
+def test_tangent_lines_touch_their_circles_at_the_default_p1(params, statics, force):
+    try:
+        design = construct(params, force, statics=statics, margin=np.inf)
+    except (InfeasibleDesignError, NoTangentError):
+        return  # reported, never returned
+    _assert_tangent_lines_touch_their_circles(params, design)
 
 
 def test_default_design_of_the_jump_stays_on_the_links(params):

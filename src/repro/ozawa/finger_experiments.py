@@ -10,6 +10,7 @@ import numpy as np
 
 from repro.common.bullet import pybullet
 from repro.common.errors import InvalidInputError
+from repro.common.memo import disk_cached
 from repro.common.validate import as_bounded, as_count, describe
 from repro.ozawa.finger_simulation import (
     GRASP_CYLINDER,
@@ -42,6 +43,7 @@ from repro.ozawa.fingers import INDEX_MIN_TENSION, constraint_error, gripper_des
 MAX_RUNS = 100
 
 
+@disk_cached
 def free_bend_table(angles_deg=(30.0, 60.0, 90.0)) -> list[dict]:
     """Each gripper bent in free space: the simulated rest posture and active tensions
     beside the quasi-static ones (:meth:`Finger.hold <repro.ozawa.fingers.Finger.hold>`), and where the two part: the
@@ -65,6 +67,7 @@ def free_bend_table(angles_deg=(30.0, 60.0, 90.0)) -> list[dict]:
     return rows
 
 
+@disk_cached
 def robustness_table(alpha_deg: float = 45.0, spread: float = 0.2) -> list[dict]:
     """The cases of :func:`repro.ozawa.finger_studies.robustness` simulated: the perturbed finger under
     the nominal finger's command, its rest posture beside the quasi-static one."""
@@ -97,6 +100,7 @@ def first_contacts(run: Run, joints: int) -> list[float | None]:
     return times
 
 
+@disk_cached
 def grasp_table(target_deg: float = 90.0, cylinder: Cylinder = GRASP_CYLINDER) -> tuple[list[dict], dict]:
     """Each gripper closing on the cylinder under the command of a free ``target_deg``
     bend.  Rows: rest posture, which phalanx touched when, final tensions, and the
@@ -121,6 +125,7 @@ def grasp_table(target_deg: float = 90.0, cylinder: Cylinder = GRASP_CYLINDER) -
     return rows, runs
 
 
+@disk_cached
 def index_free_motion(commanded_deg=(10.0, 20.0, 35.0, 35.0)) -> dict:
     """The index finger bent in free space: simulated rest posture against the command
     (four joint angles, deg)."""
@@ -138,6 +143,7 @@ def index_free_motion(commanded_deg=(10.0, 20.0, 35.0, 35.0)) -> dict:
 LEVEL_TIME = 1.5
 
 
+@disk_cached
 def index_fingertip(forces=(0.0, 0.5, 1.0, 1.5, 2.0), bend_deg: float = 30.0,
                     min_tension: float = INDEX_MIN_TENSION) -> tuple[list[dict], Run]:  # fmt: skip
     """Fig. 9 (b → c) in PyBullet: the finger bent to (0, bend, bend, bend), then a
@@ -191,6 +197,7 @@ def fingertip_obstacle(bend_deg: float = 30.0, radius: float = 0.010, gap: float
     return Cylinder(float(centre[0]), float(centre[1]), radius)
 
 
+@disk_cached
 def index_fingertip_contact(targets_deg=(30.0, 35.0, 40.0, 50.0, 60.0), bend_deg: float = 30.0,
                             min_tension: float = INDEX_MIN_TENSION) -> tuple[list[dict], Run]:  # fmt: skip
     """Fig. 9(c) with a real contact: the index finger bent freely to (0, bend, bend, bend)
@@ -234,6 +241,7 @@ def index_fingertip_contact(targets_deg=(30.0, 35.0, 40.0, 50.0, 60.0), bend_deg
 REST_SPEED = 1e-3
 
 
+@disk_cached
 def pin_bend_table(pin_distances=(0.0025, 0.005), angles_deg=(30.0, 45.0)) -> list[dict]:
     """The grippers with bare pins instead of pulleys, in PyBullet, under the command that
     holds a common bend α with pulleys (ramped 0.5 s, held 1 s).  Rows: where the
@@ -279,6 +287,7 @@ def pin_bend_table(pin_distances=(0.0025, 0.005), angles_deg=(30.0, 45.0)) -> li
     return rows
 
 
+@disk_cached
 def fingertip_press_table(bend_deg: float = 30.0, targets_deg=(45.0, 60.0)) -> list[dict]:
     """§III-B in PyBullet: each finger (the UF-TDM alone, and the grippers) starts at rest
     at the common bend ``bend_deg`` with a cylinder just in front of its fingertip pad

@@ -14,6 +14,7 @@ import pandas as pd
 
 from repro.common import sweep
 from repro.common.errors import InvalidInputError
+from repro.common.memo import disk_cached
 from repro.common.validate import MAX_SCALAR, as_array, as_bounded, as_count, as_point, as_points, describe
 from repro.takuma.data import load, parameters_or_default, takuma_parameters
 from repro.takuma.design import construct
@@ -154,6 +155,7 @@ def timestep_convergence(params=None, steps=(1e-3, 5e-4, 2.5e-4, 1e-4)) -> pd.Da
     return pd.DataFrame(rows)
 
 
+@disk_cached
 def force_plate_table(params=None) -> pd.DataFrame:
     """Every routing of Tables 2–3 on the virtual force plate, beside both statics and the measurement."""
     params = _parameters(params)

@@ -15,6 +15,7 @@ import pandas as pd
 from scipy.optimize import brentq, least_squares, minimize_scalar
 
 from repro.common.errors import InfeasibleDesignError, InvalidInputError, NoTangentError, ParallelLinesError
+from repro.common.memo import disk_cached
 from repro.common.validate import MAX_JOINT_ANGLE, MAX_SCALAR, as_array, as_bounded, as_points, as_posture
 from repro.takuma.data import load, parameters_or_default
 from repro.takuma.design import Design, construct, wire_ends
@@ -415,6 +416,7 @@ def construction_gaps(params: MonopodParameters | None = None, statics: str = "p
 FORCE_ROUNDING = 0.05
 
 
+@disk_cached
 def construction_gap_search(
     params: MonopodParameters | None = None,
     statics: str = "paper",
