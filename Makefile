@@ -9,7 +9,7 @@ JOBS ?= 2
 SOURCES := $(shell find src data -type f \( -name '*.py' -o -name '*.csv' \) 2>/dev/null)
 FIGURES_STAMP := .cache/figures.stamp
 
-.PHONY: setup figures notebooks book render render-committed check-book determinism test lint bench clean
+.PHONY: setup figures notebooks book render render-committed browser check-book determinism test lint bench clean
 
 setup: $(STAMP)
 
@@ -50,9 +50,12 @@ render-committed: $(STAMP)
 	$(PY) scripts/execute_notebooks.py --committed
 	$(MAKE) render
 
-# Open every page in headless Chromium (Debian's package, installed when missing).
-check-book: $(STAMP)
+# Debian's Chromium, installed when missing, for check-book.
+browser:
 	test -x /usr/bin/chromium || (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium)
+
+# Open every page in headless Chromium.
+check-book: $(STAMP) browser
 	$(PY) scripts/check_book.py
 
 # After `make book`: the outputs of its executions equal the committed ones, images included.
@@ -64,11 +67,13 @@ lint: $(STAMP)
 
 # figures/ is committed: regenerating it on a clean checkout must change no byte.
 # The docstrings' >>> examples run as doctests (src/repro, with pyproject's warnings as errors).
-# nbval executes every chapter once and compares every output with the committed
-# one, images included (book/conftest.py); a chapter runs whole on one worker.
+# pytest spreads single tests over the workers, keeping a group together
+# (tests/test_status.py); nbval executes every chapter once and compares every
+# output with the committed one, images included (book/conftest.py), a chapter
+# whole on one worker.
 test: figures lint
 	if git rev-parse --git-dir >/dev/null 2>&1; then git diff --stat --exit-code -- figures; fi
-	$(PY) -m pytest -n $(JOBS) --dist loadfile tests
+	$(PY) -m pytest -n $(JOBS) --dist loadgroup tests
 	$(PY) -m pytest --doctest-modules -p no:cacheprovider src/repro
 	$(PY) -m pytest -n $(JOBS) --dist loadfile --nbval --nbval-current-env -p no:cacheprovider --ignore=book/_build book
 

@@ -11,8 +11,7 @@ from PIL import Image
 import repro.figures
 import repro.ozawa.figures
 import repro.takuma.figures
-from repro.common.datafiles import DATA_DIR
-from repro.common.plotting import TEXT_WIDTH_IN, gif_frame, save, save_gif, small_texts, subplots, thousands
+from repro.common.plotting import TEXT_WIDTH_IN, gif_frame, save_gif, small_texts, subplots, thousands
 from repro.figures import FIGURES
 from repro.ozawa.figures import coincident_groups, figure_atlas, figure_example_mechanisms, figure_routing
 from repro.takuma.figures import _pulleys_world, _until_apex, figure_jump_frames, ground_reaction, jump_gif
@@ -56,20 +55,13 @@ def check_readable(fig: Figure) -> None:
     assert small_texts(fig) == [], "text below 9 pt as displayed at the text width"
 
 
+# That each registered figure's bytes are deterministic and committed is checked
+# where they are written, once per run: `make test` regenerates figures/ with
+# `python -m repro figures` and fails when a byte differs from the commit.
 @pytest.mark.parametrize("name", sorted(FIGURES))
-def test_registered_figures_are_readable_deterministic_and_committed(tmp_path, name):
-    """Each registered figure: labelled axes, legible at the text width, the same bytes
-    twice, and the bytes committed in figures/ (written only by `python -m repro figures`)."""
-    fig = FIGURES[name]()
-    check_readable(fig)
-    digests = []
-    for attempt, figure in enumerate((fig, FIGURES[name]())):
-        path = tmp_path / f"{attempt}.png"
-        save(figure, path)
-        digests.append(hashlib.sha256(path.read_bytes()).hexdigest())
-    assert digests[0] == digests[1]
-    committed = DATA_DIR.parent / "figures" / name
-    assert hashlib.sha256(committed.read_bytes()).hexdigest() == digests[0], name
+def test_registered_figures_are_readable(name):
+    """Each registered figure: labelled axes, legible at the text width."""
+    check_readable(FIGURES[name]())
 
 
 def test_the_registry_holds_every_figure_function():

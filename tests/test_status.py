@@ -14,6 +14,9 @@ from repro.takuma import status as takuma_status
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 
+# One worker builds the table for every test of this file (pytest-xdist's loadgroup).
+pytestmark = pytest.mark.xdist_group("status_table")
+
 @pytest.fixture(scope="module")
 def table():
     # The status table runs the studies that the chapters show, on the same code and
