@@ -14,7 +14,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from repro import cli
-from repro.common import geometry
+from repro.common import geometry, validate
 from repro.common.errors import InvalidInputError, ReproError
 from repro.ozawa import atlas as ozawa_atlas
 from repro.ozawa import design as ozawa_design
@@ -401,11 +401,50 @@ def test_every_public_function_checks_its_inputs(name):
         (lambda: ozawa_atlas.surjections(10**29, 3), "n"),
         (lambda: ozawa_atlas.has_positive_bias([[0.5, 1.0]]), "integer"),
         (lambda: ozawa_atlas.has_positive_bias([[float("nan"), 1.0]]), "vectors"),
+        (lambda: validate.as_bounded(10**400, "tension", 0.0, 50.0), r"tension must be numbers, got 1000.*\(too large for a float\)"),
+        (lambda: validate.as_bounded([-(10**400)], "tension", 0.0, 50.0), r"tension .* \(too large for a float\)"),
     ],
 )
 def test_the_reported_library_failures_raise_invalid_input_naming_the_argument(call, message):
     with pytest.raises(InvalidInputError, match=message):
         call()
+
+
+class _Unprintable:
+    """An argument whose repr raises ``error``, as a user's class may."""
+
+    def __init__(self, error):
+        self.error = error
+
+    def __repr__(self):
+        raise self.error
+
+
+def _nested(depth: int):
+    value = []
+    for _ in range(depth):
+        value = [value]
+    return value
+
+
+@pytest.mark.parametrize(
+    "value, shown",
+    [
+        (_Unprintable(RuntimeError("no repr")), "<_Unprintable>"),
+        (_Unprintable(KeyError("field")), "<_Unprintable>"),
+        (_Unprintable(ArithmeticError()), "<_Unprintable>"),
+        (_Unprintable(AttributeError("x")), "<_Unprintable>"),
+        (10**5000, "<int>"),
+        (_nested(100_000), "<list>"),
+        ("x" * 200, "'" + "x" * 78 + "…"),
+    ],
+    ids=["RuntimeError", "KeyError", "ArithmeticError", "AttributeError", "5001 digits", "nested", "long text"],
+)
+def test_describe_is_safe_whatever_the_repr_raises(value, shown):
+    ROBUSTNESS_COUNTS["validate.describe"] += 1
+    assert validate.describe(value) == shown
+    with pytest.raises(InvalidInputError, match="tension must be"):
+        validate.as_bounded(value, "tension", 0.0, 50.0)
 
 
 def test_the_mechanism_size_limits_are_enforced():

@@ -17,6 +17,8 @@ from __future__ import annotations
 
 import math
 import numbers
+import os
+from pathlib import Path
 
 import numpy as np
 
@@ -60,11 +62,11 @@ MAX_ENTRIES = 10**6
 
 def describe(value, limit: int = 80) -> str:
     """A short ``repr`` of ``value`` for an error message: cut to ``limit``
-    characters, and safe for values whose ``repr`` itself fails (an integer of
-    more than 4300 digits)."""
+    characters, and safe for values whose ``repr`` itself fails, whatever it raises
+    (an integer of more than 4300 digits, a nesting too deep, a class's own ``__repr__``)."""
     try:
         text = repr(value.tolist() if isinstance(value, np.ndarray) and value.size <= 20 else value)
-    except (ValueError, RecursionError, TypeError):
+    except Exception:  # a repr may raise anything, and the error message must still be made
         return f"<{type(value).__name__}>"
     return text if len(text) <= limit else text[: limit - 1] + "…"
 
@@ -86,7 +88,9 @@ def _float_array(value, name: str, what) -> np.ndarray:
             if array.dtype.kind in "USV" or any(isinstance(v, (str, bytes, complex)) for v in array.ravel()[:MAX_ENTRIES]):
                 raise TypeError("text or complex entries")
         array = np.asarray(array, dtype=float)
-    except (TypeError, ValueError, OverflowError, RecursionError, MemoryError) as exc:
+    except OverflowError as exc:
+        raise InvalidInputError(f"{name} must be {_what(what)}, got {describe(value)} (too large for a float)") from exc
+    except (TypeError, ValueError, RecursionError, MemoryError) as exc:
         raise InvalidInputError(f"{name} must be {_what(what)}, got {describe(value)}") from exc
     return array
 
@@ -187,6 +191,22 @@ def as_finite(value, name: str) -> float:
     except (TypeError, ValueError, OverflowError) as exc:
         raise InvalidInputError(f"{name} must be a number, got {value!r}") from exc
     return float(as_array(number, (), name, MAX_SCALAR))
+
+
+def as_path(value, name: str) -> Path:
+    """``value`` (a text or a path-like object) as a :class:`~pathlib.Path`, or raise naming
+    ``name``: an empty text would silently mean the current folder, and a NUL byte names no
+    file on any system (the OS call would fail with a bare ``ValueError``).
+
+    >>> as_path("", "path")
+    Traceback (most recent call last):
+    ...
+    repro.common.errors.InvalidInputError: path must name a path, got ''
+    """
+    text = os.fspath(value) if isinstance(value, os.PathLike) else value
+    if not isinstance(text, str) or not text or "\0" in text:
+        raise InvalidInputError(f"{name} must name a path, got {describe(value)}")
+    return Path(text)
 
 
 def as_point(value, name: str) -> np.ndarray:
