@@ -307,3 +307,46 @@ def test_a_matrix_cell_is_read_exactly_when_it_is_a_matrix_in_range(folder, valu
                 ozawa_data.read(folder / name)
     finally:
         shutil.copy(DATA_DIR / name, folder / name)
+
+
+#: A TOML value of any type and magnitude where a robot file holds a number, as TOML text.
+toml_scalar = st.one_of(
+    st.integers().map(str),
+    st.integers(10**300, 10**600).map(lambda n: str(n * (-1) ** n)),
+    st.floats().map(repr),
+    st.booleans().map(lambda b: "true" if b else "false"),
+    st.text(max_size=4).map(json.dumps),
+    st.sampled_from(["1" + "0" * 5000, "-" + "9" * 4301, "1" + "_0" * 4400, "0x" + "f" * 400, "0o7", "1_000", "1e400",
+                     "-1e-400", "+inf", "-nan", "[" * 100_000 + "]" * 100_000, "{}", "{a = 1}", "1979-05-27"]),
+)  # fmt: skip
+toml_value = st.recursive(toml_scalar, lambda children: st.lists(children, max_size=3).map(lambda v: f"[{', '.join(v)}]"),
+                          max_leaves=5)  # fmt: skip
+ROBOT_NUMBER = re.compile(r"^(tension|length|mass|reach|p0|pn|design|reference|joint_radius|link_width|sole_thickness"
+                          r"|friction) = ", re.MULTILINE)  # fmt: skip
+
+
+@FUZZ
+@given(st.integers(0, 100), toml_value)
+def test_a_robot_file_with_any_value_for_a_number_loads_or_is_refused_naming_it(tmp_path_factory, which, value):
+    from repro.common.validate import MAX_JOINT_ANGLE
+    from repro.takuma.model import MAX_LENGTH, MAX_TENSION
+    from repro.takuma.robotfile import load_robot, monopod_toml
+
+    ROBUSTNESS_COUNTS["robot files: any value for a number"] += 1
+    text = monopod_toml()
+    numbers = list(ROBOT_NUMBER.finditer(text))
+    match = numbers[which % len(numbers)]
+    end = text.index("\n", match.end())
+    path = tmp_path_factory.mktemp("robot") / "robot.toml"
+    path.write_text(text[: match.end()] + value + text[end:])
+    try:
+        robot = load_robot(path)
+    except DataFileError as exc:
+        message = str(exc)
+        assert message.startswith(f"{path}: ") and "\n" not in message and len(message) < 400, message
+        return
+    chain = robot.chain
+    assert 0 < chain.tension <= MAX_TENSION
+    assert all(0 < v <= MAX_LENGTH for v in chain.lengths)
+    assert all(abs(v) <= MAX_LENGTH for v in (*chain.p0_k, *chain.pn_k, *chain.reaches))
+    assert all(abs(v) <= MAX_JOINT_ANGLE for v in (*chain.posture, *chain.reference))

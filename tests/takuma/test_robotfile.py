@@ -9,10 +9,10 @@ from pathlib import Path
 import pytest
 
 from repro.common.datafiles import REPOSITORY
-from repro.common.errors import DataFileError, ReproError
+from repro.common.errors import DataFileError, InvalidInputError, ReproError
 from repro.takuma.data import takuma_parameters
 from repro.takuma.robot import BodyParameters
-from repro.takuma.robotfile import load_robot, monopod_toml, write_monopod_file
+from repro.takuma.robotfile import MAX_FILE_BYTES, load_robot, monopod_toml, robot_from_dict, write_monopod_file
 
 LONG_LEG = REPOSITORY / "examples" / "robots" / "long_leg.toml"
 
@@ -120,3 +120,102 @@ def test_the_welded_plate_holds_a_foot_whose_centre_of_mass_is_off_its_link_fram
         leg.run(record=False)
         final = [pybullet.getJointState(leg.robot, j, physicsClientId=leg.client)[0] for j in (3, 4, 5)]
     assert np.abs(np.array(final) - theta).max() < 1e-4
+
+
+@pytest.mark.parametrize(
+    "old, new, message",
+    [
+        ("tension = 10.0", "tension = 1" + "0" * 400, "key 'tension': 1000"),
+        ("length = 0.11", "length = " + "7" * 400, "key 'links[1].length': 7777"),
+        ("p0 = [-0.04, 0.275]", "p0 = [-" + "9" * 400 + ", 0.275]", "key 'wire.p0[0]': -9999"),
+        ("tension = 10.0", "tension = 0x" + "f" * 400, "key 'tension'"),
+        ("tension = 10.0", "tension = inf", "key 'tension': inf N is outside"),
+        ("tension = 10.0", "tension = nan", "key 'tension': nan N is outside"),
+        ("tension = 10.0", "tension = " + "[" * 300 + "]" * 300, "key 'tension': must be a number"),
+        ("tension = 10.0", "tension = 1" + "0" * 5000, "line 6: an integer of more than 4300 digits"),
+        ("tension = 10.0", "tension = 1" + "_0" * 5000, "line 6: an integer of more than 4300 digits"),
+        ("tension = 10.0", "tension = " + "[" * 100_000 + "]" * 100_000, "nested too deeply"),
+    ],
+)
+def test_values_beyond_a_float_are_refused_naming_file_and_key(tmp_path, old, new, message):
+    path = _broken(tmp_path, old, new)
+    with pytest.raises(DataFileError) as error:
+        load_robot(path)
+    assert str(error.value).startswith(str(path)) and message in str(error.value)
+    assert "\n" not in str(error.value) and len(str(error.value)) < 300
+
+
+def test_a_fifo_is_refused_at_once_not_waited_on(tmp_path):
+    import os
+    import signal
+
+    fifo = tmp_path / "robot.toml"
+    os.mkfifo(fifo)
+
+    def hung(signum, frame):
+        pytest.fail("load_robot waited for a writer on the FIFO")
+
+    previous = signal.signal(signal.SIGALRM, hung)
+    signal.alarm(5)
+    try:
+        with pytest.raises(DataFileError, match="not a regular file"):
+            load_robot(fifo)
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+
+
+def test_only_regular_files_of_bounded_size_are_read(tmp_path):
+    with pytest.raises(DataFileError, match="not a regular file"):
+        load_robot("/dev/null")  # a device, as /dev/zero, which would never end
+    with pytest.raises(DataFileError, match="cannot read the robot file"):
+        load_robot(tmp_path)
+    large = tmp_path / "large.toml"
+    large.write_text(monopod_toml() + "#" * MAX_FILE_BYTES)
+    with pytest.raises(DataFileError, match=f"more than {MAX_FILE_BYTES} bytes"):
+        load_robot(large)
+    fits = tmp_path / "fits.toml"
+    text = monopod_toml()
+    fits.write_text(text + "#" * (MAX_FILE_BYTES - len(text.encode()) - 1) + "\n")
+    assert fits.stat().st_size == MAX_FILE_BYTES
+    assert load_robot(fits).name == "takuma2020-monopod"
+
+
+@pytest.mark.parametrize("path", ["", "a\0b", 3, b"robot.toml", None])
+def test_a_path_that_names_no_file_is_refused_naming_the_argument(path):
+    with pytest.raises(InvalidInputError, match="path must name a path"):
+        load_robot(path)
+    with pytest.raises(InvalidInputError, match="path must name a path"):
+        write_monopod_file(path)
+
+
+def test_a_path_that_cannot_be_written_is_refused_naming_the_argument(tmp_path):
+    for path, reason in ((tmp_path, "Is a directory"), (tmp_path / "missing" / "robot.toml", "No such file")):
+        with pytest.raises(InvalidInputError, match=f"path {re.escape(str(path))}: cannot write the robot file .*{reason}"):
+            write_monopod_file(path)
+
+
+def _deep(depth: int):
+    value = []
+    for _ in range(depth):
+        value = [value]
+    return value
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        (lambda data: data.update(tension=10**400), "key 'tension': 1000"),
+        (lambda data: data.update(tension=-(10**5000)), "key 'tension': <int> N is outside"),
+        (lambda data: data.update(format=10**5000), "key 'format': must be 1 (the format this version reads), got <int>"),
+        (lambda data: data["links"][2].update(length=10**400), "key 'links[2].length'"),
+        (lambda data: data["wire"].update(p0=[0.0, 10**400]), "key 'wire.p0[1]'"),
+        (lambda data: data["wire"].update(pn=_deep(100_000)), "key 'wire.pn': must be a list of 2 numbers in m, got <list>"),
+        (lambda data: data.update({1: 2}), "key '1': unknown key"),
+    ],
+)
+def test_a_parsed_robot_with_values_beyond_a_float_is_refused_naming_the_key(change, message):
+    data = tomllib.loads(monopod_toml())
+    change(data)
+    with pytest.raises(DataFileError, match=re.escape(message)):
+        robot_from_dict(data)

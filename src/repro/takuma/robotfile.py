@@ -36,7 +36,9 @@ description files*); in short::
     friction = 1.0
 
 A file that breaks these rules raises :class:`~repro.common.errors.DataFileError`
-naming the file, the key and what is wrong.  Takuma's monopod is not written by
+naming the file, the key and what is wrong.  Only a regular file of at most
+:data:`MAX_FILE_BYTES` is read, and every value's type and magnitude are checked
+before it becomes a float.  Takuma's monopod is not written by
 hand: :func:`monopod_toml` generates its file from ``data/takuma2020_parameters.csv``
 (and the simulation's :class:`~repro.takuma.robot.BodyParameters`; the brackets' reach is
 :data:`repro.takuma.design.DEFAULT_LINK_MARGIN`).
@@ -44,13 +46,16 @@ hand: :func:`monopod_toml` generates its file from ``data/takuma2020_parameters.
 
 from __future__ import annotations
 
-import math
+import os
+import re
+import stat
+import sys
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
-from repro.common.errors import DataFileError, ReproError
-from repro.common.validate import MAX_JOINT_ANGLE
+from repro.common.errors import DataFileError, InvalidInputError, ReproError
+from repro.common.validate import MAX_JOINT_ANGLE, as_path, describe
 from repro.takuma.chain import MAX_CHAIN_JOINTS, Chain
 from repro.takuma.data import parameters_or_default
 from repro.takuma.design import DEFAULT_LINK_MARGIN
@@ -59,6 +64,10 @@ from repro.takuma.robot import MAX_FRICTION, MAX_LINK_MASS, BodyParameters
 
 #: The file format this module reads and writes.
 FORMAT = 1
+
+#: Largest robot file read (bytes).  A chain of the most joints, commented, is a few
+#: kilobytes; the bound keeps a wrong path (a log, a disk image) from being read whole.
+MAX_FILE_BYTES = 2**20
 
 #: Keys of each table of the file, with whether each is required.
 KEYS = {
@@ -122,7 +131,9 @@ def _check_keys(path, table, kind: str, where: str) -> None:
     prefix = f"{where}." if where else ""
     for key in table:
         if key not in allowed:
-            _fail(path, prefix + key, f"unknown key (allowed here: {', '.join(allowed)})")
+            # A dict given to robot_from_dict may have keys that are not texts.
+            _fail(path, prefix + (key if isinstance(key, str) else describe(key)), f"unknown key (allowed here: "
+                  f"{', '.join(allowed)})")  # fmt: skip
     for key, required in allowed.items():
         if required and key not in table:
             _fail(path, prefix + key, "missing")
@@ -130,45 +141,80 @@ def _check_keys(path, table, kind: str, where: str) -> None:
 
 def _number(path, value, key: str, low: float, high: float, unit: str, *, low_open: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        _fail(path, key, f"must be a number in {unit}, got {value!r}")
-    value = float(value)
-    if not math.isfinite(value) or value > high or (value <= low if low_open else value < low):
+        _fail(path, key, f"must be a number in {unit}, got {describe(value)}")
+    # Bounds first: Python compares an integer with a float exactly, where float() of an
+    # integer beyond 1.8e308 raises OverflowError; NaN fails the comparison.
+    if not (value <= high and (value > low if low_open else value >= low)):
         interval = f"{'(' if low_open else '['}{low:g}, {high:g}]"
-        _fail(path, key, f"{value!r} {unit} is outside {interval} {unit}")
-    return value
+        _fail(path, key, f"{describe(value)} {unit} is outside {interval} {unit}")
+    return float(value)
 
 
 def _numbers(path, value, key: str, count: int, low: float, high: float, unit: str) -> tuple[float, ...]:
     if not isinstance(value, list) or len(value) != count:
-        _fail(path, key, f"must be a list of {count} numbers in {unit}, got {value!r}")
+        _fail(path, key, f"must be a list of {count} numbers in {unit}, got {describe(value)}")
     return tuple(_number(path, v, f"{key}[{i}]", low, high, unit) for i, v in enumerate(value))
 
 
 def _text(path, value, key: str) -> str:
     if not isinstance(value, str) or not value.strip():
-        _fail(path, key, f"must be a non-empty text, got {value!r}")
+        _fail(path, key, f"must be a non-empty text, got {describe(value)}")
     return value
 
 
 def load_robot(path) -> Robot:
-    """Read and validate the robot description file ``path``."""
-    path = Path(path)
+    """Read and validate the robot description file ``path``, a regular file of at most
+    :data:`MAX_FILE_BYTES` (a FIFO, a device or a folder is refused at once)."""
+    path = as_path(path, "path")
+    text = _read(path)
     try:
-        data = tomllib.loads(path.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise DataFileError(f"{path}: cannot read the robot file ({exc.strerror or exc})") from exc
-    except UnicodeDecodeError as exc:
-        raise DataFileError(f"{path}: the robot file is not UTF-8 text") from exc
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise DataFileError(f"{path}: not valid TOML ({exc})") from exc
+    except RecursionError as exc:
+        raise DataFileError(f"{path}: arrays or tables nested too deeply to read (a robot file's values are numbers, "
+                            "texts and lists of numbers)") from exc  # fmt: skip
+    except ValueError as exc:
+        # tomllib wraps its other errors in TOMLDecodeError; only int() refuses an integer of
+        # more digits than Python converts (sys.get_int_max_str_digits).
+        limit = sys.get_int_max_str_digits()
+        digits = re.compile(rf"[0-9](?:_?[0-9]){{{limit},}}")
+        lines = [number for number, line in enumerate(text.splitlines(), start=1) if digits.search(line)]
+        where = f"line {lines[0]}: " if lines else ""
+        raise DataFileError(f"{path}: {where}an integer of more than {limit} digits (no bound of the file "
+                            "allows so large a number)") from exc  # fmt: skip
     return robot_from_dict(data, path)
+
+
+def _read(path: Path) -> str:
+    """The text of the robot file ``path``, refused unless a regular file of at most
+    :data:`MAX_FILE_BYTES` bytes of UTF-8."""
+    try:
+        # Not blocking: opening a FIFO for reading would wait for a writer, maybe forever.
+        # (Systems without O_NONBLOCK have no FIFOs.)
+        descriptor = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+        with os.fdopen(descriptor, "rb") as file:
+            if not stat.S_ISREG(os.fstat(file.fileno()).st_mode):
+                raise DataFileError(f"{path}: not a regular file (a robot file is read only from a file, not from a "
+                                    "folder, FIFO or device)")  # fmt: skip
+            # Read one byte past the bound rather than trust the size: a file of /proc says 0.
+            data = file.read(MAX_FILE_BYTES + 1)
+    except OSError as exc:
+        raise DataFileError(f"{path}: cannot read the robot file ({exc.strerror or exc})") from exc
+    if len(data) > MAX_FILE_BYTES:
+        raise DataFileError(f"{path}: more than {MAX_FILE_BYTES} bytes, larger than any robot file "
+                            "(repro.takuma.robotfile.MAX_FILE_BYTES)")  # fmt: skip
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise DataFileError(f"{path}: the robot file is not UTF-8 text") from exc
 
 
 def robot_from_dict(data: dict, path="<robot>") -> Robot:
     """Validate the parsed contents of a robot file (``path`` names it in errors)."""
     _check_keys(path, data, "", "")
     if isinstance(data["format"], bool) or data["format"] != FORMAT:
-        _fail(path, "format", f"must be {FORMAT} (the format this version reads), got {data['format']!r}")
+        _fail(path, "format", f"must be {FORMAT} (the format this version reads), got {describe(data['format'])}")
     name = _text(path, data["name"], "name")
     tension = _number(path, data["tension"], "tension", 0.0, MAX_TENSION, "N", low_open=True)
     links = data["links"]
@@ -215,7 +261,7 @@ def robot_from_dict(data: dict, path="<robot>") -> Robot:
     joint_radius = _number(path, wire.get("joint_radius", 0.0), "wire.joint_radius", 0.0, MAX_LENGTH, "m")
     in_plane = wire.get("in_link_plane", True)
     if not isinstance(in_plane, bool):
-        _fail(path, "wire.in_link_plane", f"must be true or false, got {in_plane!r}")
+        _fail(path, "wire.in_link_plane", f"must be true or false, got {describe(in_plane)}")
     toe = None
     if "toe" in data:
         _check_keys(path, data["toe"], "toe", "toe")
@@ -289,6 +335,9 @@ def monopod_toml(params: MonopodParameters | None = None, body: BodyParameters |
 
 def write_monopod_file(path) -> Path:
     """Write :func:`monopod_toml` to ``path`` and return it."""
-    path = Path(path)
-    path.write_text(monopod_toml(), encoding="utf-8")
+    path = as_path(path, "path")
+    try:
+        path.write_text(monopod_toml(), encoding="utf-8")
+    except OSError as exc:
+        raise InvalidInputError(f"path {path}: cannot write the robot file ({exc.strerror or exc})") from exc
     return path
