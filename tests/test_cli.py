@@ -336,12 +336,14 @@ def test_readme_states_every_bound():
     from pathlib import Path
 
     from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MAX_TOE_FORCE
+    from repro.takuma.robotfile import MAX_FILE_BYTES
 
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
     section = readme[readme.index("## Command line") :]
     section = " ".join(section[: section.index("\n## ", 5) if "\n## " in section[5:] else None].split())
     for text in (f"(0, {MAX_TENSION:g}] N", f"±{MAX_TOE_FORCE:g} N", f"±{MAX_LENGTH:g} m", f"(0, {MAX_LENGTH:g}] m",
-                 "at most 10 tendons", "100 joints", "1 to 3", "50 mm", ".gif"):  # fmt: skip
+                 "at most 10 tendons", "100 joints", "1 to 3", "50 mm", ".gif",
+                 f"{MAX_FILE_BYTES:,} bytes".replace(",", " ")):  # fmt: skip
         assert text in section, text
 
 

@@ -143,3 +143,56 @@ def test_refusals(capsys, argv, message):
     code, out, err = run(capsys, *argv)
     assert code == 2 and not out
     assert message in err and err.count("\n") == 1
+
+
+ROBOT_COMMANDS = [
+    ["design", "--fx", "0", "--fy", "-3"],
+    ["force", "--pulleys", "[[0, 0.2], [0, 0.1]]"],
+    ["jump", "--pulleys", "[[0, 0.2], [0, 0.1]]"],
+]
+
+
+@pytest.mark.parametrize("command", ROBOT_COMMANDS, ids=lambda argv: argv[0])
+def test_a_fifo_as_robot_file_is_refused_at_once(capsys, tmp_path, command):
+    import os
+    import signal
+
+    fifo = tmp_path / "robot.toml"
+    os.mkfifo(fifo)
+
+    def hung(signum, frame):
+        pytest.fail(f"{command[0]} --robot waited for a writer on the FIFO")
+
+    previous = signal.signal(signal.SIGALRM, hung)
+    signal.alarm(5)
+    try:
+        code, out, err = run(capsys, command[0], "--robot", str(fifo), *command[1:])
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+    assert code == 2 and not out
+    assert err.startswith(f"error: {fifo}: not a regular file (a robot file is read only from a file") and err.count("\n") == 1
+
+
+@pytest.mark.parametrize(
+    "old, new, message",
+    [
+        ("tension = 10.0", "tension = 1" + "0" * 400, "key 'tension': 1000"),
+        ("length = 0.11", "length = " + "3" * 400, "key 'links[1].length': 3333"),
+        ("p0 = [-0.04, 0.275]", "p0 = [" + "4" * 400 + ", 0.275]", "key 'wire.p0[0]': 4444"),
+        ("tension = 10.0", "tension = 1" + "0" * 5000, "line 6: an integer of more than 4300 digits"),
+        ("tension = 10.0", "tension = " + "[" * 100_000 + "]" * 100_000, "nested too deeply"),
+    ],
+    ids=["tension", "length", "p0", "5001 digits", "nested"],
+)
+@pytest.mark.parametrize("command", ROBOT_COMMANDS, ids=lambda argv: argv[0])
+def test_a_robot_file_value_beyond_a_float_is_one_line_naming_file_and_key(capsys, tmp_path, command, old, new, message):
+    from repro.takuma.robotfile import monopod_toml
+
+    text = monopod_toml()
+    assert old in text
+    path = tmp_path / "robot.toml"
+    path.write_text(text.replace(old, new, 1))
+    code, out, err = run(capsys, command[0], "--robot", str(path), *command[1:])
+    assert code == 2 and not out
+    assert err.startswith(f"error: {path}: ") and message in err and err.count("\n") == 1 and len(err) < 300, err

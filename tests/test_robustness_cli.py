@@ -8,6 +8,7 @@ tested elsewhere); what is fuzzed is everything in front of them.  The number of
 generated inputs is printed at the end of the run (``pytest_terminal_summary``).
 """
 
+import argparse
 import json
 import math
 
@@ -16,11 +17,18 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from repro import cli
+from repro.common.datafiles import REPOSITORY
 from repro.ozawa.atlas import atlas
 from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MIN_TENSION
+from repro.takuma.robotfile import monopod_toml
 from tests.conftest import ROBUSTNESS_COUNTS
 
 FUZZ = settings(max_examples=1200, deadline=None, suppress_health_check=list(HealthCheck))
+LONG_LEG = str(REPOSITORY / "examples" / "robots" / "long_leg.toml")
+
+#: Robot files (in the fuzz's folder) whose tension is beyond a float, beyond Python's
+#: int-string limit, or nested too deeply to parse; and a FIFO, ``fifo.toml``.
+BROKEN_ROBOTS = {"huge.toml": "1" + "0" * 400, "digits.toml": "1" + "0" * 5000, "deep.toml": "[" * 100_000 + "]" * 100_000}
 SMALL_ATLAS = atlas(1)
 
 
@@ -32,6 +40,7 @@ def stand_ins(tmp_path_factory):
 
     import repro.figures
     import repro.takuma.figures
+    import repro.takuma.mujoco_monopod as mujoco_monopod
     import repro.takuma.simulation as simulation
 
     calls = {"jump": [], "figures": 0}
@@ -51,6 +60,7 @@ def stand_ins(tmp_path_factory):
 
     patch = pytest.MonkeyPatch()
     patch.setattr(simulation, "simulate_jump", fake_jump)
+    patch.setattr(mujoco_monopod, "simulate_jump", fake_jump)
     patch.setattr(repro.takuma.figures, "jump_gif", fake_gif)
     patch.setattr(repro.figures, "FIGURES", {})
     patch.setattr(repro.figures, "computed_figures", fake_figures)
@@ -59,6 +69,10 @@ def stand_ins(tmp_path_factory):
     folder = tmp_path_factory.mktemp("cli_fuzz")
     previous = os.getcwd()
     os.chdir(folder)
+    os.mkfifo("fifo.toml")
+    text = monopod_toml()
+    for name, value in BROKEN_ROBOTS.items():
+        (folder / name).write_text(text.replace("tension = 10.0", f"tension = {value}"))
     yield calls
     os.chdir(previous)
     patch.undo()
@@ -105,9 +119,10 @@ matrix_text = st.lists(st.lists(st.integers(-2, 2), min_size=1, max_size=3), min
 
 #: Every option of every command, with the number of values it takes.
 OPTIONS = {
-    "design": {"--fx": 1, "--fy": 1, "--tension": 1, "--statics": 1, "--p1-along-t1": 1},
-    "force": {"--knee": 2, "--hip": 2, "--tension": 1, "--statics": 1},
-    "jump": {"--knee": 2, "--hip": 2, "--tension": 1, "--json": 0, "--gif": 1},
+    "design": {"--fx": 1, "--fy": 1, "--magnitude": 1, "--xi": 1, "--tension": 1, "--statics": 1, "--p1-along-t1": 1,
+               "--robot": 1, "--free": 1},
+    "force": {"--knee": 2, "--hip": 2, "--tension": 1, "--statics": 1, "--robot": 1, "--pulleys": 1},
+    "jump": {"--knee": 2, "--hip": 2, "--tension": 1, "--json": 0, "--gif": 1, "--robot": 1, "--pulleys": 1, "--engine": 1},
     "classify": {"--active": 1, "--passive": 1, "--json": 0},
     "finger": {"--design": 1, "--json": 0, "--simulate": 0},
     "atlas": {"--max-joints": 1, "--json": 0},
@@ -133,6 +148,9 @@ def command_lines(draw):
             "--max-joints": st.sampled_from(["1", "2", "3", "4", "0", "-1", "1.0", "--", "+1", "٣"]),
             "--out": st.sampled_from(["out", "out/sub", "", "a\0b", "/proc/self/x/y", "--"]),
             "--gif": st.sampled_from(["j.gif", "j.png", "missing/j.gif", "", "."]),
+            "--robot": st.sampled_from([LONG_LEG, "fifo.toml", *BROKEN_ROBOTS, "missing.toml", ".", "", "--"]),
+            "--pulleys": st.one_of(st.sampled_from(["[[0, 0.2], [0, 0.1]]", "[[-0.03, 0.23], [-0.01, 0.09]]"]), junk),
+            "--engine": st.sampled_from(["pybullet", "mujoco", "bullet", "--"]),
         }.get(option, value)
         form = draw(st.sampled_from(["separate", "equals", "equals-dashdash", "abbreviated", "bare"]))
         values = [draw(pool) for _ in range(count)]
@@ -204,3 +222,26 @@ def test_the_jump_never_simulates_bad_input(stand_ins, capsys, tension):
     simulated = len(stand_ins["jump"]) > before
     valid = cli.NUMBER.fullmatch(tension) is not None and MIN_TENSION <= float(tension) <= MAX_TENSION
     assert simulated == valid == (code == 0), (tension, code)
+
+
+def _options_that_check_their_values():
+    """(command, option) for every option whose values argparse checks (a type, choices, or
+    several values), read from the parser so that a new option is covered too."""
+    parser = cli.build_parser()
+    commands = next(action for action in parser._actions if isinstance(action, argparse._SubParsersAction))
+    return [
+        (command, action.option_strings[0])
+        for command, subparser in commands.choices.items()
+        for action in subparser._actions
+        if action.option_strings and action.nargs != 0
+        and (action.type is not None or action.choices is not None or action.nargs is not None)
+    ]  # fmt: skip
+
+
+@pytest.mark.parametrize("command, option", _options_that_check_their_values())
+def test_every_checked_option_refuses_equals_dashdash(capsys, command, option):
+    ROBUSTNESS_COUNTS["cli.main --option=--"] += 1
+    assert cli.main([command, f"{option}=--"]) == 2
+    out, err = capsys.readouterr()
+    assert not out and err.count("\n") == 1, err
+    assert err.startswith(f"error: python -m repro {command}: argument {option}: "), err

@@ -25,7 +25,7 @@ import numpy as np
 from repro.common.datafiles import REPOSITORY, strict_json
 from repro.common.errors import ReproError
 from repro.common.geometry import distance_to_segment
-from repro.common.validate import MAX_ENTRY, MAX_JOINT_ANGLE
+from repro.common.validate import MAX_ENTRY, MAX_JOINT_ANGLE, as_path
 from repro.ozawa.atlas import MAX_ATLAS_JOINTS, atlas
 from repro.ozawa.finger_studies import index_bias_basis, tensions_over_bend
 from repro.ozawa.fingers import INDEX_MIN_TENSION, MIN_TENSION, gripper_designs, index_finger
@@ -56,7 +56,8 @@ NEGATIVE_NUMBER = re.compile(r"^-(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)
 class _Parser(argparse.ArgumentParser):
     """An argument parser whose errors are one line, not usage plus message, that reads
     negative numbers in any notation as values, and that checks ``--option=--`` like any
-    other value (argparse would drop the ``--`` and store ``[]`` past ``type`` and ``choices``)."""
+    other value, for single- and multi-value options alike (argparse would drop the ``--``
+    and store ``[]`` past ``type`` and ``choices``)."""
 
     def __init__(self, *args, **kwargs):
         super().__init__(*args, **kwargs)
@@ -66,10 +67,13 @@ class _Parser(argparse.ArgumentParser):
         raise ReproError(f"{self.prog}: {message}")
 
     def _get_values(self, action, arg_strings):
-        if action.option_strings and action.nargs is None and arg_strings == ["--"]:
-            value = self._get_value(action, "--")
-            self._check_value(action, value)
-            return value
+        # An option's "--" comes only from "--option=--" (a separate "--" ends the options);
+        # argparse would drop it, and a multi-value option (--free) would store [] unchecked.
+        if action.option_strings and "--" in arg_strings:
+            values = [self._get_value(action, text) for text in arg_strings]
+            for value in values:
+                self._check_value(action, value)
+            return values[0] if action.nargs is None else values
         return super()._get_values(action, arg_strings)
 
 
@@ -110,16 +114,10 @@ def _count(low: int, high: int):
     return parse
 
 
-def _path_text(text: str, option: str) -> str:
-    if not text or "\0" in text:
-        raise ReproError(f"{option} must name a path, got {text!r}")
-    return text
-
-
 def _output_folder(text: str, option: str) -> Path:
     """The folder ``text`` for the output of a command, created if missing; refused before
     any work when it is a file, lies under one, or cannot be created or written."""
-    path = Path(_path_text(text, option))
+    path = as_path(text, option)
     try:
         if path.exists() and not path.is_dir():
             raise ReproError(f"{option} {text}: exists and is not a folder")
@@ -139,7 +137,7 @@ def _output_folder(text: str, option: str) -> Path:
 def _output_file(text: str, option: str, suffix: str) -> Path:
     """The file ``text`` (ending in ``suffix``) a command will write, refused before any work
     when it is a folder, its folder does not exist, or it cannot be written."""
-    path = Path(_path_text(text, option))
+    path = as_path(text, option)
     if path.suffix.lower() != suffix:
         raise ReproError(f"{option} {text}: the file name must end in {suffix}")
     try:
@@ -352,7 +350,7 @@ def _force(args) -> None:
 def _load_robot(text: str):
     from repro.takuma.robotfile import load_robot
 
-    return load_robot(_path_text(text, "--robot"))
+    return load_robot(as_path(text, "--robot"))
 
 
 def _refuse_with_robot_only(args) -> None:
