@@ -129,14 +129,20 @@ def test_a_jump_lifts_off_at_the_first_step_off_the_ground():
              knee_path_mm=None, knee_path_angle_deg=None),
         dict(lifted_off="yes", liftoff_time_s=None, apex_rise_m=None, drift_m=None, push_angle_deg=None, spin_deg_s=None,
              knee_path_mm=None, knee_path_angle_deg=None),
+        dict(lifted_off=True, liftoff_time_s=10**400, apex_rise_m=0.1, drift_m=0.0, push_angle_deg=0.0, spin_deg_s=0.0,
+             knee_path_mm=1.0, knee_path_angle_deg=0.0),
+        dict(lifted_off=True, liftoff_time_s=0.1, apex_rise_m=0.1, drift_m=0.0, push_angle_deg=0.0, spin_deg_s=0.0,
+             knee_path_mm=-(10**5000), knee_path_angle_deg=0.0),
     ],
+    ids=["no rise", "missing", "nan", "negative time", "metric without lift-off", "not a bool", "10**400", "5001 digits"],
 )  # fmt: skip
 def test_contradictory_metrics_are_refused(fields):
-    with pytest.raises(InvalidInputError):
+    with pytest.raises(InvalidInputError, match="lifted_off|lift off|liftoff_time_s|knee_path_mm|drift_m|apex_rise_m"):
         JumpMetrics(**fields)
 
 
-metric = st.one_of(st.none(), st.floats(allow_nan=True, allow_infinity=True), st.booleans(), st.text(max_size=2))
+metric = st.one_of(st.none(), st.floats(allow_nan=True, allow_infinity=True), st.booleans(), st.text(max_size=2),
+                   st.integers(-(10**400), 10**400), st.sampled_from([10**400, -(10**400), 10**5000]))  # fmt: skip
 
 
 @FAST

@@ -22,6 +22,7 @@ air is supplied and the boards are released together; the run then lasts
 from __future__ import annotations
 
 import math
+import sys
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -698,8 +699,11 @@ class JumpMetrics:
                 raise InvalidInputError(f"a run that did not lift off has no {', '.join(reported)}")
             return
         for name, value in values.items():
-            if value is None or isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
-                raise InvalidInputError(f"a run that lifted off needs a finite {name}, got {value!r}")
+            # A comparison, not math.isfinite: that converts an int to a float, and raises
+            # OverflowError beyond 1.8e308 (NaN fails the comparison too).
+            number = isinstance(value, (int, float)) and not isinstance(value, bool)
+            if not number or not abs(value) <= sys.float_info.max:
+                raise InvalidInputError(f"a run that lifted off needs a finite {name}, got {describe(value)}")
         if self.liftoff_time_s < 0:
             raise InvalidInputError(f"liftoff_time_s must not be negative, got {self.liftoff_time_s}")
         if self.apex_rise_m <= 0:
