@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from repro.common.errors import InvalidInputError
+from repro.takuma import simulation
 from repro.takuma.data import takuma_parameters
 from repro.takuma.experiments import VERTICAL_TOLERANCE_DEG, jump_designs
 from repro.takuma.model import MIN_TENSION, joint_positions
@@ -14,6 +15,7 @@ from repro.takuma.mujoco_monopod import (
     LEG_JOINTS,
     MujocoMonopod,
     force_plate,
+    mjcf,
     plate_runs,
     simulate_jump,
     simulate_jump_with,
@@ -214,3 +216,31 @@ def test_bad_routing_points_are_refused():
         MujocoMonopod(PARAMS, np.zeros((3, 2)))
     with pytest.raises(InvalidInputError):
         MujocoMonopod(PARAMS, np.full((4, 2), np.nan))
+
+
+#: A wrong object for each object argument, as a caller may pass one: the parameters as a
+#: dict, one dataclass for another, a tension for the actuator.
+WRONG = {"params": PARAMS.as_dict(), "body": Settings(), "actuator": 10.0, "settings": BodyParameters(), "clamped": "yes"}
+
+#: The entries of both engines that take the monopod's objects, with the ones each takes.
+ENTRIES = {
+    "MujocoMonopod": (MujocoMonopod, ("params", "body", "actuator", "settings", "clamped")),
+    "mjcf": (mjcf, ("params", "body", "settings")),
+    "mujoco simulate_jump": (simulate_jump, ("params", "body", "actuator", "settings", "clamped")),
+    "mujoco plate_runs": (plate_runs, ("params", "body", "actuator", "settings")),
+    "mujoco force_plate": (force_plate, ("params", "body", "actuator", "settings")),
+    "Monopod": (simulation.Monopod, ("params", "body", "actuator", "settings", "clamped")),
+    "simulate_jump": (simulation.simulate_jump, ("params", "body", "actuator", "settings", "clamped")),
+    "plate_runs": (simulation.plate_runs, ("params", "body", "actuator", "settings")),
+    "force_plate": (simulation.force_plate, ("params", "body", "actuator", "settings")),
+}
+CASES = [(entry, argument) for entry, (_, arguments) in ENTRIES.items() for argument in arguments]
+
+
+@pytest.mark.parametrize("entry, argument", CASES, ids=[f"{entry}-{argument}" for entry, argument in CASES])
+def test_an_object_argument_of_the_wrong_type_is_refused_naming_it_in_either_engine(entry, argument):
+    function, _ = ENTRIES[entry]
+    params = WRONG["params"] if argument == "params" else PARAMS
+    options = {} if argument == "params" else {argument: WRONG[argument]}
+    with pytest.raises(InvalidInputError, match=f"^{argument} must be"):
+        function(params, DESIGNS["paper, designed"], **options)

@@ -56,7 +56,7 @@ import numpy as np
 
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
-from repro.common.validate import as_bounded
+from repro.common.validate import as_bounded, as_points
 from repro.takuma import simulation
 from repro.takuma.model import MonopodParameters, toe_position
 from repro.takuma.robot import JOINT_LIMITS, BodyParameters, heel_length, link_coms, pulley_locals, trunk_com_distance
@@ -129,10 +129,11 @@ def mjcf(
     ``hold_<joint>`` for each of the six joints (the boards, and the clamp of the force
     plate) and ``plate`` (the foot welded to the world).
     """
+    simulation.check_monopod_objects(params, body=body, settings=settings)
     body = BodyParameters() if body is None else body
     settings = DEFAULT_SETTINGS if settings is None else settings
     theta = np.asarray(params.jump_posture, dtype=float)
-    sites = pulley_locals(params, routing_points, theta)
+    sites = pulley_locals(params, as_points(routing_points, 4, "routing points"), theta)
     l1, l2, l3, l4 = params.lengths
     w = body.link_width
     heel = heel_length(params)
@@ -198,14 +199,13 @@ class MujocoMonopod:
         settings: Settings | None = None,
         clamped: bool = False,
     ):
+        simulation.check_monopod_objects(params, body=body, actuator=actuator, settings=settings, clamped=clamped)
+        points = as_points(routing_points, 4, "routing points")
         self.params = params
         self.body = BodyParameters() if body is None else body
         self.actuator = Actuator(tension=params.tension) if actuator is None else actuator
         self.settings = DEFAULT_SETTINGS if settings is None else settings
         self.clamped = clamped
-        points = np.asarray(routing_points, dtype=float)
-        if points.shape != (4, 2) or not np.all(np.isfinite(points)):
-            raise InvalidInputError(f"routing points must be a finite 4×2 array, got shape {points.shape}")
         self.model = mujoco.MjModel.from_xml_string(mjcf(params, points, body=self.body, settings=self.settings))
         self.data = mujoco.MjData(self.model)
         m = self.model
@@ -412,5 +412,6 @@ def force_plate(
     exerts on the plate (Σk, Fy < 0 pushes down), averaged over the last ``average_over``
     s, the zero reading subtracted (as :func:`repro.takuma.simulation.force_plate`)."""
     settings = kwargs.get("settings") or (PLATE_SETTINGS if mount == "welded" else RESTING_PLATE_SETTINGS)
+    simulation.check_monopod_objects(params, settings=settings)  # before settings.duration
     as_bounded(average_over, "average_over", 0.0, settings.duration, " s (the run's duration)", low_open=True)
     return simulation.plate_reading(*plate_runs(params, routing_points, mount=mount, **kwargs), average_over, settings)

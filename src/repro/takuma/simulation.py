@@ -279,9 +279,10 @@ def _return_world(client: int) -> None:
         pybullet.disconnect(client)
 
 
-def _arguments(params, routing_points, body, actuator, settings, clamped) -> dict:
-    """:class:`Monopod`'s arguments, checked, with their defaults, and the pulleys in
-    their links' frames (``locals``)."""
+def check_monopod_objects(params, *, body=None, actuator=None, settings=None, clamped=False) -> None:
+    """Refuse an object argument of a monopod world of the wrong type, naming it: those of
+    :class:`Monopod`, which :class:`repro.takuma.mujoco_monopod.MujocoMonopod` shares
+    (``None`` is the default of all but ``params``)."""
     for name, value, kind in (
         ("params", params, MonopodParameters),
         ("body", body, BodyParameters),
@@ -292,6 +293,12 @@ def _arguments(params, routing_points, body, actuator, settings, clamped) -> dic
             raise InvalidInputError(f"{name} must be a {kind.__name__}, got {describe(value)}")
     if not isinstance(clamped, (bool, np.bool_)):
         raise InvalidInputError(f"clamped must be true or false, got {describe(clamped)}")
+
+
+def _arguments(params, routing_points, body, actuator, settings, clamped) -> dict:
+    """:class:`Monopod`'s arguments, checked, with their defaults, and the pulleys in
+    their links' frames (``locals``)."""
+    check_monopod_objects(params, body=body, actuator=actuator, settings=settings, clamped=clamped)
     points = as_points(routing_points, 4, "routing points")
     theta = np.asarray(params.jump_posture, dtype=float)
     return {
@@ -935,6 +942,8 @@ def run_plate(
     :class:`repro.takuma.mujoco_monopod.MujocoMonopod`)."""
     if mount not in MOUNTS:
         raise InvalidInputError(f"mount must be one of {', '.join(MOUNTS)}, got {mount!r}")
+    # Before params.tension and replace(actuator) below, which would fail on a wrong object.
+    check_monopod_objects(params, body=kwargs.get("body"), actuator=actuator, settings=settings)
     actuator = Actuator(tension=params.tension) if actuator is None else actuator
     runs = []
     for used in (actuator, replace(actuator, tension=MIN_TENSION)):
