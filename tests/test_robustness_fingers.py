@@ -371,6 +371,40 @@ def test_a_command_or_fingertip_force_gone_bad_during_a_run_is_refused():
             world.run(lambda t: np.zeros(2), 0.001, tip_force=lambda t: 1e4)
 
 
+@FAST
+@given(st.one_of(near([0.0, 0.001], 1.0), st.lists(st.floats(allow_nan=True, allow_infinity=True), max_size=3),
+                 st.sampled_from([[np.nan, 0.0], [0.0, np.inf], [10**400, 0.0], "ab", None])),
+       st.one_of(st.just(0.001), bad_scalar))  # fmt: skip
+def test_the_mujoco_finger_runs_every_command_it_accepts_to_a_finite_state(command, duration):
+    from repro.ozawa.finger_mujoco import MujocoFinger
+
+    ROBUSTNESS_COUNTS["finger_mujoco.MujocoFinger.run"] += 1
+    try:
+        run = MujocoFinger(GRIPPER).run(lambda t: command, duration).arrays()
+    except ReproError:
+        return
+    assert all(np.isfinite(values).all() for values in run.values())
+    assert np.array_equal(run["command"][0], np.asarray(command, dtype=float))
+
+
+def test_the_mujoco_finger_refuses_a_bad_command_before_stepping():
+    from repro.ozawa.finger_mujoco import MujocoFinger, bend
+
+    world = MujocoFinger(GRIPPER)
+    for command, message in (([np.nan, 0.0], r"command\(t\) must be finite"), ([0.0, np.inf], r"command\(t\) must be finite"),
+                             ([0.0], r"command\(t\) must have shape"), ("ab", r"command\(t\)")):  # fmt: skip
+        with pytest.raises(InvalidInputError, match=message):
+            world.run(lambda t: command, 0.001)
+        assert world.data.time == 0.0
+    with pytest.raises(InvalidInputError, match="command must be a function"):
+        world.run([0.0, 0.0], 0.001)
+    with pytest.raises(InvalidInputError, match="duration"):
+        world.run(lambda t: np.zeros(2), float("nan"))
+    for target in (float("nan"), "60", [60.0, 60.0]):
+        with pytest.raises(InvalidInputError, match="target_deg"):
+            bend(GRIPPER, target)
+
+
 # ---------------------------------------------------------------- the tension's lower bound
 
 

@@ -50,9 +50,9 @@ import mujoco
 import numpy as np
 
 from repro.common.errors import InvalidInputError
-from repro.common.validate import describe
-from repro.ozawa.finger_simulation import HOLD_TIME, RAMP_TIME, Body, Cylinder, Settings, ramp
-from repro.ozawa.finger_studies import check_finger, check_min_tension
+from repro.common.validate import as_array, as_bounded, as_vector, describe
+from repro.ozawa.finger_simulation import HOLD_TIME, MAX_DURATION, MAX_STEPS, RAMP_TIME, Body, Cylinder, Settings, ramp
+from repro.ozawa.finger_studies import MAX_ANGLE_DEG, check_finger, check_min_tension
 from repro.ozawa.fingers import MIN_TENSION, Finger
 
 #: Where a tendon's two sites sit at a joint it wraps, in radii of its pulley
@@ -242,17 +242,27 @@ class MujocoFinger:
 
     def run(self, command, duration: float) -> Run:
         """Simulate ``duration`` s under ``command(t)`` (the actuator command u, m, one per
-        active tendon): every step the servo's control is ``L(0) − u``."""
+        active tendon): every step the servo's control is ``L(0) − u``.
+
+        As in :meth:`repro.ozawa.finger_simulation.FingerWorld.run`, ``duration`` lies in
+        (0, :data:`~repro.ozawa.finger_simulation.MAX_DURATION`] and takes from one to
+        :data:`~repro.ozawa.finger_simulation.MAX_STEPS` steps, and every command is
+        checked as it comes (one entry per active tendon, within
+        ±:data:`~repro.common.validate.MAX_VALUE` m): MuJoCo would take a NaN, warn that the
+        simulation is unstable, reset the state and carry on."""
+        if not callable(command):
+            raise InvalidInputError(f"command must be a function of the time, got {describe(command)}")
+        duration = as_bounded(duration, "duration", 0.0, MAX_DURATION, " s", low_open=True)
         m, d = self.model, self.data
         dt = self.settings.timestep
         count = len(self.finger.active)
         steps = int(round(duration / dt))
-        if not 1 <= steps <= 10**6:
-            raise InvalidInputError(f"duration {duration!r} s must take from one to a million steps of {dt:g} s")
+        if not 1 <= steps <= MAX_STEPS:
+            raise InvalidInputError(f"duration {duration!r} s must take from one to {MAX_STEPS} steps of {dt:g} s")
         run = Run()
         for k in range(steps + 1):
             time = k * dt
-            u = np.asarray(command(time), dtype=float)
+            u = as_vector(command(time), count, "command(t)")
             d.ctrl[:count] = self.straight[:count] - u
             mujoco.mj_step1(m, d)
             mujoco.mj_fwdActuation(m, d)
@@ -292,8 +302,11 @@ def bend(finger: Finger, target_deg, *, cylinder: Cylinder | None = None, body: 
     :data:`~repro.ozawa.finger_simulation.RAMP_TIME` to the one that holds ``target_deg``
     (one angle for all joints), then held for ``HOLD_TIME`` (of that module)."""
     finger = check_finger(finger)
+    target = as_array(target_deg, None, "target_deg", MAX_ANGLE_DEG, " deg")
+    if target.shape not in ((), (1,), (finger.joints,)):
+        raise InvalidInputError(f"target_deg must be one angle or {finger.joints}, got shape {target.shape}")
     min_tension = check_min_tension(min_tension)
-    target = np.radians(np.broadcast_to(np.asarray(target_deg, dtype=float), (finger.joints,)))
+    target = np.radians(np.broadcast_to(target, (finger.joints,)))
     start = finger.command_for(np.zeros(finger.joints), min_tension)
     end = finger.command_for(target, min_tension)
     world = MujocoFinger(finger, body=body, cylinder=cylinder, settings=settings)
