@@ -15,13 +15,15 @@ from hypothesis import strategies as st
 
 from repro import cli
 from repro.common import geometry, validate
+from repro.common.datafiles import REPOSITORY
 from repro.common.errors import InvalidInputError, ReproError
 from repro.ozawa import atlas as ozawa_atlas
 from repro.ozawa import design as ozawa_design
 from repro.ozawa import fingers, mechanism, pins
+from repro.takuma import chain, design, model, robot, statics, tables
 from repro.takuma import data as takuma_data
-from repro.takuma import design, model, robot, statics, tables
 from repro.takuma.data import takuma_parameters
+from repro.takuma.robotfile import load_robot
 from repro.takuma.simulation import Actuator
 from tests.conftest import ROBUSTNESS_COUNTS
 
@@ -187,6 +189,9 @@ POINTS = tables.routing_points(PARAMS, (-0.01, 0.09), (-0.03, 0.23))
 JOINTS = model.joint_positions(THETA, PARAMS.lengths)[:3]
 MECH = mechanism.Mechanism.from_lists([[1, 1], [1, -1]], [[-1, 0]])
 INDEX = fingers.index_finger()
+CHAIN = load_robot(REPOSITORY / "examples" / "robots" / "long_leg.toml").chain
+CHAIN_POINTS = CHAIN.points_from_k([[-0.03, 0.2], [-0.01, 0.1]])
+CHAIN_JOINTS = CHAIN.joint_positions()
 LIBRARY_EXAMPLES = 160
 LIBRARY = settings(max_examples=LIBRARY_EXAMPLES, deadline=None, suppress_health_check=list(HealthCheck))
 
@@ -252,6 +257,19 @@ PUBLIC = {
     "model.to_link": (model.to_link, [near((0.01, -0.2)), integer(-1, 4), near(THETA),
                                       near(PARAMS.lengths)]),
     "model.carry_k": (model.carry_k, [near((0.01, 0.1)), st.integers(0, 3), near(THETA), near(THETA), near(PARAMS.lengths)]),
+    "chain.toe_wrench": (lambda tau, t: chain.toe_wrench(CHAIN, tau, t), [near([0.1, 0.0, 1.0], 1e13),
+                                                                          st.one_of(st.none(), near(CHAIN.posture))]),
+    "chain.torques": (chain.torques, [st.sampled_from(["paper", "wire", "x"]), near(CHAIN_POINTS), near(CHAIN_JOINTS),
+                                      st.one_of(st.floats(-100, 100), bad_scalar)]),
+    "chain.moment_arms": (chain.moment_arms, [near(CHAIN_POINTS), near(CHAIN_JOINTS)]),
+    "chain.forward_force": (lambda p, s, t: chain.forward_force(CHAIN, p, s, t),
+                            [near(CHAIN_POINTS), st.sampled_from(["paper", "wire", "x"]), st.one_of(st.none(), near(10.0, 60))]),
+    "chain.wire_length_rate": (lambda p, f: chain.wire_length_rate(CHAIN, p, f), [near(CHAIN_POINTS), near((0.0, -3.0), 400)]),
+    "chain.carry": (CHAIN.carry, [near((0.0, 0.1)), integer(-1, 4), st.one_of(st.none(), near(CHAIN.posture))]),
+    "chain.to_k_reference": (CHAIN.to_k_reference, [near((0.0, -0.2)), integer(-1, 4),
+                                                    st.one_of(st.none(), near(CHAIN.posture))]),
+    "chain.k_to_sigma0": (CHAIN.k_to_sigma0, [near([[0.0, 0.1], [0.01, 0.2]]), st.one_of(st.none(), near(CHAIN.posture))]),
+    "chain.points_to_k": (CHAIN.points_to_k, [near(CHAIN_POINTS), st.one_of(st.none(), near(CHAIN.posture))]),
     "model.MonopodParameters": (
         lambda lengths, tension, p0: model.MonopodParameters(lengths, tension, PARAMS.jump_posture,
                                                              PARAMS.reference_posture, p0, PARAMS.p3_k),
@@ -401,6 +419,13 @@ def test_every_public_function_checks_its_inputs(name):
         (lambda: ozawa_atlas.surjections(10**29, 3), "n"),
         (lambda: ozawa_atlas.has_positive_bias([[0.5, 1.0]]), "integer"),
         (lambda: ozawa_atlas.has_positive_bias([[float("nan"), 1.0]]), "vectors"),
+        (lambda: chain.toe_wrench(CHAIN, [float("nan"), 0.0, 1.0]), "torques must be finite"),
+        (lambda: chain.toe_wrench("leg", [0.0, 0.0, 1.0]), "chain must be a Chain"),
+        (lambda: chain.torques("wire", CHAIN_POINTS, CHAIN_JOINTS, float("inf")), "tension must be finite"),
+        (lambda: chain.torques("paper", CHAIN_POINTS, CHAIN_JOINTS[:2], 10.0), r"joints must have shape \(3, 2\)"),
+        (lambda: CHAIN.carry((0.0, 0.1), "2"), "link must be an integer"),
+        (lambda: CHAIN.to_k_reference((0.0, 0.1), 4), "link must be an integer from 0 to 3"),
+        (lambda: CHAIN.k_to_sigma0(0.1), r"points_k must be \[x, y\] pairs"),
         (lambda: validate.as_bounded(10**400, "tension", 0.0, 50.0), r"tension must be numbers, got 1000.*\(too large for a f"),
         (lambda: validate.as_bounded([-(10**400)], "tension", 0.0, 50.0), r"tension .* \(too large for a float\)"),
     ],

@@ -64,7 +64,7 @@ from matplotlib.figure import Figure
 
 from repro.common.errors import InfeasibleDesignError, InvalidInputError, PulleyOffLinkError, SingularConfigurationError
 from repro.common.plotting import FORCE_COLOUR, LINK_COLOUR, WIRE_COLOUR, subplots
-from repro.common.validate import MAX_COORDINATE, MAX_JOINT_ANGLE, as_array, as_bounded, as_count
+from repro.common.validate import MAX_COORDINATE, MAX_JOINT_ANGLE, MAX_SCALAR, as_array, as_bounded, as_count, as_point, describe
 from repro.takuma.model import MAX_LENGTH, MAX_TOE_FORCE, check_tension
 from repro.takuma.statics import check_statics
 
@@ -286,10 +286,17 @@ class Chain:
 
     def k_to_sigma0(self, points_k, theta=None) -> np.ndarray:
         """Map points (…, 2) from Σk at ``theta`` to Σ0."""
-        return self.toe_position(theta) + np.asarray(points_k, dtype=float) @ self.foot_rotation(theta).T
+        points = as_array(points_k, None, "points_k", MAX_COORDINATE, " m")
+        if points.ndim == 0 or points.shape[-1] != 2:
+            raise InvalidInputError(f"points_k must be [x, y] pairs (shape (…, 2)), got shape {points.shape}")
+        return self.toe_position(theta) + points @ self.foot_rotation(theta).T
+
+    def _link(self, link) -> int:
+        return as_count(link, "link", 0, self.joints)
 
     def carry(self, point_k, link: int, theta=None) -> np.ndarray:
         """Σ0 position at ``theta`` of the point on ``link`` stated in Σk at the reference posture."""
+        point_k, link = as_point(point_k, "point_k"), self._link(link)
         ref_origins, ref_phi = self.frames(self.reference)
         local = _rot(-ref_phi[link]) @ (self.k_to_sigma0(point_k, self.reference) - ref_origins[link])
         origins, phi = self.frames(theta)
@@ -298,8 +305,9 @@ class Chain:
     def to_k_reference(self, point_0, link: int, theta=None) -> np.ndarray:
         """Inverse of :meth:`carry`: Σk coordinates at the reference posture of a point on
         ``link`` given in Σ0 at ``theta``."""
+        point_0, link = as_point(point_0, "point_0"), self._link(link)
         origins, phi = self.frames(theta)
-        local = _rot(-phi[link]) @ (np.asarray(point_0, dtype=float) - origins[link])
+        local = _rot(-phi[link]) @ (point_0 - origins[link])
         ref_origins, ref_phi = self.frames(self.reference)
         return (ref_origins[link] + _rot(ref_phi[link]) @ local - self.toe_position(self.reference)) @ self.foot_rotation(
             self.reference
@@ -319,7 +327,7 @@ class Chain:
 
     def points_to_k(self, points_0, theta=None) -> np.ndarray:
         """P1…P_{N−1} (given in Σ0 at ``theta`` among P0…P_N) in Σk at the reference posture."""
-        points = np.asarray(points_0, dtype=float)
+        points = as_array(points_0, (self.joints + 1, 2), "points_0 (P0…P_N)", MAX_COORDINATE, " m")
         return np.array([self.to_k_reference(points[i], i, theta) for i in range(1, self.joints)])
 
 
@@ -341,7 +349,7 @@ def required_arms(chain: Chain, force_k, statics: str, tension: float | None = N
     needs ``ρ_k − ρ_{k+1} = g_k``, ``ρ_N = g_N``, i.e. ρ_k = g_k + … + g_N.
     """
     force = as_array(force_k, (2,), "force (Fx, Fy)", MAX_TOE_FORCE, " N")
-    tension = chain.tension if tension is None else check_tension(tension)
+    tension = _check_chain(chain).tension if tension is None else check_tension(tension)
     g = chain.toe_jacobian(theta).T @ chain.foot_rotation(theta) @ force / tension
     arms = g if check_statics(statics) == "wire" else np.cumsum(g[::-1])[::-1]
     if np.abs(arms).max() > MAX_LENGTH:
@@ -354,8 +362,9 @@ def required_arms(chain: Chain, force_k, statics: str, tension: float | None = N
 
 def moment_arms(points, joints) -> np.ndarray:
     """``ρ_i = (p_i − j_i) ⊗ e_i`` (Takuma Eq. (3), the paper's R_i) for i = 1…N, ``e_i`` the unit vector from P_i to P_{i−1}."""
-    points = np.asarray(points, dtype=float)
-    joints = np.asarray(joints, dtype=float)
+    points = as_array(points, (None, 2), "wire points", MAX_COORDINATE, " m")
+    as_count(len(points) - 1, "number of joints (wire points − 1)", 2, MAX_CHAIN_JOINTS)
+    joints = as_array(joints, (len(points) - 1, 2), "joints", MAX_COORDINATE, " m")
     back = points[:-1] - points[1:]
     norms = np.hypot(back[:, 0], back[:, 1])
     if np.any(norms < 1e-15):
@@ -367,8 +376,9 @@ def moment_arms(points, joints) -> np.ndarray:
 
 def torques(statics: str, points, joints, tension: float) -> np.ndarray:
     """Joint torques of ``statics``: ``wire`` T ρ, ``paper`` T D ρ (Takuma Eq. (2) generalised, sign of ``paper``)."""
+    statics, tension = check_statics(statics), check_tension(tension)
     arms = moment_arms(points, joints)
-    if check_statics(statics) == "wire":
+    if statics == "wire":
         return tension * arms
     return tension * (arms - np.append(arms[1:], 0.0))
 
@@ -389,13 +399,19 @@ class ChainWrench:
 def toe_wrench(chain: Chain, tau, theta=None) -> ChainWrench:
     """Solve ``τ = Jᵀ R F + (1, …, 1) M`` for the toe force F (Σk) and contact moment M
     (least squares for N ≥ 4; M = 0 for N = 2), as :func:`repro.takuma.statics.toe_wrench` for N = 3."""
-    tau = np.asarray(tau, dtype=float)
+    tau = as_array(tau, (_check_chain(chain).joints,), "torques", MAX_SCALAR, " N·m")
     system = chain.wrench_system(theta)
     _check_regular(chain.wrench_regularity(theta))
     solution, *_ = np.linalg.lstsq(system, tau, rcond=None)
     moment = float(solution[2]) if chain.joints >= 3 else 0.0
     unbalanced = float(np.linalg.norm(system @ solution - tau))
     return ChainWrench(float(solution[0]), float(solution[1]), moment, unbalanced)
+
+
+def _check_chain(chain) -> Chain:
+    if not isinstance(chain, Chain):
+        raise InvalidInputError(f"chain must be a Chain, got {describe(chain)}")
+    return chain
 
 
 def _singular_ratio(system) -> float:
@@ -418,7 +434,7 @@ def _check_regular(ratio: float) -> None:
 
 def forward_force(chain: Chain, points, statics: str, tension: float | None = None, theta=None) -> ChainWrench:
     """The toe wrench of the wire through ``points`` (P0…P_N in Σ0 at ``theta``) under ``statics``."""
-    tension = chain.tension if tension is None else check_tension(tension)
+    tension = _check_chain(chain).tension if tension is None else check_tension(tension)
     points = as_array(points, (chain.joints + 1, 2), "wire points", MAX_COORDINATE, " m")
     return toe_wrench(chain, torques(statics, points, chain.joint_positions(theta), tension), theta)
 
@@ -506,7 +522,7 @@ class _Setup:
 
 
 def _setup(chain: Chain, force_k, statics: str, tension) -> _Setup:
-    tension = chain.tension if tension is None else check_tension(tension)
+    tension = _check_chain(chain).tension if tension is None else check_tension(tension)
     force = as_array(force_k, (2,), "force (Fx, Fy)", MAX_TOE_FORCE, " N")
     arms = required_arms(chain, force, statics, tension)
     _check_regular(chain.wrench_regularity())
@@ -772,7 +788,8 @@ def _segments_cross(p, q, a, b, end_tolerance: float = 1e-9) -> bool:
 def wire_length_rate(chain: Chain, points, force_k) -> float:
     """dL/ds (m per m of toe travel, see :func:`check_feasible`) of the wire through
     ``points`` (Σ0, design posture) as the toe moves along the unit push ``force_k``."""
-    force = np.asarray(force_k, dtype=float)
+    _check_chain(chain)
+    force = as_array(force_k, (2,), "force_k", MAX_TOE_FORCE, " N")
     norm = math.hypot(force[0], force[1])
     if norm == 0.0:
         return 0.0
