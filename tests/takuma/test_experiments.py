@@ -135,3 +135,22 @@ def test_outcome_map_over_the_hip_moves_the_hip(params):
 def test_public_functions_name_a_bad_argument(call, message):
     with pytest.raises(InvalidInputError, match=message):
         call()
+
+
+def test_the_robustness_study_is_bounded_in_jumps_before_any_runs(monkeypatch):
+    class Started(Exception):
+        pass
+
+    def started(*args, **kwargs):
+        raise Started
+
+    monkeypatch.setattr(experiments.sweep, "run", started)
+    routings = len(experiments.jump_designs())
+    most = experiments.MAX_ROBUSTNESS_JUMPS // routings
+    with pytest.raises(Started):
+        experiments.robustness(None, {"tension": [10.0] * (most // 2), "friction": [1.0] * (most - most // 2)})
+    with pytest.raises(InvalidInputError, match=f"{routings * (most + 1)} jumps.*MAX_ROBUSTNESS_JUMPS"):
+        experiments.robustness(None, {"tension": [10.0] * (most // 2), "friction": [1.0] * (most - most // 2 + 1)})
+    with pytest.raises(InvalidInputError, match="jumps"):
+        experiments.robustness(None, {"tension": [10.0] * 10**7})
+    assert experiments.MAX_ROBUSTNESS_JUMPS >= routings * sum(len(values) for values in experiments.ROBUSTNESS.values())

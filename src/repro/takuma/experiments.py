@@ -274,10 +274,16 @@ ROBUSTNESS = {
     "free_speed": (math.inf, 2.0, 1.0, 0.5),
 }
 
+#: Most jumps of one robustness study (routings × values of every variation): as many
+#: as the largest outcome map (:data:`MAX_GRID_COUNT` squared, about ten minutes on two
+#: cores here); the book's study has 3 × 18 = 54.
+MAX_ROBUSTNESS_JUMPS = MAX_GRID_COUNT**2
+
 
 def robustness(params=None, variations: dict | None = None, **sweep_options) -> pd.DataFrame:
     """Each jump routing under one-at-a-time changes of mass, friction, tension, the
-    pressure rise time and a force that falls with rod speed."""
+    pressure rise time and a force that falls with rod speed: at most
+    :data:`MAX_ROBUSTNESS_JUMPS` jumps."""
     params = _parameters(params)
     variations = ROBUSTNESS if variations is None else variations
     if not isinstance(variations, dict) or not variations:
@@ -287,9 +293,15 @@ def robustness(params=None, variations: dict | None = None, **sweep_options) -> 
             raise InvalidInputError(f"variations: unknown parameter {parameter!r}, expected one of {sorted(ROBUSTNESS)}")
         if isinstance(values, (str, bytes)) or not isinstance(values, (list, tuple)) or not values:
             raise InvalidInputError(f"variations[{parameter!r}] must be a non-empty list of numbers, got {describe(values)}")
+    designs = jump_designs(params)
+    jumps = len(designs) * sum(len(values) for values in variations.values())
+    if jumps > MAX_ROBUSTNESS_JUMPS:
+        raise InvalidInputError(f"variations give {jumps} jumps ({len(designs)} routings × their values), more than "
+                                f"MAX_ROBUSTNESS_JUMPS = {MAX_ROBUSTNESS_JUMPS}")  # fmt: skip
+    for parameter, values in variations.items():
         as_array([v for v in values if v != math.inf], (None,), f"variations[{parameter!r}]", MAX_SCALAR)
     tasks, labels = [], []
-    for name, points in jump_designs(params).items():
+    for name, points in designs.items():
         for parameter, values in variations.items():
             for value in values:
                 task = {"points": np.round(points, 12).tolist(), "params": params.as_dict(), parameter: value}
