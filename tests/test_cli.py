@@ -335,8 +335,8 @@ def test_help_states_every_bound(capsys):
 def test_readme_states_every_bound():
     from pathlib import Path
 
+    from repro.common.datafiles import MAX_FILE_BYTES
     from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MAX_TOE_FORCE
-    from repro.takuma.robotfile import MAX_FILE_BYTES
 
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
     section = readme[readme.index("## Command line") :]

@@ -171,7 +171,7 @@ def test_a_fifo_as_robot_file_is_refused_at_once(capsys, tmp_path, command):
         signal.alarm(0)
         signal.signal(signal.SIGALRM, previous)
     assert code == 2 and not out
-    assert err.startswith(f"error: {fifo}: not a regular file (a robot file is read only from a file") and err.count("\n") == 1
+    assert err.startswith(f"error: {fifo}: not a regular file (files are read only from a file") and err.count("\n") == 1
 
 
 @pytest.mark.parametrize(

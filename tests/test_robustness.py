@@ -12,9 +12,11 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
+from matplotlib.figure import Figure
+from PIL import Image
 
 from repro import cli
-from repro.common import geometry, validate
+from repro.common import geometry, plotting, validate
 from repro.common.datafiles import REPOSITORY
 from repro.common.errors import InvalidInputError, ReproError
 from repro.ozawa import atlas as ozawa_atlas
@@ -426,6 +428,8 @@ def test_every_public_function_checks_its_inputs(name):
         (lambda: CHAIN.carry((0.0, 0.1), "2"), "link must be an integer"),
         (lambda: CHAIN.to_k_reference((0.0, 0.1), 4), "link must be an integer from 0 to 3"),
         (lambda: CHAIN.k_to_sigma0(0.1), r"points_k must be \[x, y\] pairs"),
+        (lambda: plotting.save(Figure(), ""), "path must name a path"),
+        (lambda: plotting.save_gif([Image.new("P", (2, 2))], "a\0b.gif", 80), "path must name a path"),
         (lambda: validate.as_bounded(10**400, "tension", 0.0, 50.0), r"tension must be numbers, got 1000.*\(too large for a f"),
         (lambda: validate.as_bounded([-(10**400)], "tension", 0.0, 50.0), r"tension .* \(too large for a float\)"),
     ],

@@ -1,9 +1,10 @@
 import shutil
+from pathlib import Path
 
 import pytest
 
-from repro.common.datafiles import DATA_DIR
-from repro.common.errors import DataFileError
+from repro.common.datafiles import DATA_DIR, MAX_FILE_BYTES, read_regular_file
+from repro.common.errors import DataFileError, InvalidInputError
 from repro.ozawa import data as ozawa_data
 from repro.takuma import data as takuma_data
 
@@ -51,3 +52,43 @@ def test_corrupted_files_name_file_line_and_column(tmp_path, old, new, message):
 def test_missing_file(tmp_path):
     with pytest.raises(DataFileError, match="cannot be read"):
         takuma_data.read(tmp_path / "takuma2020_table1.csv")
+
+
+def test_only_a_regular_file_of_bounded_size_is_read(tmp_path):
+    import os
+    import signal
+
+    fifo = tmp_path / "takuma2020_parameters.csv"
+    os.mkfifo(fifo)
+
+    def hung(signum, frame):
+        pytest.fail("the data file reader waited for a writer on the FIFO")
+
+    previous = signal.signal(signal.SIGALRM, hung)
+    signal.alarm(5)
+    try:
+        with pytest.raises(DataFileError, match="not a regular file"):
+            takuma_data.takuma_parameters(fifo)
+    finally:
+        signal.alarm(0)
+        signal.signal(signal.SIGALRM, previous)
+    for path in ("/dev/null", tmp_path):
+        with pytest.raises(DataFileError, match="not a regular file"):
+            read_regular_file(Path(path))
+    large = tmp_path / "takuma2020_table1.csv"
+    large.write_bytes((DATA_DIR / "takuma2020_table1.csv").read_bytes() + b"#" * MAX_FILE_BYTES)
+    with pytest.raises(DataFileError, match=f"more than {MAX_FILE_BYTES} bytes"):
+        takuma_data.read(large)
+    fits = tmp_path / "fits.csv"
+    fits.write_bytes(b"x" * MAX_FILE_BYTES)
+    assert read_regular_file(fits) == b"x" * MAX_FILE_BYTES
+
+
+@pytest.mark.parametrize("path", ["", "a\0b", 3, None, b"data.csv"])
+def test_a_path_that_names_no_file_is_refused_naming_the_argument(path):
+    if path is not None:  # None is the default of takuma_parameters: the repository's file
+        with pytest.raises(InvalidInputError, match="path must name a path"):
+            takuma_data.takuma_parameters(path)
+    for read in (takuma_data.read, ozawa_data.read):
+        with pytest.raises(InvalidInputError, match="path must name a path"):
+            read(path)

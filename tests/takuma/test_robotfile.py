@@ -8,11 +8,11 @@ from pathlib import Path
 
 import pytest
 
-from repro.common.datafiles import REPOSITORY
+from repro.common.datafiles import MAX_FILE_BYTES, REPOSITORY
 from repro.common.errors import DataFileError, InvalidInputError, ReproError
 from repro.takuma.data import takuma_parameters
 from repro.takuma.robot import BodyParameters
-from repro.takuma.robotfile import MAX_FILE_BYTES, load_robot, monopod_toml, robot_from_dict, write_monopod_file
+from repro.takuma.robotfile import load_robot, monopod_toml, robot_from_dict, write_monopod_file
 
 LONG_LEG = REPOSITORY / "examples" / "robots" / "long_leg.toml"
 
@@ -168,7 +168,7 @@ def test_a_fifo_is_refused_at_once_not_waited_on(tmp_path):
 def test_only_regular_files_of_bounded_size_are_read(tmp_path):
     with pytest.raises(DataFileError, match="not a regular file"):
         load_robot("/dev/null")  # a device, as /dev/zero, which would never end
-    with pytest.raises(DataFileError, match="cannot read the robot file"):
+    with pytest.raises(DataFileError, match="not a regular file"):
         load_robot(tmp_path)
     large = tmp_path / "large.toml"
     large.write_text(monopod_toml() + "#" * MAX_FILE_BYTES)

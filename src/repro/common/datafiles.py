@@ -14,13 +14,16 @@ from __future__ import annotations
 import csv
 import json
 import math
+import os
 import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
 
 from repro.common.errors import DataFileError
+from repro.common.validate import as_path
 
 #: The repository's top folder: the package is installed in editable mode from
 #: ``src/repro``, and ``data/``, ``figures/`` and ``.cache/`` sit beside ``src/``.
@@ -30,6 +33,10 @@ REPOSITORY = Path(__file__).resolve().parents[3]
 DATA_DIR = REPOSITORY / "data"
 
 PROVENANCE_KEYS = ("paper", "source", "page")
+
+#: Largest file read, a data file or a robot description file (bytes): each of them is a
+#: few kilobytes; the bound keeps a wrong path (a log, a disk image) from being read whole.
+MAX_FILE_BYTES = 2**20
 
 #: A number as a data file may write it: decimal digits with an optional sign, point
 #: and exponent (``-9.0``, ``0.5``, ``2.7e-3``).  Python's ``float`` would also take
@@ -189,11 +196,31 @@ def _entry_factor(entry, kind: Numbers, where: str) -> float:
     return float(entry)
 
 
+def read_regular_file(path: Path) -> bytes:
+    """The bytes of ``path`` if it is a regular file of at most :data:`MAX_FILE_BYTES`, or
+    :class:`~repro.common.errors.DataFileError`; a FIFO, a device or a folder is refused at
+    once.  An OS error (no such file, no permission) is left to the caller to word."""
+    # Not blocking: opening a FIFO for reading would wait for a writer, maybe forever.
+    # (Systems without O_NONBLOCK have no FIFOs.)
+    descriptor = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
+    if not stat.S_ISREG(os.fstat(descriptor).st_mode):
+        os.close(descriptor)
+        raise DataFileError(f"{path}: not a regular file (files are read only from a file, not from a folder, FIFO "
+                            "or device)")  # fmt: skip
+    with os.fdopen(descriptor, "rb") as file:
+        # One byte past the bound rather than trust the size: a file of /proc says 0.
+        data = file.read(MAX_FILE_BYTES + 1)
+    if len(data) > MAX_FILE_BYTES:
+        raise DataFileError(f"{path}: more than {MAX_FILE_BYTES} bytes, larger than any data or robot file "
+                            "(repro.common.datafiles.MAX_FILE_BYTES)")  # fmt: skip
+    return data
+
+
 def _text(path: Path) -> str:
     """The file as text: UTF-8 without a byte-order mark and without control characters,
     or :class:`~repro.common.errors.DataFileError` naming the line and column of the fault."""
     try:
-        raw = path.read_bytes()
+        raw = read_regular_file(path)
     except OSError as exc:
         raise DataFileError(f"{path}: cannot be read ({exc.strerror or exc})") from exc
     for mark, encoding in ((b"\xef\xbb\xbf", "UTF-8"), (b"\xff\xfe", "UTF-16"), (b"\xfe\xff", "UTF-16")):
@@ -230,7 +257,7 @@ def read_table(path: Path | str, schema: dict[str, Column]) -> pd.DataFrame:
     JSON cell.  The provenance comments are kept in ``frame.attrs["provenance"]`` and
     the line of every row in ``frame.attrs["lines"]``.
     """
-    path = Path(path)
+    path = as_path(path, "path")
     lines = _text(path).split("\n")
     if lines and lines[-1] == "":
         lines.pop()
@@ -285,7 +312,7 @@ def read_table(path: Path | str, schema: dict[str, Column]) -> pd.DataFrame:
 
 def read_known(path: Path | str, schemas: dict[str, dict[str, Column]]) -> pd.DataFrame:
     """Read a data file with the schema ``schemas`` holds for its file name."""
-    path = Path(path)
+    path = as_path(path, "path")
     if path.name not in schemas:
         raise DataFileError(f"{path}: no schema is known for this file")
     return read_table(path, schemas[path.name])

@@ -10,6 +10,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from PIL import Image
 
+from repro.common.validate import as_path
+
 
 def subplots(*args, **kwargs):
     """A new Figure and its axes, outside pyplot: no global figure state, and a
@@ -60,8 +62,9 @@ def thousands(value: float) -> str:
 
 
 def save(fig: Figure, path) -> None:
-    """Write ``fig`` as a PNG without the metadata that would change between runs."""
-    fig.savefig(path, dpi=120, metadata={"Software": None})
+    """Write ``fig`` as a PNG without the metadata that would change between runs (an
+    empty ``path`` is refused: matplotlib would write ``.png`` in the current folder)."""
+    fig.savefig(as_path(path, "path"), dpi=120, metadata={"Software": None})
 
 
 def gif_frame(fig):
@@ -74,4 +77,4 @@ def gif_frame(fig):
 
 
 def save_gif(images, path, duration_ms: int) -> None:
-    images[0].save(path, save_all=True, append_images=images[1:], duration=duration_ms, loop=0, optimize=False)
+    images[0].save(as_path(path, "path"), save_all=True, append_images=images[1:], duration=duration_ms, loop=0, optimize=False)

@@ -13,7 +13,7 @@ import pandas as pd
 
 from repro.common.datafiles import DATA_DIR, Column, read_known, read_table
 from repro.common.errors import DataFileError, InvalidInputError
-from repro.common.validate import MAX_JOINT_ANGLE
+from repro.common.validate import MAX_JOINT_ANGLE, as_path
 from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MIN_TENSION, MonopodParameters
 
 #: The schema of every file of this paper in ``data/``, by file name.
@@ -100,7 +100,7 @@ PARAMETER_UNITS = {
 def takuma_parameters(path: Path | str | None = None) -> MonopodParameters:
     """The monopod's parameters from ``data/takuma2020_parameters.csv`` (read again
     whenever the file changes)."""
-    path = DATA_DIR / "takuma2020_parameters.csv" if path is None else Path(path)
+    path = DATA_DIR / "takuma2020_parameters.csv" if path is None else as_path(path, "path")
     try:
         stat = path.stat()
     except OSError:

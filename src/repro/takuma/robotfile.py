@@ -37,8 +37,8 @@ description files*); in short::
 
 A file that breaks these rules raises :class:`~repro.common.errors.DataFileError`
 naming the file, the key and what is wrong.  Only a regular file of at most
-:data:`MAX_FILE_BYTES` is read, and every value's type and magnitude are checked
-before it becomes a float.  Takuma's monopod is not written by
+:data:`repro.common.datafiles.MAX_FILE_BYTES` is read, and every value's type and
+magnitude are checked before it becomes a float.  Takuma's monopod is not written by
 hand: :func:`monopod_toml` generates its file from ``data/takuma2020_parameters.csv``
 (and the simulation's :class:`~repro.takuma.robot.BodyParameters`; the brackets' reach is
 :data:`repro.takuma.design.DEFAULT_LINK_MARGIN`).
@@ -46,14 +46,13 @@ hand: :func:`monopod_toml` generates its file from ``data/takuma2020_parameters.
 
 from __future__ import annotations
 
-import os
 import re
-import stat
 import sys
 import tomllib
 from dataclasses import dataclass
 from pathlib import Path
 
+from repro.common.datafiles import read_regular_file
 from repro.common.errors import DataFileError, InvalidInputError, ReproError
 from repro.common.validate import MAX_JOINT_ANGLE, as_path, describe
 from repro.takuma.chain import MAX_CHAIN_JOINTS, Chain
@@ -64,10 +63,6 @@ from repro.takuma.robot import MAX_FRICTION, MAX_LINK_MASS, BodyParameters
 
 #: The file format this module reads and writes.
 FORMAT = 1
-
-#: Largest robot file read (bytes).  A chain of the most joints, commented, is a few
-#: kilobytes; the bound keeps a wrong path (a log, a disk image) from being read whole.
-MAX_FILE_BYTES = 2**20
 
 #: Keys of each table of the file, with whether each is required.
 KEYS = {
@@ -164,7 +159,7 @@ def _text(path, value, key: str) -> str:
 
 def load_robot(path) -> Robot:
     """Read and validate the robot description file ``path``, a regular file of at most
-    :data:`MAX_FILE_BYTES` (a FIFO, a device or a folder is refused at once)."""
+    :data:`~repro.common.datafiles.MAX_FILE_BYTES` (a FIFO, a device or a folder is refused at once)."""
     path = as_path(path, "path")
     text = _read(path)
     try:
@@ -187,23 +182,11 @@ def load_robot(path) -> Robot:
 
 
 def _read(path: Path) -> str:
-    """The text of the robot file ``path``, refused unless a regular file of at most
-    :data:`MAX_FILE_BYTES` bytes of UTF-8."""
+    """The text of the robot file ``path`` (:func:`~repro.common.datafiles.read_regular_file`), UTF-8."""
     try:
-        # Not blocking: opening a FIFO for reading would wait for a writer, maybe forever.
-        # (Systems without O_NONBLOCK have no FIFOs.)
-        descriptor = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0))
-        with os.fdopen(descriptor, "rb") as file:
-            if not stat.S_ISREG(os.fstat(file.fileno()).st_mode):
-                raise DataFileError(f"{path}: not a regular file (a robot file is read only from a file, not from a "
-                                    "folder, FIFO or device)")  # fmt: skip
-            # Read one byte past the bound rather than trust the size: a file of /proc says 0.
-            data = file.read(MAX_FILE_BYTES + 1)
+        data = read_regular_file(path)
     except OSError as exc:
         raise DataFileError(f"{path}: cannot read the robot file ({exc.strerror or exc})") from exc
-    if len(data) > MAX_FILE_BYTES:
-        raise DataFileError(f"{path}: more than {MAX_FILE_BYTES} bytes, larger than any robot file "
-                            "(repro.takuma.robotfile.MAX_FILE_BYTES)")  # fmt: skip
     try:
         return data.decode("utf-8")
     except UnicodeDecodeError as exc:
