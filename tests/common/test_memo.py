@@ -4,7 +4,7 @@ from dataclasses import dataclass
 import numpy as np
 import pytest
 
-from repro.common import memo
+from repro.common import cachefile, memo
 
 
 @dataclass(frozen=True)
@@ -75,8 +75,8 @@ def test_each_returned_value_is_a_copy(counted):
         lambda blob: blob[: len(blob) // 2],  # a write cut short
         lambda blob: b"",
         lambda blob: blob.replace(b"@", b"A"),  # content changed: the pickle of 60.0 holds '@'
-        lambda blob: blob.replace(memo.MAGIC, b"something else\n"),
-        lambda blob: memo.MAGIC + b"{not json\n" + blob.split(b"\n", 2)[2],
+        lambda blob: blob.replace(cachefile.MAGIC, b"something else\n"),
+        lambda blob: cachefile.MAGIC + b"{not json\n" + blob.split(b"\n", 2)[2],
     ],
     ids=["truncated", "empty", "tampered", "foreign", "bad-header"],
 )

@@ -1,12 +1,14 @@
 import json
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
 import pytest
 
 from repro.common import sweep
+from repro.common.cachefile import read_entry
 from repro.common.errors import InvalidInputError
 
 TASKS = [{"knee": [-0.01, 0.09 + 0.01 * i], "hip": [-0.03, 0.23]} for i in range(4)]
@@ -67,7 +69,8 @@ def _wait_for(condition, seconds: float, what: str) -> None:
 def scheduler(tmp_path):
     """A Dask scheduler and two workers, each its own process (the ``dask`` commands) on
     127.0.0.1; the scheduler picks a free port and writes it to a scheduler file.
-    Every process is stopped however the test ends."""
+    Yields the address and the workers' processes.  Every process is stopped however
+    the test ends."""
     dask = str(Path(sys.executable).with_name("dask"))
     info = tmp_path / "scheduler.json"
     processes = []
@@ -87,7 +90,7 @@ def scheduler(tmp_path):
 
         with Client(address, timeout=20) as client:
             client.wait_for_workers(2, timeout=25)
-        yield address
+        yield address, processes[1:]
     finally:
         # Killed, not terminated: a Dask worker asked to stop closes gracefully for
         # about ten seconds, and these processes hold nothing worth closing.
@@ -99,27 +102,28 @@ def scheduler(tmp_path):
 
 
 def test_a_sweep_through_a_running_scheduler_equals_serial(scheduler, monkeypatch):
+    address, _ = scheduler
     serial = sweep.run(JUMP, TASKS, cache_dir=None, serial=True, progress=False)
 
     def not_here(*args):
         raise AssertionError("a task ran in the test's own process")
 
     monkeypatch.setattr(sweep, "_evaluate", not_here)
-    assert sweep.run(JUMP, TASKS, cache_dir=None, address=scheduler, progress=False) == serial
+    assert sweep.run(JUMP, TASKS, cache_dir=None, address=address, progress=False) == serial
 
 
 def test_cache_reuses_and_keys_on_every_input(tmp_path, monkeypatch):
     calls = []
     first = sweep.run("repro.takuma.experiments.jump_task", TASKS[:2], cache_dir=tmp_path, serial=True, progress=False)
-    assert len(list(tmp_path.glob("*.json"))) == 2
+    assert len(list(tmp_path.glob(f"*{sweep.ENTRY_SUFFIX}"))) == 2
     monkeypatch.setattr(sweep, "_evaluate", lambda name, task: calls.append(task) or {"fresh": True})
     again = sweep.run("repro.takuma.experiments.jump_task", TASKS[:2], cache_dir=tmp_path, serial=True, progress=False)
     assert again == first and calls == []  # served from the cache
     changed = [dict(TASKS[0], tension=9.0)]
     fresh = sweep.run("repro.takuma.experiments.jump_task", changed, cache_dir=tmp_path, serial=True, progress=False)
     assert fresh == [{"fresh": True}]
-    stored = json.loads(next(tmp_path.glob("*.json")).read_text())
-    assert isinstance(stored, dict)
+    path = next(tmp_path.glob(f"*{sweep.ENTRY_SUFFIX}"))
+    assert isinstance(json.loads(read_entry(path, path.name.removesuffix(sweep.ENTRY_SUFFIX))), dict)
 
 
 def test_a_cached_result_is_the_fresh_one_down_to_its_key_order(tmp_path):
@@ -137,8 +141,13 @@ def test_keys_differ_for_different_tasks():
 def test_bad_tasks_are_named():
     with pytest.raises(InvalidInputError, match="JSON"):
         sweep.task_key("f", {"a": object()})
-    with pytest.raises(AttributeError):
-        sweep.run("repro.takuma.experiments.no_such_function", TASKS, cache_dir=None, serial=True)
+    for name, message in (("repro.takuma.experiments.no_such_function", "names no function"),
+                          ("repro.no_such_module.f", "names no function"), ("jump_task", "module.function"),
+                          (7, "module.function"), ("repro.takuma.experiments.VERTICAL_TOLERANCE_DEG", "not a function")):
+        with pytest.raises(InvalidInputError, match=message):
+            sweep.run(name, TASKS, cache_dir=None, serial=True)
+    with pytest.raises(InvalidInputError, match="tasks must be a list"):
+        sweep.run(JUMP, {"knee": [0, 0]}, cache_dir=None, serial=True)
 
 
 def test_fingerprint_covers_every_subpackage_and_the_data():
@@ -162,3 +171,103 @@ def test_fingerprint_changes_with_a_module_in_a_subpackage_or_a_data_file(tmp_pa
     # A file moved to another subpackage is another input too.
     (package / "takuma" / "simulation.py").rename(package / "simulation.py")
     assert sweep.source_fingerprint(package, data) != after_data
+
+
+# The cache cannot serve a wrong result: damaged entries, killed and concurrent sweeps,
+# a Dask worker lost mid-sweep.
+def _entries(folder):
+    return sorted(folder.glob(f"*{sweep.ENTRY_SUFFIX}"))
+
+
+@pytest.mark.parametrize(
+    "damage",
+    [
+        lambda blob: blob[: len(blob) // 2],
+        lambda blob: b"",
+        lambda blob: blob.replace(b"push_angle_deg", b"push_angle_dex"),  # valid JSON, another content
+        lambda blob: blob.split(b"\n", 2)[2],  # the bare JSON of before the checksums
+    ],
+    ids=["truncated", "empty", "changed", "unverified"],
+)
+def test_a_damaged_entry_is_reported_once_and_recomputed(tmp_path, caplog, damage):
+    fresh = sweep.run(JUMP, TASKS[:2], cache_dir=tmp_path, serial=True, progress=False)
+    damaged = _entries(tmp_path)[0]
+    damaged.write_bytes(damage(damaged.read_bytes()))
+    with caplog.at_level("WARNING", logger=sweep.__name__):
+        assert sweep.run(JUMP, TASKS[:2], cache_dir=tmp_path, serial=True, progress=False) == fresh
+    assert [r.getMessage().count(damaged.name) for r in caplog.records] == [1]
+    caplog.clear()
+    with caplog.at_level("WARNING", logger=sweep.__name__):
+        assert sweep.run(JUMP, TASKS[:2], cache_dir=tmp_path, serial=True, progress=False) == fresh
+    assert not caplog.records  # recomputed and stored whole again
+
+
+def test_an_entry_of_another_task_is_not_served(tmp_path):
+    fresh = sweep.run(JUMP, TASKS[:2], cache_dir=tmp_path, serial=True, progress=False)
+    first, second = (tmp_path / f"{sweep.task_key(JUMP, task)}{sweep.ENTRY_SUFFIX}" for task in TASKS[:2])
+    first.write_bytes(second.read_bytes())  # whole and verified, but of the other task
+    assert sweep.run(JUMP, TASKS[:2], cache_dir=tmp_path, serial=True, progress=False) == fresh
+
+
+def test_a_cache_dir_that_cannot_be_a_folder_is_refused(tmp_path):
+    (tmp_path / "a file").write_text("")
+    for bad in (tmp_path / "a file", tmp_path / "a file" / "under", "", "a\0b", 3):
+        with pytest.raises(InvalidInputError, match="cache_dir"):
+            sweep.run(JUMP, TASKS[:1], cache_dir=bad, serial=True, progress=False)
+
+
+KILLED_SWEEP = """
+import sys
+from repro.common import sweep
+tasks = [{"knee": [-0.01, 0.08 + 0.0005 * i], "hip": [-0.03, 0.23]} for i in range(int(sys.argv[2]))]
+sweep.run("repro.takuma.experiments.jump_task", tasks, cache_dir=sys.argv[1], serial=sys.argv[3] == "serial", progress=False)
+"""
+
+
+@pytest.mark.parametrize("where", ["serial", "pool"])
+def test_a_sweep_killed_at_any_point_and_rerun_gives_the_uninterrupted_results(tmp_path, where):
+    count = 40
+    tasks = [{"knee": [-0.01, 0.08 + 0.0005 * i], "hip": [-0.03, 0.23]} for i in range(count)]
+    process = subprocess.Popen([sys.executable, "-c", KILLED_SWEEP, str(tmp_path), str(count), where])
+    deadline = time.monotonic() + 120
+    while len(_entries(tmp_path)) < 3 and process.poll() is None and time.monotonic() < deadline:
+        time.sleep(0.005)
+    process.kill()  # SIGKILL: no clean-up runs, in the sweep or in its pool's workers
+    process.wait()
+    stored = len(_entries(tmp_path))
+    assert 3 <= stored < count, "the sweep was not killed mid-way"
+    resumed = sweep.run(JUMP, tasks, cache_dir=tmp_path, serial=True, progress=False)
+    assert resumed == sweep.run(JUMP, tasks, cache_dir=None, serial=True, progress=False)
+    assert len(_entries(tmp_path)) == count
+
+
+def test_two_sweeps_writing_one_cache_at_once_give_identical_results(tmp_path):
+    count = 30
+    tasks = [{"knee": [-0.01, 0.08 + 0.0005 * i], "hip": [-0.03, 0.23]} for i in range(count)]
+    runs = [subprocess.Popen([sys.executable, "-c", KILLED_SWEEP, str(tmp_path), str(count), "serial"]) for _ in range(2)]
+    assert [run.wait(timeout=300) for run in runs] == [0, 0]
+    assert len(_entries(tmp_path)) == count
+    assert sweep.run(JUMP, tasks, cache_dir=tmp_path, serial=True, progress=False) == sweep.run(
+        JUMP, tasks, cache_dir=None, serial=True, progress=False
+    )
+
+
+def test_a_dask_worker_dying_mid_sweep_does_not_change_the_results(scheduler, tmp_path):
+    address, workers = scheduler
+    count = 60
+    tasks = [{"knee": [-0.01, 0.08 + 0.0005 * i], "hip": [-0.03, 0.23]} for i in range(count)]
+    results = {}
+
+    def sweep_on_dask():
+        results["dask"] = sweep.run(JUMP, tasks, cache_dir=tmp_path, address=address, progress=False)
+
+    thread = threading.Thread(target=sweep_on_dask)
+    thread.start()
+    deadline = time.monotonic() + 120
+    while not _entries(tmp_path) and thread.is_alive() and time.monotonic() < deadline:
+        time.sleep(0.005)
+    stored_at_the_kill = len(_entries(tmp_path))
+    workers[0].kill()
+    thread.join(timeout=300)
+    assert 0 < stored_at_the_kill < count, "the worker was not killed mid-sweep"
+    assert results["dask"] == sweep.run(JUMP, tasks, cache_dir=None, serial=True, progress=False)

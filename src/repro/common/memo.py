@@ -10,11 +10,12 @@ key that hashes the function's qualified name, its arguments and
 data file and the PyBullet version), so a change of any input or of the code
 recomputes it, exactly as the sweeps' cache does.
 
-Each entry records its key and a SHA-256 checksum of its content; an entry that
-does not parse, does not verify or was stored under another key is reported (a
-logged warning) and recomputed, never served.  Entries are written to a temporary
-file and renamed, so a process killed while writing leaves no half entry, and two
-processes computing the same entry at once both store a whole one.
+Each entry records its key and a SHA-256 checksum of its content
+(:mod:`repro.common.cachefile`); an entry that does not parse, does not verify or
+was stored under another key is reported (a logged warning) and recomputed, never
+served.  Entries are written whole or not at all, so a process killed while
+writing leaves no half entry, and two processes computing the same entry at once
+both store a whole one.
 
 The values are pickled: the studies return simulated runs (arrays in dataclasses)
 as well as rows.  A cache folder is trusted like the source tree it sits in; set
@@ -34,9 +35,9 @@ import json
 import logging
 import os
 import pickle
-import tempfile
 from pathlib import Path
 
+from repro.common.cachefile import DamagedEntry, read_entry, write_entry
 from repro.common.datafiles import REPOSITORY
 from repro.common.sweep import code_fingerprint
 
@@ -45,9 +46,6 @@ MEMO_DIR = REPOSITORY / ".cache" / "studies"
 
 #: Set to a non-empty value other than ``0``, the results are neither read nor stored.
 DISABLE_VARIABLE = "REPRO_NO_CACHE"
-
-#: The first bytes of every entry: what follows is a JSON header line, then the pickle.
-MAGIC = b"repro-study-1\n"
 
 logger = logging.getLogger(__name__)
 
@@ -81,42 +79,6 @@ def entry_key(name: str, arguments: dict) -> str:
     return hashlib.sha256(f"{name}\n{text}\n{code_fingerprint()}".encode()).hexdigest()
 
 
-def read_entry(path: Path, key: str):
-    """The value stored at ``path`` under ``key``; raises ``LookupError`` when there is
-    none, and ``ValueError`` when the file is not a whole, verified entry of that key."""
-    try:
-        blob = path.read_bytes()
-    except FileNotFoundError as exc:
-        raise LookupError(key) from exc
-    if not blob.startswith(MAGIC):
-        raise ValueError("not a study entry")
-    header, _, payload = blob[len(MAGIC) :].partition(b"\n")
-    try:
-        meta = json.loads(header)
-    except json.JSONDecodeError as exc:
-        raise ValueError("unreadable header") from exc
-    if not isinstance(meta, dict) or meta.get("key") != key:
-        raise ValueError("stored under another key")
-    if meta.get("sha256") != hashlib.sha256(payload).hexdigest():
-        raise ValueError("content does not match its checksum")
-    return pickle.loads(payload)
-
-
-def write_entry(path: Path, key: str, value) -> None:
-    """Store ``value`` under ``key`` at ``path``, atomically."""
-    payload = pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL)
-    header = json.dumps({"key": key, "sha256": hashlib.sha256(payload).hexdigest()}).encode()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.")
-    try:
-        with os.fdopen(handle, "wb") as stream:
-            stream.write(MAGIC + header + b"\n" + payload)
-        os.replace(temporary, path)
-    except BaseException:
-        Path(temporary).unlink(missing_ok=True)
-        raise
-
-
 def disk_cached(function=None, *, folder: Path | None = None):
     """Decorate a study so that its result is computed once per code version and
     argument set (see the module's docstring); ``folder`` defaults to :data:`MEMO_DIR`."""
@@ -140,13 +102,13 @@ def disk_cached(function=None, *, folder: Path | None = None):
             return function(*args, **kwargs)
         path = Path(folder if folder is not None else MEMO_DIR) / f"{key}.pickle"
         try:
-            return read_entry(path, key)
+            return pickle.loads(read_entry(path, key))
         except LookupError:
             pass
-        except (ValueError, pickle.UnpicklingError, EOFError, AttributeError, ImportError) as exc:
+        except (DamagedEntry, pickle.UnpicklingError, EOFError, AttributeError, ImportError) as exc:
             logger.warning("study cache entry %s of %s is damaged (%s); recomputing it", path.name, name, exc)
         value = function(*args, **kwargs)
-        write_entry(path, key, value)
+        write_entry(path, key, pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL))
         return value
 
     cached.uncached = function

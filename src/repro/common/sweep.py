@@ -4,7 +4,10 @@
 tasks.  Each result is cached on disk under a key that hashes the function's
 name, the task, every module of the ``repro`` package and every data file
 together with the PyBullet version, so a rerun with the same inputs reuses it and a change of any
-input (or of the code that computes it) recomputes it.  The evaluation runs, by
+input (or of the code that computes it) recomputes it.  Each entry records its key and
+a checksum of its content (:mod:`repro.common.cachefile`): one that is cut short,
+changed or stored under another key is reported and recomputed, never served; a sweep
+killed at any point leaves only whole entries, and two sweeps may share a cache.  The evaluation runs, by
 default, on a local pool of forked worker processes, one per core; given the
 ``address`` of a ``dask.distributed`` scheduler (for instance
 ``tcp://10.0.0.5:8786``), on that scheduler's workers, so a sweep that outgrows
@@ -24,6 +27,7 @@ import gc
 import hashlib
 import importlib
 import json
+import logging
 import multiprocessing
 import os
 import time
@@ -34,9 +38,12 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from repro.common.cachefile import DamagedEntry, read_entry, write_entry
 from repro.common.datafiles import DATA_DIR, REPOSITORY
 from repro.common.errors import InvalidInputError
-from repro.common.validate import as_count
+from repro.common.validate import as_count, describe
+
+logger = logging.getLogger(__name__)
 
 #: Default cache folder (git-ignored), beside ``data/``.
 CACHE_DIR = REPOSITORY / ".cache" / "sweeps"
@@ -79,8 +86,16 @@ def task_key(function_name: str, task: dict) -> str:
 
 
 def _resolve(function_name: str):
+    if not isinstance(function_name, str) or "." not in function_name.strip("."):
+        raise InvalidInputError(f"function_name must be 'module.function', got {describe(function_name)}")
     module, _, name = function_name.rpartition(".")
-    return getattr(importlib.import_module(module), name)
+    try:
+        function = getattr(importlib.import_module(module), name)
+    except (ImportError, AttributeError, ValueError, TypeError) as exc:
+        raise InvalidInputError(f"function_name {function_name!r} names no function: {exc}") from exc
+    if not callable(function):
+        raise InvalidInputError(f"function_name {function_name!r} names {describe(function)}, not a function")
+    return function
 
 
 def _evaluate(function_name: str, task: dict) -> dict:
@@ -140,7 +155,9 @@ def run(
       timed; if the rest would take less than :data:`MIN_POOL_SECONDS` serially,
       they run here too, otherwise on the local pool.
 
-    The results do not depend on where the tasks ran (the tests check it).
+    The results do not depend on where the tasks ran (the tests check it).  A cache
+    entry that does not verify (:mod:`repro.common.cachefile`: cut short, changed,
+    stored under another key) is reported as a logged warning and recomputed.
     """
     _resolve(function_name)  # fail early, here, on a misspelt name
     if serial is not None and not isinstance(serial, bool):
@@ -149,27 +166,23 @@ def run(
         workers = as_count(workers, "workers", 1, MAX_WORKERS)
     if address is not None and (not isinstance(address, str) or not address):
         raise InvalidInputError(f"address must be a scheduler address such as 'tcp://127.0.0.1:8786', got {address!r}")
+    if not isinstance(tasks, (list, tuple)):
+        raise InvalidInputError(f"tasks must be a list of task dicts, got {describe(tasks)}")
     keys = [task_key(function_name, task) for task in tasks]
     results: list[dict | None] = [None] * len(tasks)
-    cache = Path(cache_dir) if cache_dir is not None else None
+    cache = _cache_folder(cache_dir)
     if cache is not None:
-        cache.mkdir(parents=True, exist_ok=True)
         for index, key in enumerate(keys):
-            path = cache / f"{key}.json"
-            if path.exists():
-                results[index] = json.loads(path.read_text())
+            results[index] = _cached_result(cache / f"{key}{ENTRY_SUFFIX}", key)
     missing = [index for index, result in enumerate(results) if result is None]
 
     def store(index: int, result: dict) -> None:
         results[index] = result
         if cache is not None:
-            path = cache / f"{keys[index]}.json"
-            temporary = path.with_suffix(f".{os.getpid()}.tmp")
             # In the function's own key order, so that a result read back from the cache
             # is the fresh one, down to the order of its keys (a table built from the
             # results has its columns in that order, cached or not).
-            temporary.write_text(json.dumps(result))
-            temporary.replace(path)
+            write_entry(cache / f"{keys[index]}{ENTRY_SUFFIX}", keys[index], json.dumps(result).encode())
 
     if missing:
         # The objects that exist before the sweep are left out of the garbage collector's
@@ -183,6 +196,41 @@ def run(
         finally:
             gc.unfreeze()
     return results  # type: ignore[return-value]
+
+
+#: The ending of a task's cache entry (:mod:`repro.common.cachefile`).
+ENTRY_SUFFIX = ".entry"
+
+
+def _cache_folder(cache_dir) -> Path | None:
+    """``cache_dir`` as a folder that exists, or ``None``; refused when it cannot be one."""
+    if cache_dir is None:
+        return None
+    if not isinstance(cache_dir, (str, os.PathLike)) or not str(cache_dir) or "\0" in str(cache_dir):
+        raise InvalidInputError(f"cache_dir must be a folder's path or None, got {describe(cache_dir)}")
+    folder = Path(cache_dir)
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise InvalidInputError(f"cache_dir {str(folder)!r} cannot be a folder: {exc.strerror or exc}") from exc
+    if not folder.is_dir():
+        raise InvalidInputError(f"cache_dir {str(folder)!r} is not a folder")
+    return folder
+
+
+def _cached_result(path: Path, key: str) -> dict | None:
+    """The verified result at ``path``, or ``None`` (missing, or damaged and reported)."""
+    try:
+        result = json.loads(read_entry(path, key))
+    except LookupError:
+        return None
+    except (DamagedEntry, json.JSONDecodeError, UnicodeDecodeError) as exc:
+        logger.warning("sweep cache entry %s is damaged (%s); recomputing it", path.name, exc)
+        return None
+    if not isinstance(result, dict):
+        logger.warning("sweep cache entry %s holds no result; recomputing it", path.name)
+        return None
+    return result
 
 
 def _evaluate_missing(function_name, tasks, missing, store, address, workers, progress, serial) -> None:
