@@ -67,13 +67,12 @@ lint: $(STAMP)
 
 # figures/ is committed: regenerating it on a clean checkout must change no byte.
 # The docstrings' >>> examples run as doctests (src/repro, with pyproject's warnings as errors).
-# pytest spreads single tests over the workers, keeping a group together
-# (tests/test_status.py); nbval executes every chapter once and compares every
-# output with the committed one, images included (book/conftest.py), a chapter
-# whole on one worker.
+# pytest spreads single tests over the workers; nbval executes every chapter once
+# and compares every output with the committed one, images included
+# (book/conftest.py), a chapter whole on one worker.
 test: figures lint
 	if git rev-parse --git-dir >/dev/null 2>&1; then git diff --stat --exit-code -- figures; fi
-	$(PY) -m pytest -n $(JOBS) --dist loadgroup tests
+	$(PY) -m pytest -n $(JOBS) --dist loadfile --durations=15 tests
 	$(PY) -m pytest --doctest-modules -p no:cacheprovider src/repro
 	$(PY) -m pytest -n $(JOBS) --dist loadfile --nbval --nbval-current-env -p no:cacheprovider --ignore=book/_build book
 

@@ -14,10 +14,10 @@ from repro.takuma import status as takuma_status
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 
-# One worker builds the table for every test of this file (pytest-xdist's loadgroup).
-pytestmark = pytest.mark.xdist_group("status_table")
-
-@pytest.fixture(scope="module")
+# Built once per pytest-xdist worker that runs these tests (which may run other
+# files' tests between them); the studies inside are computed once in all
+# (repro.common.memo: a second worker waits for the first's result).
+@pytest.fixture(scope="session")
 def table():
     # The status table runs the studies that the chapters show, on the same code and
     # arguments: it reads and fills their store instead of simulating them again.

@@ -1,4 +1,6 @@
 import logging
+import multiprocessing
+import time
 from dataclasses import dataclass
 
 import numpy as np
@@ -128,10 +130,31 @@ def test_a_failing_study_stores_nothing_and_a_wrong_call_gets_its_own_error(tmp_
         refuses(2.0)
     with pytest.raises(TypeError):
         refuses(1.0, 2.0)
-    assert not list(tmp_path.iterdir())  # neither an entry nor a temporary file
+    assert [p.name for p in tmp_path.iterdir() if p.suffix != ".lock"] == []  # neither an entry nor a temporary file
 
 
 def test_a_float_and_a_numpy_float_of_one_value_share_a_key():
     assert memo.entry_key("f", {"x": 0.1}) == memo.entry_key("f", {"x": np.float64(0.1)})
     assert memo.entry_key("f", {"x": 0.1}) != memo.entry_key("f", {"x": float(np.nextafter(0.1, 1.0))})
     assert memo.entry_key("f", {"x": (1.0,)}) != memo.entry_key("f", {"x": [1.0]})
+
+
+def _slow_study_in_a_process(folder, log):
+    @memo.disk_cached(folder=folder)
+    def slow(x: float = 1.0):
+        with open(log, "a") as stream:
+            stream.write("ran\n")
+        time.sleep(0.3)
+        return x * 2
+
+    return slow()
+
+
+def test_two_processes_asking_for_one_study_at_once_compute_it_once(tmp_path, monkeypatch):
+    monkeypatch.delenv(memo.DISABLE_VARIABLE, raising=False)
+    log = tmp_path / "runs.txt"
+    context = multiprocessing.get_context("fork")
+    with context.Pool(2) as pool:
+        results = pool.starmap(_slow_study_in_a_process, [(tmp_path, log), (tmp_path, log)])
+    assert results == [2.0, 2.0]
+    assert log.read_text() == "ran\n"

@@ -27,7 +27,9 @@ runs uncached, since its arguments have no stable key.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
+import fcntl
 import functools
 import hashlib
 import inspect
@@ -79,6 +81,21 @@ def entry_key(name: str, arguments: dict) -> str:
     return hashlib.sha256(f"{name}\n{text}\n{code_fingerprint()}".encode()).hexdigest()
 
 
+@contextlib.contextmanager
+def _computing(path: Path):
+    """Hold the entry's lock file while it is read or computed: a second process asking
+    for the same study (two chapters, or two test workers, at once) waits for the
+    first one's result instead of computing it again.  The system releases the lock of
+    a process that dies."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    with open(path.with_suffix(".lock"), "a") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(lock, fcntl.LOCK_UN)
+
+
 def disk_cached(function=None, *, folder: Path | None = None):
     """Decorate a study so that its result is computed once per code version and
     argument set (see the module's docstring); ``folder`` defaults to :data:`MEMO_DIR`."""
@@ -101,15 +118,16 @@ def disk_cached(function=None, *, folder: Path | None = None):
         except _Unkeyable:
             return function(*args, **kwargs)
         path = Path(folder if folder is not None else MEMO_DIR) / f"{key}.pickle"
-        try:
-            return pickle.loads(read_entry(path, key))
-        except LookupError:
-            pass
-        except (DamagedEntry, pickle.UnpicklingError, EOFError, AttributeError, ImportError) as exc:
-            logger.warning("study cache entry %s of %s is damaged (%s); recomputing it", path.name, name, exc)
-        value = function(*args, **kwargs)
-        write_entry(path, key, pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL))
-        return value
+        with _computing(path):
+            try:
+                return pickle.loads(read_entry(path, key))
+            except LookupError:
+                pass
+            except (DamagedEntry, pickle.UnpicklingError, EOFError, AttributeError, ImportError) as exc:
+                logger.warning("study cache entry %s of %s is damaged (%s); recomputing it", path.name, name, exc)
+            value = function(*args, **kwargs)
+            write_entry(path, key, pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL))
+            return value
 
     cached.uncached = function
     return cached
