@@ -14,7 +14,7 @@ in wall time: on a machine that other work shares, the wall clock also counts th
 time the process waited for a core.
 
 * the wire's cost per step, for both wire models of
-  :class:`repro.takuma.simulation.Settings`: a whole run without recording, split into
+  :class:`repro.takuma.scene.Settings`: a whole run without recording, split into
   the time spent inside ``stepSimulation`` (the bare step: same motion, same
   contacts) and the rest of the loop;
 * complete jumps per second on one core, for both wire models: a lone jump (building
@@ -42,7 +42,8 @@ from importlib.metadata import version
 from repro.common import sweep
 from repro.common.bullet import pybullet
 from repro.takuma.data import takuma_parameters
-from repro.takuma.simulation import WIRE_MODELS, Monopod, Settings, jump_metrics, metrics
+from repro.takuma.scene import WIRE_MODELS, Settings, metrics
+from repro.takuma.simulation import Monopod, jump_metrics
 from repro.takuma.tables import routing_points
 
 REPEATS = 5

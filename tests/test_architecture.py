@@ -50,3 +50,19 @@ def test_only_the_composing_modules_sit_at_the_top():
     assert sorted(path.name for path in PACKAGE.iterdir() if path.is_dir() and path.name != "__pycache__") == [
         "common", "ozawa", "takuma"
     ]  # fmt: skip
+
+
+#: Modules that must not import others of the same paper: each simulation engine
+#: builds on the engine-neutral scene, never on the other engine.
+ENGINE_RULES = {
+    "takuma/scene.py": ("repro.takuma.simulation", "repro.takuma.mujoco_monopod", "pybullet", "mujoco", "repro.common.bullet"),
+    "takuma/mujoco_monopod.py": ("repro.takuma.simulation", "pybullet", "repro.common.bullet"),
+    "takuma/simulation.py": ("repro.takuma.mujoco_monopod", "mujoco"),
+}
+
+
+@pytest.mark.parametrize("module", sorted(ENGINE_RULES))
+def test_neither_engine_builds_on_the_other(module):
+    imported = imported_modules(PACKAGE / module)
+    offending = sorted(m for m in imported for banned in ENGINE_RULES[module] if m == banned or m.startswith(banned + "."))
+    assert not offending, f"{module} imports {offending}"

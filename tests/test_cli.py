@@ -308,8 +308,9 @@ def test_jump_refuses_an_unusable_gif_before_simulating(capsys, tmp_path, monkey
 
 def test_jump_reports_no_liftoff_consistently(capsys, monkeypatch):
     import repro.takuma.simulation as simulation
+    from repro.takuma.scene import NO_LIFTOFF
 
-    monkeypatch.setattr(simulation, "simulate_jump", lambda *a, **k: (simulation.NO_LIFTOFF, None))
+    monkeypatch.setattr(simulation, "simulate_jump", lambda *a, **k: (NO_LIFTOFF, None))
     code, out, _ = run(capsys, "jump", "--knee", "-0.01", "0.09", "--hip", "-0.03", "0.23", "--json")
     assert code == 0
     result = json.loads(out)
@@ -350,12 +351,6 @@ def test_readme_states_every_bound():
 def test_classify_states_its_joint_limit(capsys):
     code, _, err = run(capsys, "classify", "--active", json.dumps([[1.0] * 101, [-1.0] * 101]))
     assert code == 2 and "at most 100 joints" in err
-
-
-def test_the_engines_of_jump_are_the_simulations_engines():
-    from repro.takuma.mujoco_monopod import ENGINES
-
-    assert cli.ENGINES == ENGINES
 
 
 def test_jump_in_mujoco_prints_the_same_keys(capsys):

@@ -15,7 +15,7 @@ from repro.common.plotting import TEXT_WIDTH_IN, gif_frame, save_gif, small_text
 from repro.figures import FIGURES
 from repro.ozawa.figures import coincident_groups, figure_atlas, figure_example_mechanisms, figure_routing
 from repro.takuma.figures import _pulleys_world, _until_apex, figure_jump_frames, ground_reaction, jump_gif
-from repro.takuma.simulation import GRAVITY, Trajectory
+from repro.takuma.scene import GRAVITY, Trajectory
 
 #: Figure functions that only a chapter calls, with data the chapter computes (a
 #: registry entry would have to repeat that computation); every other figure_* of

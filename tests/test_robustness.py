@@ -26,7 +26,7 @@ from repro.takuma import chain, design, model, robot, statics, tables
 from repro.takuma import data as takuma_data
 from repro.takuma.data import takuma_parameters
 from repro.takuma.robotfile import load_robot
-from repro.takuma.simulation import Actuator
+from repro.takuma.scene import Actuator
 from tests.conftest import ROBUSTNESS_COUNTS
 
 PARAMS = takuma_parameters()

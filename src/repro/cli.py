@@ -230,11 +230,15 @@ def _jump_inputs(args):
 
 def _simulate(params, body, points, tension: float, engine: str = "pybullet"):
     """One jump of the routing ``points`` in ``engine`` (PyBullet, the book's, or MuJoCo)."""
-    from repro.takuma.mujoco_monopod import simulate_jump_with  # PyBullet and MuJoCo: see _figures
-    from repro.takuma.simulation import Actuator
+    # Imported here, as in _figures: neither engine is loaded until a jump asks for it.
+    if engine == "mujoco":
+        from repro.takuma.mujoco_monopod import simulate_jump
+    else:
+        from repro.takuma.simulation import simulate_jump
+    from repro.takuma.scene import Actuator
 
     extra = {} if body is None else {"body": body}  # None: the paper's monopod, as before robot files
-    return simulate_jump_with(engine, params, points, actuator=Actuator(tension=tension), **extra)
+    return simulate_jump(params, points, actuator=Actuator(tension=tension), **extra)
 
 
 def _monopod_file(args) -> None:
@@ -564,8 +568,8 @@ def _print_json(payload: dict) -> None:
 
 #: The option types of the monopod's physical inputs, with the bounds of the library
 #: (:mod:`repro.takuma.model`): the same numbers refuse them here and there.
-#: The engines of ``jump --engine`` (:data:`repro.takuma.mujoco_monopod.ENGINES`, written
-#: out so that building the parser imports neither engine; a test ties the two).
+#: The engines of ``jump --engine``: PyBullet (:mod:`repro.takuma.simulation`, the
+#: book's) and MuJoCo (:mod:`repro.takuma.mujoco_monopod`).
 ENGINES = ("pybullet", "mujoco")
 TENSION = _quantity(MIN_WIRE_TENSION, MAX_TENSION, "N")
 TENSION_HELP = (f"wire tension [N], in (0, {MAX_TENSION:g}] and at least {MIN_WIRE_TENSION:g}, the force plate's tare "

@@ -5,7 +5,8 @@ import pytest
 from repro.takuma import experiments
 from repro.takuma.data import load
 from repro.takuma.model import MonopodParameters
-from repro.takuma.simulation import Actuator, simulate_jump
+from repro.takuma.scene import Actuator
+from repro.takuma.simulation import simulate_jump
 from repro.takuma.tables import routing_points
 
 

@@ -18,10 +18,9 @@ from repro.takuma.mujoco_monopod import (
     mjcf,
     plate_runs,
     simulate_jump,
-    simulate_jump_with,
 )
 from repro.takuma.robot import BodyParameters, link_coms, trunk_com_distance
-from repro.takuma.simulation import Settings, Trajectory, metrics
+from repro.takuma.scene import Settings, Trajectory, metrics
 from repro.takuma.statics import Routing, moment_arms, wire_length
 from repro.takuma.tables import printed_routings, routing_points, statics_columns
 
@@ -204,11 +203,9 @@ def test_the_weld_and_the_clamp_hold_the_robot_still_under_the_wire():
 
 def test_either_engine_gives_the_same_keys():
     points = DESIGNS["wire statics design"]
-    bullet, _ = simulate_jump_with("pybullet", PARAMS, points)
-    own, _ = simulate_jump_with("mujoco", PARAMS, points)
+    bullet, _ = simulation.simulate_jump(PARAMS, points)
+    own, _ = simulate_jump(PARAMS, points)
     assert bullet.as_dict().keys() == own.as_dict().keys()
-    with pytest.raises(InvalidInputError, match="engine"):
-        simulate_jump_with("bullet", PARAMS, points)
 
 
 def test_bad_routing_points_are_refused():

@@ -106,7 +106,8 @@ def test_the_welded_plate_holds_a_foot_whose_centre_of_mass_is_off_its_link_fram
     from repro.common.bullet import pybullet
     from repro.takuma.model import MIN_TENSION
     from repro.takuma.robot import link_coms, trunk_com_distance
-    from repro.takuma.simulation import Actuator, Monopod, Settings
+    from repro.takuma.scene import Actuator, Settings
+    from repro.takuma.simulation import Monopod
 
     robot = load_robot(LONG_LEG)
     params, body = robot.monopod_parameters(), robot.body_parameters()

@@ -8,7 +8,8 @@ from repro.common.bullet import pybullet
 from repro.common.errors import InvalidInputError
 from repro.takuma import setups
 from repro.takuma.robot import BodyParameters, trunk_com_distance
-from repro.takuma.simulation import GRAVITY, LEG_JOINTS, Monopod, Settings, force_plate, simulate_jump
+from repro.takuma.scene import GRAVITY, Settings
+from repro.takuma.simulation import LEG_JOINTS, Monopod, force_plate, simulate_jump
 from repro.takuma.tables import printed_routings, routing_points
 
 

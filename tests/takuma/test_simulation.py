@@ -11,7 +11,8 @@ from repro.common.geometry import cross
 from repro.takuma.design import construct
 from repro.takuma.model import joint_positions
 from repro.takuma.robot import BodyParameters, trunk_com_distance, urdf
-from repro.takuma.simulation import Actuator, Monopod, Settings, metrics, pulley_forces, simulate_jump, wire_tension
+from repro.takuma.scene import Actuator, Settings, metrics, wire_tension
+from repro.takuma.simulation import Monopod, pulley_forces, simulate_jump
 from repro.takuma.statics import Routing, wire_torques
 from repro.takuma.tables import routing_points
 
@@ -257,7 +258,7 @@ def test_recording_does_not_change_the_physics(params):
 
 # ------------------------------------------------------------ bad input at the boundary
 
-import repro.takuma.simulation as simulation  # noqa: E402
+import repro.takuma.scene as scene  # noqa: E402
 
 anything = st.one_of(
     st.none(),
@@ -270,13 +271,13 @@ anything = st.one_of(
 
 # Each Settings field with its accepted interval, each Actuator field with its upper bound.
 SETTINGS_BOUNDS = {
-    "timestep": (simulation.MIN_TIMESTEP, simulation.MAX_TIMESTEP),
-    "duration": (simulation.MIN_TIMESTEP, simulation.MAX_DURATION),
-    "settle_time": (0.0, simulation.MAX_DURATION),
-    "gravity": (0.0, simulation.MAX_GRAVITY),
-    "start_height": (0.0, simulation.MAX_START_HEIGHT),
+    "timestep": (scene.MIN_TIMESTEP, scene.MAX_TIMESTEP),
+    "duration": (scene.MIN_TIMESTEP, scene.MAX_DURATION),
+    "settle_time": (0.0, scene.MAX_DURATION),
+    "gravity": (0.0, scene.MAX_GRAVITY),
+    "start_height": (0.0, scene.MAX_START_HEIGHT),
 }
-ACTUATOR_BOUNDS = {"stroke": simulation.MAX_STROKE, "stop_stiffness": 1e7, "rise_time": simulation.MAX_DURATION}
+ACTUATOR_BOUNDS = {"stroke": scene.MAX_STROKE, "stop_stiffness": 1e7, "rise_time": scene.MAX_DURATION}
 
 
 @pytest.mark.parametrize("field", sorted(SETTINGS_BOUNDS))
@@ -295,7 +296,7 @@ def test_settings_fields_are_bounded(field, value):
 @pytest.mark.parametrize("field", ["solver_iterations", "frame_every"])
 @given(value=anything)
 def test_settings_counts_are_integers_in_range(field, value):
-    high = simulation.MAX_SOLVER_ITERATIONS if field == "solver_iterations" else simulation.MAX_STEPS
+    high = scene.MAX_SOLVER_ITERATIONS if field == "solver_iterations" else scene.MAX_STEPS
     if type(value) is int and 1 <= value <= high:
         Settings(**{field: value})
     else:

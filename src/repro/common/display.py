@@ -1,4 +1,4 @@
-"""Tables and matrices as the book shows them.
+"""Tables, matrices and the numbers of the prose, as the book shows them.
 
 A chapter's table is a pandas frame rendered as plain HTML without its integer
 index (:func:`table`), through a pandas ``Styler`` with a fixed ``uuid`` so that
@@ -8,7 +8,9 @@ nested Python list: integral entries as integers, the others with a fixed number
 of decimals, and a negative zero written as 0.
 
 Both return small objects that Jupyter displays through their ``_repr_html_`` /
-``_repr_latex_``; their plain ``repr`` is the text a terminal shows.  This module
+``_repr_latex_``; their plain ``repr`` is the text a terminal shows.  A number that
+a sentence states is glued (:func:`glue`) and written there by myst-nb;
+:func:`listing` and :func:`power_of_ten` word what a sentence glues.  This module
 formats only; it computes nothing.
 """
 
@@ -19,6 +21,8 @@ import re
 from dataclasses import dataclass
 from typing import Mapping
 
+import numpy as np
+from myst_nb import glue as myst_glue
 from pandas.api.types import is_float_dtype
 
 from repro.common.errors import InvalidInputError
@@ -276,3 +280,31 @@ def matrices(named: Mapping[str, object], decimals: int | None = None, unit: str
     suffix = rf"\ \mathrm{{{unit}}}" if unit else ""
     parts = [(f"{name} = " if name else "") + matrix_latex(values, decimals) + suffix for name, values in named.items()]
     return Matrix(r", \qquad ".join(parts))
+
+
+def glue(name: str, value) -> None:
+    """Glue ``value`` for the prose (myst-nb's ``{glue:text}``), not displayed in the cell.
+    A numpy scalar is glued as the plain Python number it holds: the text of
+    ``np.float64(…)`` is not a number that ``{glue:text}`` can format."""
+    myst_glue(name, value.item() if isinstance(value, np.generic) else value, display=False)
+
+
+def listing(items, last: str = " and ") -> str:
+    """Items as a sentence lists them: ``a``, ``a and b``, ``a, b and c``."""
+    items = list(items)
+    if not items:
+        raise InvalidInputError("listing needs at least one item")
+    return items[0] if len(items) == 1 else ", ".join(items[:-1]) + last + items[-1]
+
+
+_SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
+
+
+def power_of_ten(value: float) -> str:
+    """A small number the way the text writes it, to one significant digit: 4e-04 as
+    ``4·10⁻⁴``, 1e-09 as ``10⁻⁹``, 0 as ``0``."""
+    if value == 0:
+        return "0"
+    mantissa, exponent = f"{value:.0e}".split("e")
+    power = str(int(exponent)).translate(_SUPERSCRIPTS)
+    return f"10{power}" if mantissa == "1" else f"{mantissa}·10{power}"

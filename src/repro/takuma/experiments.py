@@ -20,15 +20,8 @@ from repro.takuma.data import load, parameters_or_default, takuma_parameters
 from repro.takuma.design import construct
 from repro.takuma.model import MonopodParameters
 from repro.takuma.robot import BodyParameters
-from repro.takuma.simulation import (
-    MAX_TIMESTEP,
-    MIN_TIMESTEP,
-    Actuator,
-    Settings,
-    force_plate,
-    jump_metrics,
-    simulate_jump,
-)
+from repro.takuma.scene import MAX_TIMESTEP, MIN_TIMESTEP, Actuator, Settings
+from repro.takuma.simulation import force_plate, jump_metrics, simulate_jump
 from repro.takuma.tables import design_near_printed, printed_routings, routing_points, statics_columns, table_coordinates
 
 #: A push counts as vertical when the ground-reaction impulse is within this

@@ -18,7 +18,8 @@ from repro.takuma.data import load, parameters_or_default
 from repro.takuma.design import Design, construct
 from repro.takuma.model import MonopodParameters, foot_rotation, joint_positions, sigma0_to_sigma_k
 from repro.takuma.robot import MAX_LINK_MASS, BodyParameters, heel_length, pulley_locals
-from repro.takuma.simulation import GRAVITY, Monopod
+from repro.takuma.scene import GRAVITY
+from repro.takuma.simulation import Monopod
 from repro.takuma.tables import force_table, printed_routings, rounding_spread, table1
 
 CIRCLE_COLOURS = ("#2980b9", "#27ae60", "#8e44ad")
@@ -304,7 +305,7 @@ def ground_reaction(trajectory, total_mass: float | None = None) -> np.ndarray:
     rebuilt from Newton's second law for the centre of mass, F = M (Δv / Δt) + M g ẑ,
     the wire's forces being internal (they sum to zero,
     :func:`repro.takuma.simulation.pulley_forces`), with g the simulation's
-    ``GRAVITY`` (the default of :class:`repro.takuma.simulation.Settings`) and ``total_mass`` (default: the mass of
+    ``GRAVITY`` (the default of :class:`repro.takuma.scene.Settings`) and ``total_mass`` (default: the mass of
     :class:`repro.takuma.robot.BodyParameters`).  On the paper's routings that rebuild
     differs from the contacts by up to 0.58 N before the apex (more at a landing); the
     recorded ``com_velocity`` is not quite the derivative of the recorded ``com``

@@ -2,8 +2,8 @@
 
 The same robot as :mod:`repro.takuma.simulation` (PyBullet), built from the same
 parameter objects (:class:`~repro.takuma.model.MonopodParameters`,
-:class:`~repro.takuma.robot.BodyParameters`, :class:`~repro.takuma.simulation.Actuator`,
-:class:`~repro.takuma.simulation.Settings`) as an MJCF model:
+:class:`~repro.takuma.robot.BodyParameters`, :class:`~repro.takuma.scene.Actuator`,
+:class:`~repro.takuma.scene.Settings`) as an MJCF model:
 
 * a trunk carrying slide x, slide z and a pitch hinge (MuJoCo needs no dummy
   links: the three joints sit in one body), then the hip, knee and ankle hinges,
@@ -19,7 +19,7 @@ parameter objects (:class:`~repro.takuma.model.MonopodParameters`,
   gear −1, so that a control ``T`` is a pull of T newtons.
 
 What this module computes itself is only the cylinder's force law: every step
-the control is :func:`repro.takuma.simulation.wire_tension` of MuJoCo's tendon
+the control is :func:`repro.takuma.scene.wire_tension` of MuJoCo's tendon
 length (``ten_length``) and speed (``ten_velocity``): T while the rod is within
 its stroke, fading over the end taper, zero (the wire slack) beyond the end stop,
 and the start stop's spring when the wire is pulled out.  The control is set
@@ -57,17 +57,17 @@ import numpy as np
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
 from repro.common.validate import as_bounded, as_points
-from repro.takuma import simulation
+from repro.takuma import scene
 from repro.takuma.model import MonopodParameters, toe_position
 from repro.takuma.robot import JOINT_LIMITS, BodyParameters, heel_length, link_coms, pulley_locals, trunk_com_distance
-from repro.takuma.simulation import MOUNTS, Actuator, JumpMetrics, Settings, Trajectory, metrics, wire_tension
+from repro.takuma.scene import MOUNTS, Actuator, JumpMetrics, Settings, Trajectory, metrics, wire_tension
 
 #: Time constant of every soft constraint (contact, joint limit, hold, weld), in
 #: time steps: MuJoCo's documentation advises no less than two.
 SOLREF_STEPS = 2.0
 
 #: The settings of a MuJoCo run unless told otherwise: the PyBullet model's
-#: (:class:`~repro.takuma.simulation.Settings`) at a quarter of its 1 ms step, with a
+#: (:class:`~repro.takuma.scene.Settings`) at a quarter of its 1 ms step, with a
 #: frame every 10 ms as there.  At 1 ms MuJoCo's soft contact (its time constant tied
 #: to the step, :data:`SOLREF_STEPS`) lets the toe sink 2 to 4 mm into the ground
 #: during the push, up to nearly the 4 mm sole and several times the lift-off clearance; at
@@ -100,9 +100,6 @@ BODIES = ("trunk", "thigh", "shank", "foot")
 BASE_JOINTS = ("x", "z", "pitch")
 LEG_JOINTS = ("hip", "knee", "ankle")
 
-#: The engines that simulate a jump (:func:`simulate_jump_with`).
-ENGINES = ("pybullet", "mujoco")
-
 
 def _f(value: float) -> str:
     """A float written so that MuJoCo reads back the same double."""
@@ -129,7 +126,7 @@ def mjcf(
     ``hold_<joint>`` for each of the six joints (the boards, and the clamp of the force
     plate) and ``plate`` (the foot welded to the world).
     """
-    simulation.check_monopod_objects(params, body=body, settings=settings)
+    scene.check_monopod_objects(params, body=body, settings=settings)
     body = BodyParameters() if body is None else body
     settings = DEFAULT_SETTINGS if settings is None else settings
     theta = np.asarray(params.jump_posture, dtype=float)
@@ -199,7 +196,7 @@ class MujocoMonopod:
         settings: Settings | None = None,
         clamped: bool = False,
     ):
-        simulation.check_monopod_objects(params, body=body, actuator=actuator, settings=settings, clamped=clamped)
+        scene.check_monopod_objects(params, body=body, actuator=actuator, settings=settings, clamped=clamped)
         points = as_points(routing_points, 4, "routing points")
         self.params = params
         self.body = BodyParameters() if body is None else body
@@ -260,7 +257,7 @@ class MujocoMonopod:
         return float(force[0]), float(force[2])
 
     def plate_probe(self, mount: str):
-        """What reads the force plate on a foot mounted so (:data:`~repro.takuma.simulation.MOUNTS`):
+        """What reads the force plate on a foot mounted so (:data:`~repro.takuma.scene.MOUNTS`):
         :meth:`plate_force` when welded, :meth:`ground_force` when resting."""
         return self.plate_force if mount == "welded" else self.ground_force
 
@@ -293,7 +290,7 @@ class MujocoMonopod:
 
     def run(self, *, record: bool = True, probe=None) -> Trajectory:
         """Settle with the boards, fire, and simulate ``duration``; returns the trajectory
-        (the fields of :class:`repro.takuma.simulation.Trajectory`, measured as there).
+        (the fields of :class:`repro.takuma.scene.Trajectory`, measured as there).
 
         ``probe`` (e.g. :meth:`weld_force`) is called every step and its (x, z) result
         kept in ``ground_force``.
@@ -372,20 +369,10 @@ class MujocoMonopod:
 
 def simulate_jump(params: MonopodParameters, routing_points, **kwargs) -> tuple[JumpMetrics, Trajectory]:
     """Run one jump in MuJoCo and return its metrics and trajectory (keywords as
-    :class:`MujocoMonopod`; the metrics by :func:`repro.takuma.simulation.metrics`)."""
+    :class:`MujocoMonopod`; the metrics by :func:`repro.takuma.scene.metrics`)."""
     robot = MujocoMonopod(params, routing_points, **kwargs)
     trajectory = robot.run()
     return metrics(trajectory, robot.total_mass), trajectory
-
-
-def simulate_jump_with(engine: str, params: MonopodParameters, routing_points, **kwargs) -> tuple[JumpMetrics, Trajectory]:
-    """A jump in ``engine`` (one of :data:`ENGINES`): the same metrics and trajectory from
-    either, for the command line's ``--engine``."""
-    if not isinstance(engine, str) or engine not in ENGINES:
-        raise InvalidInputError(f"engine must be one of {ENGINES}, got {engine!r}")
-    if engine == "mujoco":
-        return simulate_jump(params, routing_points, **kwargs)
-    return simulation.simulate_jump(params, routing_points, **kwargs)
 
 
 def plate_runs(params: MonopodParameters, routing_points, *, mount: str = "welded", **kwargs) -> tuple[Trajectory, Trajectory]:
@@ -402,7 +389,7 @@ def plate_runs(params: MonopodParameters, routing_points, *, mount: str = "welde
     if not isinstance(mount, str) or mount not in MOUNTS:
         raise InvalidInputError(f"mount must be one of {', '.join(MOUNTS)}, got {mount!r}")
     settings = kwargs.pop("settings", None) or (PLATE_SETTINGS if mount == "welded" else RESTING_PLATE_SETTINGS)
-    return simulation.run_plate(MujocoMonopod, params, routing_points, mount, settings, **kwargs)
+    return scene.run_plate(MujocoMonopod, params, routing_points, mount, settings, **kwargs)
 
 
 def force_plate(
@@ -412,6 +399,6 @@ def force_plate(
     exerts on the plate (Σk, Fy < 0 pushes down), averaged over the last ``average_over``
     s, the zero reading subtracted (as :func:`repro.takuma.simulation.force_plate`)."""
     settings = kwargs.get("settings") or (PLATE_SETTINGS if mount == "welded" else RESTING_PLATE_SETTINGS)
-    simulation.check_monopod_objects(params, settings=settings)  # before settings.duration
+    scene.check_monopod_objects(params, settings=settings)  # before settings.duration
     as_bounded(average_over, "average_over", 0.0, settings.duration, " s (the run's duration)", low_open=True)
-    return simulation.plate_reading(*plate_runs(params, routing_points, mount=mount, **kwargs), average_over, settings)
+    return scene.plate_reading(*plate_runs(params, routing_points, mount=mount, **kwargs), average_over, settings)

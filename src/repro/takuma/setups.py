@@ -42,16 +42,8 @@ from repro.takuma.model import (
     sigma0_to_sigma_k,
 )
 from repro.takuma.robot import MAX_FRICTION, MAX_LINK_MASS, BodyParameters, link_coms, urdf
-from repro.takuma.simulation import (
-    FOOT_LINK,
-    LEG_JOINTS,
-    TRUNK_LINK,
-    Actuator,
-    Monopod,
-    Settings,
-    Trajectory,
-    metrics,
-)
+from repro.takuma.scene import Actuator, Settings, Trajectory, metrics
+from repro.takuma.simulation import FOOT_LINK, LEG_JOINTS, TRUNK_LINK, Monopod
 from repro.takuma.tables import printed_routings, routing_points, statics_columns
 
 #: How the trunk is held during the force measurement.  ``clamped``: fixed in
@@ -563,8 +555,8 @@ def setup_scores(table: pd.DataFrame) -> pd.DataFrame:
 # ---------------------------------------------------------------- (b) the knee's travel
 
 #: The unstated properties varied for the knee's travel, with the book's values
-#: (:class:`repro.takuma.robot.BodyParameters`, :class:`repro.takuma.simulation.Actuator`,
-#: :class:`repro.takuma.simulation.Settings`) as the baseline.  ``leg_mass_scale``
+#: (:class:`repro.takuma.robot.BodyParameters`, :class:`repro.takuma.scene.Actuator`,
+#: :class:`repro.takuma.scene.Settings`) as the baseline.  ``leg_mass_scale``
 #: multiplies thigh, shank and foot; ``com_offset_mm`` moves the whole-body centre of
 #: mass ahead of the toe (+) or behind it (−); ``*_delay_ms`` hold one board on after
 #: firing.
@@ -647,7 +639,7 @@ def _check_reach(value, name: str) -> float:
 def knee_jump(params: MonopodParameters, routing_points, *, reach_mm: float | None = None, **values) -> tuple[dict, Trajectory]:
     """One jump with the unstated properties ``values`` (keys of :data:`KNEE_BASELINE`,
     the rest at the baseline): the jump metrics
-    (:class:`repro.takuma.simulation.JumpMetrics`), with :func:`knee_reach` for
+    (:class:`repro.takuma.scene.JumpMetrics`), with :func:`knee_reach` for
     ``reach_mm`` if given, and the trajectory."""
     _check_instance(params, MonopodParameters, "params")
     values = _knee_inputs(values)
