@@ -13,17 +13,15 @@ import numpy as np
 
 from repro.ozawa.design import canonical_w, design_product
 from repro.ozawa.mechanism import Mechanism
-from repro.takuma.data import load, parameters_or_default
+from repro.takuma.data import parameters_or_default
 from repro.takuma.model import MonopodParameters, joint_positions, toe_jacobian
 from repro.takuma.statics import moment_arms
-from repro.takuma.tables import routing_points
+from repro.takuma.tables import printed_jump_points
 
 
 def jump_routing(params: MonopodParameters | None = None) -> np.ndarray:
     """P0…P3 (Σ0, jumping posture) of the routing of the paper's successful jump."""
-    params = parameters_or_default(params)
-    jump = load("takuma2020_jumps.csv").set_index("trial").loc["successful"]
-    return routing_points(params, (jump.xk_m, jump.yk_m), (jump.xh_m, jump.yh_m))
+    return printed_jump_points(parameters_or_default(params), "successful")
 
 
 def wire_mechanism(params: MonopodParameters | None = None, points=None) -> Mechanism:

@@ -17,7 +17,7 @@ from repro.ozawa.figures import (
 )
 from repro.ozawa.finger_experiments import grasp_table, index_fingertip
 from repro.ozawa.finger_simulation import GRASP_CYLINDER, Body
-from repro.takuma.data import load
+from repro.takuma.data import printed_jump
 from repro.takuma.experiments import design_knees, jump_designs, outcome_map, robustness
 from repro.takuma.figures import (
     figure_construction,
@@ -64,12 +64,11 @@ def computed_figures(out) -> list:
         path = out / f"jump_{name.replace(', ', '_').replace(' ', '_')}.gif"
         jump_gif(trajectory, path, name, routing=routings[name])
         written.append(path)
-    jumps = load("takuma2020_jumps.csv").set_index("trial")
-    printed = (jumps.loc["successful", "xk_m"], jumps.loc["successful", "yk_m"])
-    save(figure_outcome_map(outcome_map(count=MAP_COUNT, progress=False), design_knees(), printed), out / "jump_outcome_map.png")
-    printed_hip = (jumps.loc["successful", "xh_m"], jumps.loc["successful", "yh_m"])
+    printed = printed_jump("successful")
+    knee_map = outcome_map(count=MAP_COUNT, progress=False)
+    save(figure_outcome_map(knee_map, design_knees(), printed.knee), out / "jump_outcome_map.png")
     hip_map = outcome_map(pulley="hip", count=MAP_COUNT, progress=False)
-    save(figure_outcome_map(hip_map, printed_knee=printed_hip, pulley="hip"), out / "jump_outcome_map_hip.png")
+    save(figure_outcome_map(hip_map, printed_knee=printed.hip, pulley="hip"), out / "jump_outcome_map_hip.png")
     save(figure_robustness(robustness(progress=False)), out / "jump_robustness.png")
     save(figure_atlas(atlas(3)), out / "tdm_atlas.png")
     _, grasps = grasp_table()

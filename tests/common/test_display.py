@@ -125,3 +125,12 @@ def test_table_writes_no_negative_zero():
     assert "-0.00" not in html and ">0.00<" in html and "-1.00" in html
     html = display.table(frame, "zeros", {"x [N]": "{:.1f}", "y": lambda v: f"{v:.0f}"}).html
     assert "-0" not in html.replace("-1.0", "")
+
+
+def test_prose_helpers_word_what_a_sentence_glues():
+    from repro.common.display import listing, power_of_ten
+
+    assert listing(["a"]) == "a" and listing("ab") == "a and b" and listing("abc", last=" or ") == "a, b or c"
+    assert power_of_ten(4e-4) == "4·10⁻⁴" and power_of_ten(1e-9) == "10⁻⁹" and power_of_ten(0) == "0"
+    with pytest.raises(InvalidInputError, match="at least one"):
+        listing([])

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from repro.common.errors import DataFileError
+from repro.common.errors import DataFileError, InvalidInputError
 from repro.takuma.data import load, takuma_parameters
 from tests.common.test_datafiles import corrupt
 
@@ -32,3 +32,19 @@ def test_missing_parameter(tmp_path):
     path = corrupt(tmp_path, "takuma2020_parameters.csv", "tension,10.0,N\n", "")
     with pytest.raises(DataFileError, match="'tension' must appear exactly once"):
         takuma_parameters(path)
+
+
+def test_the_printed_jumps_are_read_once_for_every_caller():
+    from repro.takuma.data import JUMP_TRIALS, load, printed_jump
+    from repro.takuma.tables import printed_jump_points, routing_points
+
+    rows = load("takuma2020_jumps.csv").set_index("trial")
+    for trial in JUMP_TRIALS:
+        jump, row = printed_jump(trial), rows.loc[trial]
+        assert jump.knee == (row.xk_m, row.yk_m) and jump.hip == (row.xh_m, row.yh_m)
+        assert jump.designed == (trial == "successful") and jump.knee_path_mm == row.knee_path_mm
+        points = printed_jump_points(takuma_parameters(), trial)
+        assert np.array_equal(points, routing_points(takuma_parameters(), (row.xk_m, row.yk_m), (row.xh_m, row.yh_m)))
+    assert printed_jump("successful").desired_fy_n == rows.loc["successful", "desired_fy_n"]
+    with pytest.raises(InvalidInputError, match="trial"):
+        printed_jump("lucky")

@@ -132,6 +132,21 @@ BATCHES_PER_WORKER = 16
 PROBE_TASKS = 2
 
 
+def _checked_workers(function_name, tasks, address, workers, serial) -> int | None:
+    """:func:`run`'s arguments refused before any work, naming the one at fault; the
+    number of workers as a count."""
+    _resolve(function_name)  # fail early, here, on a misspelt name
+    if serial is not None and not isinstance(serial, bool):
+        raise InvalidInputError(f"serial must be True, False or None, got {serial!r}")
+    if workers is not None:
+        workers = as_count(workers, "workers", 1, MAX_WORKERS)
+    if address is not None and (not isinstance(address, str) or not address):
+        raise InvalidInputError(f"address must be a scheduler address such as 'tcp://127.0.0.1:8786', got {address!r}")
+    if not isinstance(tasks, (list, tuple)):
+        raise InvalidInputError(f"tasks must be a list of task dicts, got {describe(tasks)}")
+    return workers
+
+
 def run(
     function_name: str,
     tasks: list[dict],
@@ -159,15 +174,7 @@ def run(
     entry that does not verify (:mod:`repro.common.cachefile`: cut short, changed,
     stored under another key) is reported as a logged warning and recomputed.
     """
-    _resolve(function_name)  # fail early, here, on a misspelt name
-    if serial is not None and not isinstance(serial, bool):
-        raise InvalidInputError(f"serial must be True, False or None, got {serial!r}")
-    if workers is not None:
-        workers = as_count(workers, "workers", 1, MAX_WORKERS)
-    if address is not None and (not isinstance(address, str) or not address):
-        raise InvalidInputError(f"address must be a scheduler address such as 'tcp://127.0.0.1:8786', got {address!r}")
-    if not isinstance(tasks, (list, tuple)):
-        raise InvalidInputError(f"tasks must be a list of task dicts, got {describe(tasks)}")
+    workers = _checked_workers(function_name, tasks, address, workers, serial)
     keys = [task_key(function_name, task) for task in tasks]
     results: list[dict | None] = [None] * len(tasks)
     cache = _cache_folder(cache_dir)

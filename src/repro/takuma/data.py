@@ -6,6 +6,7 @@ anchor and the tension).
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
@@ -164,3 +165,38 @@ def parameters_or_default(params: MonopodParameters | None) -> MonopodParameters
     """``params``, or the paper's parameters (:func:`takuma_parameters`) when it is None:
     the default of every function that takes the monopod's parameters."""
     return takuma_parameters() if params is None else params
+
+
+#: The trials of §3.4 (``data/takuma2020_jumps.csv``): the designed routing's
+#: successful jump and the non-designed routing's failed one.
+JUMP_TRIALS = ("successful", "failed")
+
+
+@dataclass(frozen=True)
+class PrintedJump:
+    """A jump of §3.4 as printed: its pulleys ``knee`` (P2) and ``hip`` (P1) in m, in the
+    convention of Tables 2–3 (Σk at θ = (0, 0, π/2), each point carried with its link;
+    :func:`repro.takuma.tables.routing_points` turns them into P0…P3), the desired
+    Fy (N; ``None`` where none is printed) and the knee's travel read off Fig. 7 (mm)."""
+
+    trial: str
+    designed: bool
+    knee: tuple[float, float]
+    hip: tuple[float, float]
+    desired_fy_n: float | None
+    knee_path_mm: float
+
+
+def printed_jump(trial: str = "successful") -> PrintedJump:
+    """The jump ``trial`` (one of :data:`JUMP_TRIALS`) as ``data/takuma2020_jumps.csv`` prints it."""
+    if trial not in JUMP_TRIALS:
+        raise InvalidInputError(f"trial must be one of {', '.join(JUMP_TRIALS)}, got {trial!r}")
+    row = load("takuma2020_jumps.csv").set_index("trial").loc[trial]
+    return PrintedJump(
+        trial=trial,
+        designed=bool(row.designed),
+        knee=(float(row.xk_m), float(row.yk_m)),
+        hip=(float(row.xh_m), float(row.yh_m)),
+        desired_fy_n=None if pd.isna(row.desired_fy_n) else float(row.desired_fy_n),
+        knee_path_mm=float(row.knee_path_mm),
+    )

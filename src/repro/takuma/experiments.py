@@ -16,13 +16,20 @@ from repro.common import sweep
 from repro.common.errors import InvalidInputError
 from repro.common.memo import disk_cached
 from repro.common.validate import MAX_SCALAR, as_array, as_bounded, as_count, as_point, as_points, describe
-from repro.takuma.data import load, parameters_or_default, takuma_parameters
+from repro.takuma.data import parameters_or_default, printed_jump, takuma_parameters
 from repro.takuma.design import construct
 from repro.takuma.model import MonopodParameters
 from repro.takuma.robot import BodyParameters
 from repro.takuma.scene import MAX_TIMESTEP, MIN_TIMESTEP, Actuator, Settings
 from repro.takuma.simulation import force_plate, jump_metrics, simulate_jump
-from repro.takuma.tables import design_near_printed, printed_routings, routing_points, statics_columns, table_coordinates
+from repro.takuma.tables import (
+    design_near_printed,
+    printed_jump_points,
+    printed_routings,
+    routing_points,
+    statics_columns,
+    table_coordinates,
+)
 
 #: A push counts as vertical when the ground-reaction impulse is within this
 #: angle (deg) of vertical.
@@ -51,12 +58,10 @@ def jump_designs(params=None) -> dict[str, np.ndarray]:
     the paper's designed and non-designed routings (§3.4, as printed) and the routing the
     wire's statics gives for the paper's desired force."""
     params = _parameters(params)
-    jumps = load("takuma2020_jumps.csv").set_index("trial")
-    designed, failed = jumps.loc["successful"], jumps.loc["failed"]
     return {
-        "paper, designed": routing_points(params, (designed.xk_m, designed.yk_m), (designed.xh_m, designed.yh_m)),
-        "paper, not designed": routing_points(params, (failed.xk_m, failed.yk_m), (failed.xh_m, failed.yh_m)),
-        "wire statics design": construct(params, (0.0, designed.desired_fy_n), statics="wire").points,
+        "paper, designed": printed_jump_points(params, "successful"),
+        "paper, not designed": printed_jump_points(params, "failed"),
+        "wire statics design": construct(params, (0.0, printed_jump("successful").desired_fy_n), statics="wire").points,
     }
 
 
@@ -119,8 +124,8 @@ def jump_task(task: dict) -> dict:
 def jump_table(params=None) -> pd.DataFrame:
     """Metrics of the three jump routings, with the paper's knee displacement beside them."""
     params = _parameters(params)
-    jumps = load("takuma2020_jumps.csv")
-    printed_path = {"paper, designed": jumps.knee_path_mm[0], "paper, not designed": jumps.knee_path_mm[1]}
+    printed_path = {name: printed_jump(trial).knee_path_mm for name, trial in (("paper, designed", "successful"),
+                                                                              ("paper, not designed", "failed"))}
     rows = []
     for name, points in jump_designs(params).items():
         result, _ = simulate_jump(params, points)
@@ -200,9 +205,8 @@ def pulley_grid(
     if pulley not in PULLEYS:
         raise InvalidInputError(f"pulley must be one of {', '.join(PULLEYS)}, got {describe(pulley)}")
     half_width = as_bounded(half_width, "half_width", 0.0, MAX_HALF_WIDTH, " m")
-    jumps = load("takuma2020_jumps.csv").set_index("trial")
-    prefix = "k" if pulley == "knee" else "h"
-    centre = np.array([jumps.loc["successful", f"x{prefix}_m"], jumps.loc["successful", f"y{prefix}_m"]])
+    designed = printed_jump("successful")
+    centre = np.array(designed.knee if pulley == "knee" else designed.hip)
     if count is None:
         step = as_bounded(step, "step", 2 * half_width / (MAX_GRID_COUNT - 1), MAX_HALF_WIDTH, " m", low_open=half_width == 0)
         offsets = np.arange(-half_width, half_width + step / 2, step)
@@ -226,11 +230,8 @@ def outcome_map_tasks(
     paper designed it) and the parameters, so the sweep's cache keys cover the grid."""
     params = _parameters(params)
     xs, ys = pulley_grid(params, pulley, step=step, half_width=half_width, count=count)
-    jumps = load("takuma2020_jumps.csv").set_index("trial")
-    designed = {
-        "knee": [float(jumps.loc["successful", "xk_m"]), float(jumps.loc["successful", "yk_m"])],
-        "hip": [float(jumps.loc["successful", "xh_m"]), float(jumps.loc["successful", "yh_m"])],
-    }
+    jump = printed_jump("successful")
+    designed = {"knee": list(jump.knee), "hip": list(jump.hip)}
     carried = params.as_dict()
     return [{**designed, pulley: [round(float(x), 9), round(float(y), 9)], "params": carried} for y in ys for x in xs]
 
@@ -312,10 +313,10 @@ def design_knees(params=None) -> dict[str, np.ndarray]:
     """The knee pulley (printed frame) that the construction gives, with the paper's
     designed hip pulley fixed, for the desired jump force under each statics."""
     params = _parameters(params)
-    row = load("takuma2020_jumps.csv").set_index("trial").loc["successful"]
-    knee, hip = (row.xk_m, row.yk_m), (row.xh_m, row.yh_m)
+    jump = printed_jump("successful")
+    force = (0.0, jump.desired_fy_n)
     return {
-        model: table_coordinates(params, design_near_printed(params, (0.0, row.desired_fy_n), knee, hip, model).points)[0]
+        model: table_coordinates(params, design_near_printed(params, force, jump.knee, jump.hip, model).points)[0]
         for model in ("paper", "wire")
     }
 

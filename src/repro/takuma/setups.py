@@ -31,7 +31,7 @@ from repro.common.bullet import pybullet
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
 from repro.common.validate import MAX_SCALAR, as_array, as_bounded, as_finite, as_points, describe
-from repro.takuma.data import load, parameters_or_default
+from repro.takuma.data import parameters_or_default, printed_jump
 from repro.takuma.model import (
     MAX_LENGTH,
     MAX_TOE_FORCE,
@@ -44,7 +44,7 @@ from repro.takuma.model import (
 from repro.takuma.robot import MAX_FRICTION, MAX_LINK_MASS, BodyParameters, link_coms, urdf
 from repro.takuma.scene import Actuator, Settings, Trajectory, metrics
 from repro.takuma.simulation import FOOT_LINK, LEG_JOINTS, TRUNK_LINK, Monopod
-from repro.takuma.tables import printed_routings, routing_points, statics_columns
+from repro.takuma.tables import printed_jump_points, printed_routings, routing_points, statics_columns
 
 #: How the trunk is held during the force measurement.  ``clamped``: fixed in
 #: position and pitch (the book's virtual force plate, :func:`repro.takuma.simulation.plate_runs`);
@@ -685,12 +685,10 @@ def knee_routings(params=None) -> dict[str, tuple[np.ndarray, float]]:
     """The two routings of Fig. 7 (§3.4, as printed) as P0…P3 in Σ0, each with the
     printed knee travel (mm): ``{"designed": (points, mm), "not designed": (points, mm)}``."""
     params = parameters_or_default(params)
-    jumps = load("takuma2020_jumps.csv").set_index("trial")
-    out = {}
-    for name, trial in (("designed", "successful"), ("not designed", "failed")):
-        row = jumps.loc[trial]
-        out[name] = (routing_points(params, (row.xk_m, row.yk_m), (row.xh_m, row.yh_m)), float(row.knee_path_mm))
-    return out
+    return {
+        name: (printed_jump_points(params, trial), printed_jump(trial).knee_path_mm)
+        for name, trial in (("designed", "successful"), ("not designed", "failed"))
+    }
 
 
 def _run_knee_tasks(params, combos: list[dict], sweep_options: dict) -> pd.DataFrame:

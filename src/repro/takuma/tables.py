@@ -17,7 +17,7 @@ from scipy.optimize import brentq, least_squares, minimize_scalar
 from repro.common.errors import InfeasibleDesignError, InvalidInputError, NoTangentError, ParallelLinesError
 from repro.common.memo import disk_cached
 from repro.common.validate import MAX_JOINT_ANGLE, MAX_SCALAR, as_array, as_bounded, as_points, as_posture
-from repro.takuma.data import load, parameters_or_default
+from repro.takuma.data import load, parameters_or_default, printed_jump
 from repro.takuma.design import Design, construct, wire_ends
 from repro.takuma.model import (
     MAX_LENGTH,
@@ -62,6 +62,13 @@ def check_reading(reading: str) -> str:
     if not isinstance(reading, str) or reading not in READINGS:
         raise InvalidInputError(f"reading must be one of {READINGS}, got {reading!r}")
     return reading
+
+
+def printed_jump_points(params: MonopodParameters, trial: str = "successful") -> np.ndarray:
+    """P0…P3 in Σ0 at the jumping posture of the routing of §3.4's jump ``trial``
+    (:func:`repro.takuma.data.printed_jump`)."""
+    jump = printed_jump(trial)
+    return routing_points(params, jump.knee, jump.hip)
 
 
 def routing_points(params: MonopodParameters, knee_k, hip_k, theta=None, reading: str = TABLE_READING) -> np.ndarray:
