@@ -58,6 +58,10 @@ ENGINE_RULES = {
     "takuma/scene.py": ("repro.takuma.simulation", "repro.takuma.mujoco_monopod", "pybullet", "mujoco", "repro.common.bullet"),
     "takuma/mujoco_monopod.py": ("repro.takuma.simulation", "pybullet", "repro.common.bullet"),
     "takuma/simulation.py": ("repro.takuma.mujoco_monopod", "mujoco"),
+    "ozawa/finger_scene.py": ("repro.ozawa.finger_simulation", "repro.ozawa.finger_mujoco", "pybullet", "mujoco",
+                              "repro.common.bullet"),
+    "ozawa/finger_mujoco.py": ("repro.ozawa.finger_simulation", "pybullet", "repro.common.bullet"),
+    "ozawa/finger_simulation.py": ("repro.ozawa.finger_mujoco", "mujoco"),
 }
 
 

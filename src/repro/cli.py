@@ -207,7 +207,7 @@ def _jump_inputs(args):
         params = takuma_parameters()
         points = routing_points(params, args.knee, args.hip)
         check_on_links(points, joint_positions(params.jump_posture, params.lengths)[:3])
-        return params, None, points, params.tension if args.tension is None else args.tension
+        return params, None, points, params.tension_or_own(args.tension)
     from repro.takuma.robot import JOINT_LIMITS
 
     robot, pulleys, tension, _ = _robot_routing(args, "jump")
@@ -333,7 +333,7 @@ def _force(args) -> None:
         if args.knee is None or args.hip is None:
             raise ReproError("force needs --knee and --hip (or --robot FILE with --pulleys)")
         params = takuma_parameters()
-        tension = params.tension if args.tension is None else args.tension
+        tension = params.tension_or_own(args.tension)
         statics = args.statics or "paper"
         points = routing_points(params, args.knee, args.hip)
         wrench = forward_force(points, params.jump_posture, params.lengths, tension, statics)

@@ -16,7 +16,7 @@ from repro.ozawa.figures import (
     grasp_gif,
 )
 from repro.ozawa.finger_experiments import grasp_table, index_fingertip
-from repro.ozawa.finger_simulation import GRASP_CYLINDER, Body
+from repro.ozawa.finger_scene import GRASP_CYLINDER, Body
 from repro.takuma.data import printed_jump
 from repro.takuma.experiments import design_knees, jump_designs, outcome_map, robustness
 from repro.takuma.figures import (

@@ -1,7 +1,8 @@
 import pytest
 
 from repro.common.bullet import free_link, pybullet
-from repro.ozawa.finger_simulation import GRASP_CYLINDER, OBSTACLE_FRICTION, FingerWorld
+from repro.ozawa.finger_scene import GRASP_CYLINDER, OBSTACLE_FRICTION
+from repro.ozawa.finger_simulation import FingerWorld
 from repro.ozawa.fingers import gripper_designs
 from repro.takuma.robot import BodyParameters
 from repro.takuma.simulation import LEG_LINKS, Monopod

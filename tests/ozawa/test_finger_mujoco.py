@@ -4,7 +4,7 @@ import pytest
 
 from repro.common.errors import InvalidInputError
 from repro.ozawa.finger_mujoco import WRAP_RANGE_DEG, MujocoFinger, bend, mjcf
-from repro.ozawa.finger_simulation import GRASP_CYLINDER, Body
+from repro.ozawa.finger_scene import GRASP_CYLINDER, Body
 from repro.ozawa.fingers import Finger, gripper_designs, index_finger
 
 DESIGNS = gripper_designs()

@@ -3,7 +3,7 @@ import pytest
 
 from repro.common.bullet import pybullet
 from repro.common.errors import InvalidInputError
-from repro.ozawa import finger_experiments, finger_simulation, fingers, pins
+from repro.ozawa import finger_experiments, finger_scene, finger_simulation, fingers, pins
 
 
 def one_step_acceleration(finger, q, tensions):
@@ -80,19 +80,19 @@ def test_index_finger_in_free_motion_and_under_a_fingertip_force():
 
 def test_runs_repeat_bit_for_bit():
     finger = fingers.gripper_designs()["c"]
-    first = finger_simulation.bend(finger, 45.0, cylinder=finger_simulation.GRASP_CYLINDER).arrays()
-    second = finger_simulation.bend(finger, 45.0, cylinder=finger_simulation.GRASP_CYLINDER).arrays()
+    first = finger_simulation.bend(finger, 45.0, cylinder=finger_scene.GRASP_CYLINDER).arrays()
+    second = finger_simulation.bend(finger, 45.0, cylinder=finger_scene.GRASP_CYLINDER).arrays()
     for name in first:
         assert np.array_equal(first[name], second[name])
 
 
 def test_bad_input_is_refused():
     with pytest.raises(InvalidInputError, match="radius"):
-        finger_simulation.Cylinder(0.0, 0.0, -0.01)
+        finger_scene.Cylinder(0.0, 0.0, -0.01)
     with pytest.raises(InvalidInputError, match="phalanx lengths"):
-        finger_simulation.Body(lengths=(0.04, 0.0, 0.02))
+        finger_scene.Body(lengths=(0.04, 0.0, 0.02))
     with pytest.raises(InvalidInputError, match="timestep"):
-        finger_simulation.Settings(timestep=0.0)
+        finger_scene.Settings(timestep=0.0)
     with finger_simulation.FingerWorld(fingers.gripper_designs()["a"]) as world:
         with pytest.raises(InvalidInputError, match="joint angles q must be finite"):
             world.reset([0.0, np.nan, 0.0])

@@ -33,7 +33,7 @@ import numpy as np
 
 from repro.common.errors import InvalidInputError
 from repro.common.validate import as_array, as_count
-from repro.ozawa.mechanism import CLASSES, Mechanism, _classify_ranks, classify_ranks, rank
+from repro.ozawa.mechanism import CLASSES, Mechanism, classify_ranks, classify_ranks_unchecked, rank
 
 UNIVERSES = ("all", "admissible")
 
@@ -185,7 +185,7 @@ def count(joints: int, tendons: int) -> dict[str, dict[str, int]]:
             for subset_size in range(size + 1):
                 for active in combinations(members, subset_size):
                     active_mask = sum(1 << i for i in active)
-                    klass = _classify_ranks(biased, rank_j, ranks[active_mask], joints)
+                    klass = classify_ranks_unchecked(biased, rank_j, ranks[active_mask], joints)
                     totals["all"][klass] += multiplicity * _pair_weight(tendons, size, subset_size)
                     if admissible:
                         totals["admissible"][klass] += multiplicity * factorial(tendons)

@@ -12,19 +12,8 @@ from repro.common.bullet import pybullet
 from repro.common.errors import InvalidInputError
 from repro.common.memo import disk_cached
 from repro.common.validate import as_bounded, as_count, describe
-from repro.ozawa.finger_simulation import (
-    GRASP_CYLINDER,
-    HOLD_TIME,
-    MAX_SIZE,
-    MIN_SIZE,
-    RAMP_TIME,
-    Body,
-    Cylinder,
-    FingerWorld,
-    Run,
-    bend,
-    ramp,
-)
+from repro.ozawa.finger_scene import GRASP_CYLINDER, HOLD_TIME, MAX_SIZE, MIN_SIZE, RAMP_TIME, Body, Cylinder, ramp
+from repro.ozawa.finger_simulation import FingerWorld, Run, bend
 from repro.ozawa.finger_studies import (
     check_angle_deg,
     check_angles_deg,
@@ -181,8 +170,8 @@ def index_fingertip(forces=(0.0, 0.5, 1.0, 1.5, 2.0), bend_deg: float = 30.0,
 def fingertip_obstacle(bend_deg: float = 30.0, radius: float = 0.010, gap: float = 5e-4, body: Body | None = None) -> Cylinder:
     """A cylinder just in front of the index fingertip's pad (``gap`` m away, 4 mm back
     from the tip) at the posture (0, bend, bend, bend): what the fingertip of Fig. 9(c)
-    meets when the finger flexes further.  ``radius`` in [:data:`~repro.ozawa.finger_simulation.MIN_SIZE`,
-    :data:`~repro.ozawa.finger_simulation.MAX_SIZE`] m, ``gap`` in [0, :data:`~repro.ozawa.finger_simulation.MAX_SIZE`] m."""
+    meets when the finger flexes further.  ``radius`` in [:data:`~repro.ozawa.finger_scene.MIN_SIZE`,
+    :data:`~repro.ozawa.finger_scene.MAX_SIZE`] m, ``gap`` in [0, :data:`~repro.ozawa.finger_scene.MAX_SIZE`] m."""
     bend_deg = check_angle_deg(bend_deg, "bend_deg")
     radius = as_bounded(radius, "radius", MIN_SIZE, MAX_SIZE, " m")
     gap = as_bounded(gap, "gap", 0.0, MAX_SIZE, " m")

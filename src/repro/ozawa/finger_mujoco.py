@@ -1,8 +1,8 @@
 """Ozawa's three-joint grippers (§VI-A) in MuJoCo, with tendons MuJoCo implements itself.
 
 The same fingers as :mod:`repro.ozawa.finger_simulation` (PyBullet), from the same
-objects (:class:`repro.ozawa.fingers.Finger`, :class:`repro.ozawa.finger_simulation.Body`,
-:class:`~repro.ozawa.finger_simulation.Settings`, :class:`~repro.ozawa.finger_simulation.Cylinder`):
+objects (:class:`repro.ozawa.fingers.Finger`, :class:`repro.ozawa.finger_scene.Body`,
+:class:`~repro.ozawa.finger_scene.Settings`, :class:`~repro.ozawa.finger_scene.Cylinder`):
 a fixed-base chain of box phalanges along +x, flexion hinges about +z.
 
 Each tendon is a MuJoCo ``<spatial>`` tendon.  At every joint k where its Jacobian
@@ -51,7 +51,7 @@ import numpy as np
 
 from repro.common.errors import InvalidInputError
 from repro.common.validate import as_array, as_bounded, as_vector, describe
-from repro.ozawa.finger_simulation import HOLD_TIME, MAX_DURATION, MAX_STEPS, RAMP_TIME, Body, Cylinder, Settings, ramp
+from repro.ozawa.finger_scene import HOLD_TIME, MAX_DURATION, MAX_STEPS, RAMP_TIME, Body, Cylinder, Settings, ramp
 from repro.ozawa.finger_studies import MAX_ANGLE_DEG, check_finger, check_min_tension
 from repro.ozawa.fingers import MIN_TENSION, Finger
 
@@ -245,8 +245,8 @@ class MujocoFinger:
         active tendon): every step the servo's control is ``L(0) − u``.
 
         As in :meth:`repro.ozawa.finger_simulation.FingerWorld.run`, ``duration`` lies in
-        (0, :data:`~repro.ozawa.finger_simulation.MAX_DURATION`] and takes from one to
-        :data:`~repro.ozawa.finger_simulation.MAX_STEPS` steps, and every command is
+        (0, :data:`~repro.ozawa.finger_scene.MAX_DURATION`] and takes from one to
+        :data:`~repro.ozawa.finger_scene.MAX_STEPS` steps, and every command is
         checked as it comes (one entry per active tendon, within
         ±:data:`~repro.common.validate.MAX_VALUE` m): MuJoCo would take a NaN, warn that the
         simulation is unstable, reset the state and carry on."""
@@ -299,7 +299,7 @@ def bend(finger: Finger, target_deg, *, cylinder: Cylinder | None = None, body: 
          settings: Settings | None = None, min_tension: float = MIN_TENSION) -> Run:  # fmt: skip
     """The bend of :func:`repro.ozawa.finger_simulation.bend` in MuJoCo: straight and at rest
     under the command that holds q = 0, the command ramped over
-    :data:`~repro.ozawa.finger_simulation.RAMP_TIME` to the one that holds ``target_deg``
+    :data:`~repro.ozawa.finger_scene.RAMP_TIME` to the one that holds ``target_deg``
     (one angle for all joints), then held for ``HOLD_TIME`` (of that module)."""
     finger = check_finger(finger)
     target = as_array(target_deg, None, "target_deg", MAX_ANGLE_DEG, " deg")

@@ -191,11 +191,12 @@ def classify_ranks(has_bias: bool, rank_j: int, rank_a: int, joints: int) -> str
     joints = as_count(joints, "joints", 1, MAX_ENTRIES)
     rank_j = as_count(rank_j, "rank_j", 0, joints)
     rank_a = as_count(rank_a, "rank_a", 0, rank_j)
-    return _classify_ranks(has_bias, rank_j, rank_a, joints)
+    return classify_ranks_unchecked(has_bias, rank_j, rank_a, joints)
 
 
-def _classify_ranks(has_bias: bool, rank_j: int, rank_a: int, joints: int) -> str:
-    """:func:`classify_ranks` without its checks, for the atlas's inner loop."""
+def classify_ranks_unchecked(has_bias: bool, rank_j: int, rank_a: int, joints: int) -> str:
+    """:func:`classify_ranks` of arguments already checked (the atlas's inner loop, which
+    classifies millions of rank tuples that its own entry has checked)."""
     if not has_bias:
         return "non-drivable"
     if rank_j == joints:

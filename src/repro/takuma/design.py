@@ -46,7 +46,7 @@ from repro.takuma.model import (
     joint_positions,
     sigma_k_to_sigma0,
 )
-from repro.takuma.statics import check_statics, check_tension, moment_arms, required_moment_arms
+from repro.takuma.statics import check_statics, moment_arms, required_moment_arms
 
 #: How far (m) a pulley may sit from the centre line of the link that carries it.
 #: The paper's own routings (Tables 2–3) sit up to 0.023 m from their links;
@@ -157,7 +157,7 @@ class _Setup:
 
 def _setup(params, force, tension, statics, theta) -> _Setup:
     theta = as_posture(params.jump_posture if theta is None else theta)
-    tension = check_tension(params.tension if tension is None else tension)
+    tension = params.tension_or_own(tension)
     force = as_array(force, (2,), "force (Fx, Fy)", MAX_TOE_FORCE, " N")
     arms = required_moment_arms(force, theta, params.lengths, tension, check_statics(statics))
     joints = joint_positions(theta, params.lengths)[:3]

@@ -30,7 +30,6 @@ from repro.common.validate import MAX_COORDINATE, as_array, as_bounded, as_count
 
 #: Indices of the links, proximal to distal.
 TRUNK, THIGH, SHANK, FOOT = 0, 1, 2, 3
-LINK_NAMES = ("trunk", "thigh", "shank", "foot")
 
 # Physical bounds of the monopod's inputs, shared by the library and the command line.
 
@@ -122,6 +121,11 @@ class MonopodParameters:
         as_posture(self.reference_posture, "reference_posture")
         as_array(self.p0_k, (2,), "p0_k", MAX_LENGTH, " m")
         as_array(self.p3_k, (2,), "p3_k", MAX_LENGTH, " m")
+
+    def tension_or_own(self, tension=None) -> float:
+        """``tension`` (N), checked, or these parameters' own when it is ``None``: the
+        default of every function that takes a tension beside the parameters."""
+        return self.tension if tension is None else check_tension(tension)
 
     def as_dict(self) -> dict:
         """The parameters as plain lists of floats (JSON-serialisable), so that they can

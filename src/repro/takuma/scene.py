@@ -197,7 +197,7 @@ class Trajectory:
 
 def check_monopod_objects(params, *, body=None, actuator=None, settings=None, clamped=False) -> None:
     """Refuse an object argument of a monopod world of the wrong type, naming it: those of
-    :class:`Monopod`, which :class:`repro.takuma.mujoco_monopod.MujocoMonopod` shares
+    :class:`~repro.takuma.simulation.Monopod`, which :class:`repro.takuma.mujoco_monopod.MujocoMonopod` shares
     (``None`` is the default of all but ``params``)."""
     for name, value, kind in (
         ("params", params, MonopodParameters),
@@ -352,7 +352,7 @@ def metrics_of_series(series: dict[str, np.ndarray], total_mass: float) -> JumpM
     )
 
 
-#: How the virtual force plate holds the foot (:func:`plate_runs`).
+#: How the virtual force plate holds the foot (:func:`~repro.takuma.simulation.plate_runs`).
 MOUNTS = ("welded", "resting")
 
 
@@ -374,9 +374,9 @@ def run_plate(
     actuator: Actuator | None = None,
     **kwargs,
 ) -> tuple[Trajectory, Trajectory]:
-    """The force plate's two runs (:func:`plate_runs`) in ``world``, a model class that
-    takes :class:`Monopod`'s arguments and has its ``weld_foot``, ``plate_probe`` and
-    ``run`` (this module's :class:`Monopod`, or
+    """The force plate's two runs (:func:`~repro.takuma.simulation.plate_runs`) in ``world``, a model class that
+    takes :class:`~repro.takuma.simulation.Monopod`'s arguments and has its ``weld_foot``, ``plate_probe`` and
+    ``run`` (:class:`repro.takuma.simulation.Monopod`, or
     :class:`repro.takuma.mujoco_monopod.MujocoMonopod`)."""
     if mount not in MOUNTS:
         raise InvalidInputError(f"mount must be one of {', '.join(MOUNTS)}, got {mount!r}")

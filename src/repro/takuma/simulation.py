@@ -2,7 +2,7 @@
 
 Every step, the positions of the four wire points follow from the simulated
 posture, the tension from the wire's length and the cylinder's state
-(:func:`wire_tension`), and the tension acts on the robot in one of two ways
+(:func:`~repro.takuma.scene.wire_tension`), and the tension acts on the robot in one of two ways
 (``Settings.wire``).  The reference, ``"points"``: forces at P0 (trunk), P1
 (thigh), P2 (shank) and P3 (foot) along the wire's straight segments
 (:func:`pulley_forces`).  Those forces are equal and opposite along each segment,
@@ -234,7 +234,7 @@ class Monopod(World):
         return self.weld
 
     def plate_probe(self, mount: str):
-        """What reads the force plate on a foot mounted so (:data:`MOUNTS`): the weld's
+        """What reads the force plate on a foot mounted so (:data:`~repro.takuma.scene.MOUNTS`): the weld's
         force, or the ground contacts'."""
         return self.weld_force if mount == "welded" else self.ground_force
 
@@ -296,7 +296,7 @@ class Monopod(World):
 
     def _steps(self, trajectory: Trajectory, steps: int, log: list | None, probe) -> None:
         """The run after firing: every step, the wire's length and direction from the
-        joint coordinates, its tension (:func:`wire_tension`), and the tension applied
+        joint coordinates, its tension (:func:`~repro.takuma.scene.wire_tension`), and the tension applied
         as ``Settings.wire`` says.
 
         ``"points"``, the reference: P0…P3 on the simulated links and the tension as
@@ -324,7 +324,7 @@ class Monopod(World):
 
         One loop serves both models (a branch costs a few tens of nanoseconds; the
         step, about 20 µs).  The tension of an actuator without pressure rise or speed
-        limit, the book's, is :func:`wire_tension`'s arithmetic written out in the loop
+        limit, the book's, is :func:`~repro.takuma.scene.wire_tension`'s arithmetic written out in the loop
         (the same operations in the same order: the tests compare whole jumps with an
         actuator that takes the general path).
         """
@@ -559,7 +559,7 @@ _SETTLED: dict[tuple, tuple[Monopod, int]] = {}
 _MAX_SETTLED = 2
 
 
-#: The fields of :class:`Settings` that only the run after firing uses; every other
+#: The fields of :class:`~repro.takuma.scene.Settings` that only the run after firing uses; every other
 #: one (a field added later too) is part of a settled world's key.
 RUN_SETTINGS = ("duration", "frame_every", "wire")
 
@@ -599,7 +599,7 @@ def plate_runs(params: MonopodParameters, routing_points, *, mount: str = "welde
 def force_plate(
     params: MonopodParameters, routing_points, *, mount: str = "welded", average_over: float = 0.2, **kwargs
 ) -> tuple[float, float]:
-    """The virtual force plate's reading (:func:`plate_runs`, :func:`plate_reading`), over
+    """The virtual force plate's reading (:func:`plate_runs`, :func:`~repro.takuma.scene.plate_reading`), over
     the last ``average_over`` s of the runs."""
     settings = plate_settings(kwargs)
     as_bounded(average_over, "average_over", 0.0, settings.duration, " s (the run's duration)", low_open=True)

@@ -105,7 +105,7 @@ def table_coordinates(params: MonopodParameters, points, theta=None) -> tuple[np
 def printed_force(params, knee_k, hip_k, statics: str, tension=None, reading: str = TABLE_READING) -> ToeWrench:
     """The toe wrench of a routing printed as (knee, hip), under ``statics``."""
     points = routing_points(params, knee_k, hip_k, reading=reading)
-    return forward_force(points, params.jump_posture, params.lengths, params.tension if tension is None else tension, statics)
+    return forward_force(points, params.jump_posture, params.lengths, params.tension_or_own(tension), statics)
 
 
 #: Table columns of a toe wrench: field → (column suffix, factor from SI).
@@ -116,7 +116,7 @@ def statics_columns(params: MonopodParameters, points, fields=("fx", "fy", "mome
     """The toe wrench of the wire through ``points`` (P0…P3 in Σ0 at the jumping posture)
     under each statics, as table columns ``paper_fx_n``, ``paper_fy_n``, …, ``wire_…``
     (``fields`` chosen from :data:`WRENCH_COLUMNS`; the centre of pressure in mm)."""
-    tension = params.tension if tension is None else tension
+    tension = params.tension_or_own(tension)
     unknown = [field for field in fields if not isinstance(field, str) or field not in WRENCH_COLUMNS]
     if unknown:
         raise InvalidInputError(f"fields must be chosen from {list(WRENCH_COLUMNS)}, got {unknown}")
@@ -144,7 +144,7 @@ def circle_radii(
     """
     fy = as_bounded(fy, "fy", -MAX_TOE_FORCE, MAX_TOE_FORCE, " N")
     xi = as_bounded(xi, "xi", -MAX_JOINT_ANGLE, MAX_JOINT_ANGLE, " rad")
-    tension = params.tension if tension is None else tension
+    tension = params.tension_or_own(tension)
     theta = params.jump_posture if theta is None else theta
     lengths = params.lengths if lengths is None else lengths
     if statics == "paper":
