@@ -5,26 +5,39 @@ The number of generated inputs per function is printed at the end of the run
 (see ``pytest_terminal_summary`` in conftest.py).
 """
 
+import contextlib
 import dataclasses
 import math
+from pathlib import Path
+from unittest import mock
 
 import numpy as np
+import pandas as pd
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from matplotlib.figure import Figure
 from PIL import Image
 
-from repro import cli
-from repro.common import geometry, plotting, validate
+from repro import bridge, cli
+from repro import status as repro_status
+from repro.common import display, geometry, plotting, sweep, validate
 from repro.common.datafiles import REPOSITORY
 from repro.common.errors import InvalidInputError, ReproError
+from repro.common.status import STATUSES
 from repro.ozawa import atlas as ozawa_atlas
+from repro.ozawa import data as ozawa_data
 from repro.ozawa import design as ozawa_design
-from repro.ozawa import fingers, mechanism, pins
-from repro.takuma import chain, design, model, robot, statics, tables
+from repro.ozawa import figures as ozawa_figures
+from repro.ozawa import finger_simulation, fingers, mechanism, pins, routing
+from repro.ozawa import tables as ozawa_tables
+from repro.takuma import chain, design, experiments, model, robot, robotfile, setups, statics, tables
 from repro.takuma import data as takuma_data
+from repro.takuma import figures as takuma_figures
+from repro.takuma import simulation as takuma_simulation
+from repro.takuma import status as takuma_status
 from repro.takuma.data import takuma_parameters
+from repro.takuma.robot import BodyParameters
 from repro.takuma.robotfile import load_robot
 from repro.takuma.simulation import Actuator
 from tests.conftest import ROBUSTNESS_COUNTS
@@ -354,6 +367,283 @@ PUBLIC = {
     "atlas.brute_force": (ozawa_atlas.brute_force, [integer(-1, 5), integer(-1, 12)]),
 }  # fmt: skip
 
+# ---------------------------------------------------------------- added with the walk of every public name
+# (tests/test_robustness_coverage.py): the helpers every check goes through, the display and table
+# helpers of the book, the studies' and figures' own arguments.
+
+
+class Drawing(Exception):
+    """Raised by the stand-in for ``subplots``: the arguments passed every check and drawing would start."""
+
+
+def _drawing(*args, **kwargs):
+    raise Drawing
+
+
+def before_drawing(function):
+    """``function`` with every figure module's ``subplots`` replaced by a stand-in raising
+    :class:`Drawing`: an input that reaches it passed every check (the call returns None)
+    and no figure is drawn (the figures themselves are tested in tests/test_figures.py)."""
+
+    def call(*args):
+        with contextlib.ExitStack() as stack:
+            for module in (takuma_figures, ozawa_figures, routing, chain):
+                stack.enter_context(mock.patch.object(module, "subplots", _drawing))
+            try:
+                return function(*args)
+            except Drawing:
+                return None
+
+    return call
+
+
+#: What a caller may pass for the monopod's parameters instead of a MonopodParameters.
+wrong_params = st.one_of(st.sampled_from([PARAMS.as_dict(), "paper", 0.1, GRIPPER]), bad_scalar.filter(lambda v: v is not None))
+params_or_wrong = st.one_of(st.none(), st.just(PARAMS), wrong_params)
+statics_names = st.one_of(st.sampled_from(["paper", "wire", "x", "Paper"]), bad_scalar)
+FRAME = pd.DataFrame({"a": [1.5, -0.0, float("nan")], "b": ["x", "y", "z"]})
+frames = st.one_of(st.just(FRAME), bad_scalar, st.just(FRAME.to_dict()))
+formats = st.one_of(st.none(), st.sampled_from(["{:.1f}", "{:d}", "{:.1f", "{0[1]}", "{x}"]),
+                    st.dictionaries(st.sampled_from(["a", "b", "c"]), st.sampled_from(["{:.2f}", "{:d}", 3, None]), max_size=2),
+                    bad_scalar)  # fmt: skip
+uuids = st.one_of(st.sampled_from(["t", "t-1", "1t", "t t"]), st.text(max_size=3), bad_scalar)
+decimals = st.one_of(st.none(), integer(-1, 20))
+texts = st.one_of(st.text(max_size=6), bad_scalar)
+matrix_texts = st.one_of(st.text(alphabet="[]-−+,.;0123456789e ", max_size=24), st.text(max_size=6), bad_scalar,
+                         st.sampled_from(["[[1, -1], [0, 2]]", "[1 −1; 0 2]", "[[1e999]]", "[[" * 30 + "1" + "]]" * 30,
+                                          "[[1], [1, 2]]", "[[+-1]]"]))  # fmt: skip
+jacobians = st.one_of(matrix, near([[1.0, -1.0, 0.0], [0.0, 1.0, 1.0]], 2))
+TRACE_FRAME = pd.DataFrame({"parameter": ["tension", "tension"], "routing": ["a", "a"], "value": [5.0, np.inf],
+                            "push_angle_deg": [1.0, 2.0]})  # fmt: skip
+STATUS_NAMES = st.one_of(st.sampled_from(sorted(STATUSES)), texts)
+MAP_FRAME = pd.DataFrame({"xk_m": [0.0, 0.005], "yk_m": [0.1, 0.1], "push_angle_deg": [1.0, 2.0], "apex_rise_m": [0.01, 0.02],
+                          "lifted_off": [True, True]})  # fmt: skip
+
+
+def wrong_params_only(params, *rest) -> bool:
+    """Let through only a call with a wrong ``params``: with the right one the study runs for seconds
+    (it is run by its own test and the book)."""
+    return params is not None and not isinstance(params, model.MonopodParameters)
+
+
+def refused_or_default(*defaults):
+    """Let through only a call with some argument not its default: the default call draws or runs the
+    whole figure or study (tests/test_figures.py and the book make it)."""
+    return lambda *args: any(a is not d for a, d in zip(args, defaults))
+
+
+ROUTED = routing.route([[1, 1], [1, -1]])
+PRINTED_ROW = next(ozawa_data.ozawa_printed_tables().itertuples(index=False))
+
+
+PUBLIC.update({
+    # ------------------------------------------------ the checks every boundary goes through
+    "validate.as_array": (lambda v, low: validate.as_array(v, (2,), "value", 10.0, low=low),
+                          [near((1.0, 2.0), 20), st.one_of(st.none(), st.just(0.0))]),
+    "validate.as_bounded": (lambda v, o: validate.as_bounded(v, "value", 0.0, 1.0, low_open=o), [near(0.5, 2), st.booleans()]),
+    "validate.as_count": (lambda v: validate.as_count(v, "count", 0, 5), [st.one_of(integer(-2, 8), st.just(np.int64(3)),
+                                                                                   st.just(True), st.just(10**400))]),
+    "validate.as_finite": (lambda v: validate.as_finite(v, "value"), [near(0.5, 1e13)]),
+    "validate.as_path": (lambda v: validate.as_path(v, "path"), [st.one_of(st.text(max_size=4), bad_scalar, st.binary(max_size=2),
+                                                                          st.sampled_from([Path("a"), Path(""), "a\0b"]))]),
+    "validate.as_point": (lambda v: validate.as_point(v, "point"), [near((0.1, 0.2), 1e7)]),
+    "validate.as_points": (lambda v, c: validate.as_points(v, c), [near(POINTS), st.sampled_from([4, 3])]),
+    "validate.as_posture": (validate.as_posture, [near(THETA, 10)]),
+    "validate.as_vector": (lambda v: validate.as_vector(v, 3, "v"), [near([1.0, 2.0, 3.0], 1e7)]),
+    "validate.as_scalar": (lambda v: validate.as_scalar(v, "v"), [st.one_of(near(1.0, 1e7), near([1.0], 1e7))]),
+    "validate.as_angles": (lambda v, n: validate.as_angles(v, n, "q"), [near([0.1, 0.2], 10), st.sampled_from([2, None])]),
+    "validate.as_stiffness": (lambda v, p: validate.as_stiffness(v, 2, "k", positive=p), [near([1.0, 2.0], 1e8), st.booleans()]),
+    "validate.as_jacobian": (lambda v, c: validate.as_jacobian(v, "J", c), [jacobians, st.sampled_from([None, 3, 2])]),
+    # ------------------------------------------------ the book's display helpers
+    "display.table": (display.table, [frames, uuids, formats]),
+    "display.split_table": (display.split_table, [frames, uuids, st.one_of(st.sampled_from(["b", ["b"], ["b", "a"], "c", ""]),
+                                                                           bad_scalar), formats, integer(-1, 5)]),
+    # A name that is not a text is returned as it is.
+    "display.header": (lambda n: display.header(n) if isinstance(n, str) else display.header(n) is n,
+                       [st.one_of(st.sampled_from(["desired_fy_n", "spin_deg_s", "xi_rad", "a_"]), texts)]),
+    "display.worded": (display.worded, [frames, st.one_of(st.none(), st.just({"a": "A"}),
+                                                         st.dictionaries(st.text(max_size=2), texts, max_size=2), bad_scalar)]),
+    "display.matrix_latex": (display.matrix_latex, [st.one_of(jacobians, near([1.0, -0.0], 2)), decimals]),
+    "display.matrix_html": (display.matrix_html, [st.one_of(jacobians, near([1.0, -0.0], 2)), decimals]),
+    "display.typeset_matrices": (display.typeset_matrices, [matrix_texts, decimals]),
+    "display.matrix": (display.matrix, [jacobians, texts, decimals, texts]),
+    "display.matrices": (display.matrices, [st.one_of(st.dictionaries(st.one_of(st.text(max_size=3), st.integers(), st.none()),
+                                                                      jacobians, max_size=2), bad_scalar), decimals, texts]),
+    "plotting.thousands": (plotting.thousands, [st.one_of(st.integers(-(10**20), 10**20), near(12345.6, 1e9))]),
+    "status.badge": (repro_status.badge, [STATUS_NAMES, st.one_of(st.none(), texts)]),
+    "sweep.task_key": (sweep.task_key, [st.one_of(st.just("repro.takuma.experiments.jump_task"), texts),
+                                        st.one_of(st.dictionaries(st.text(max_size=3), anything, max_size=3), anything)]),
+    "ozawa.data.load": (ozawa_data.load, [st.one_of(st.sampled_from(["ozawa2014_table5.csv", "takuma2020_table1.csv", "../x"]),
+                                                    texts)]),
+    "takuma.data.load": (takuma_data.load, [st.one_of(st.sampled_from(["takuma2020_table1.csv", "ozawa2014_table5.csv"]),
+                                                      texts)]),
+    "takuma.data.parameters_or_default": (takuma_data.parameters_or_default, [params_or_wrong]),
+    # ------------------------------------------------ the monopod's model, statics and chain
+    "model.check_lengths": (model.check_lengths, [near(PARAMS.lengths)]),
+    "model.check_link": (model.check_link, [integer(-1, 5)]),
+    "model.toe_position": (model.toe_position, [near(THETA, 1.0), near(PARAMS.lengths)]),
+    "model.from_link": (model.from_link, [near((0.01, -0.2)), integer(-1, 4), near(THETA), near(PARAMS.lengths)]),
+    "statics.check_statics": (statics.check_statics, [statics_names]),
+    "statics.eq2_torques_as_printed": (statics.eq2_torques_as_printed, [near(POINTS), near(JOINTS),
+                                                                        st.one_of(st.floats(-100, 100), bad_scalar)]),
+    "statics.paper_torques": (statics.paper_torques, [near(POINTS), near(JOINTS), st.one_of(st.floats(-100, 100), bad_scalar)]),
+    "statics.wire_torques": (statics.wire_torques, [near(POINTS), near(JOINTS), st.one_of(st.floats(-100, 100), bad_scalar)]),
+    "tables.check_reading": (tables.check_reading, [st.one_of(st.sampled_from(sorted(tables.READINGS)), texts)]),
+    # inf is the margin "none" (checked here as 1.0 m, any finite stand-in).
+    "design.check_margin": (lambda m: min(design.check_margin(m), 1.0),
+                            [st.one_of(near(0.01, 2.0), st.just(math.inf), st.just(-math.inf))]),
+    "chain.force_from_polar": (chain.force_from_polar, [near(6.8, 1e4), near(1.5, 20)]),
+    "chain.required_arms": (lambda f, s, t, th: chain.required_arms(CHAIN, f, s, t, th),
+                            [near((0.0, -6.8), 400), statics_names, st.one_of(st.none(), near(10.0, 60)),
+                             st.one_of(st.none(), near(CHAIN.posture))]),
+    "chain.design": (lambda f, s, t: chain.design(CHAIN, f, statics=s, tension=t, free=[0.05]),
+                     [near((0.0, -6.8), 400), statics_names, st.one_of(st.none(), near(10.0, 60))]),
+    "chain.plot_designs": (before_drawing(chain.plot_designs), [st.one_of(st.just({"a": None}), bad_scalar), integer(-1, 4)]),
+    "robot.heel_length": (robot.heel_length, [st.one_of(st.just(PARAMS), wrong_params)]),
+    "robot.trunk_com_distance": (robot.trunk_com_distance, [st.one_of(st.just(PARAMS), wrong_params),
+                                                            st.one_of(st.just(BodyParameters()), bad_scalar)]),
+    "robot.urdf": (lambda p, b, base: robot.urdf(p, b, planar_base=base),
+                   [st.one_of(st.just(PARAMS), wrong_params), st.one_of(st.just(BodyParameters()), bad_scalar),
+                    st.one_of(st.booleans(), bad_scalar)]),
+    "bridge.jump_routing": (bridge.jump_routing, [params_or_wrong]),
+    "bridge.wire_mechanism": (bridge.wire_mechanism, [params_or_wrong, st.one_of(st.none(), near(POINTS))]),
+    "bridge.standing_mechanism": (bridge.standing_mechanism, [params_or_wrong, st.one_of(st.none(), near(POINTS))]),
+    "bridge.full_design": (bridge.full_design, [params_or_wrong, st.one_of(st.none(), near(POINTS))]),
+    # ------------------------------------------------ the monopod's tables, studies and figures
+    "tables.table1": (tables.table1, [params_or_wrong, statics_names]),
+    "tables.c3_tension_interval": (tables.c3_tension_interval, [params_or_wrong]),
+    "tables.force_table": (tables.force_table, [params_or_wrong, st.one_of(st.sampled_from(sorted(tables.READINGS)), texts)]),
+    "tables.reading_scores": (tables.reading_scores, [params_or_wrong]),
+    "tables.table1_hypotheses": (tables.table1_hypotheses, [params_or_wrong]),
+    "tables.rounding_table": (tables.rounding_table, [params_or_wrong]),
+    "tables.design_near_printed": (lambda f, k, h, s: tables.design_near_printed(PARAMS, f, k, h, s),
+                                   [near((0.0, -6.8), 400), near((-0.01, 0.09)), near((-0.03, 0.23)), statics_names]),
+    "tables.xi_hypotheses": (tables.xi_hypotheses, [st.one_of(st.none(), st.just(takuma_data.load("takuma2020_table3.csv")),
+                                                              frames)]),
+    "tables.eq2_vs_wire_sample": (tables.eq2_vs_wire_sample, [params_or_wrong, integer(-1, 5), integer(-1, 5)]),
+    "tables.construction_gaps": (tables.construction_gaps, [params_or_wrong, statics_names, integer(-2, 2)]),
+    "tables.construction_gap_search": (tables.construction_gap_search, [params_or_wrong, statics_names, integer(-2, 2),
+                                                                        integer(-1, 70), st.one_of(st.none(), frames)]),
+    "takuma.figures.figure_construction": (before_drawing(takuma_figures.figure_construction),
+                                           [params_or_wrong, near(-7.0, 1e3), statics_names]),
+    "takuma.figures.figure_force_panels": (before_drawing(takuma_figures.figure_force_panels), [params_or_wrong, statics_names]),
+    "takuma.figures.figure_p1_family": (before_drawing(takuma_figures.figure_p1_family),
+                                        [params_or_wrong, near(-6.8, 1e3), statics_names, integer(-1, 9)]),
+    "takuma.figures.figure_table1": (before_drawing(takuma_figures.figure_table1), [params_or_wrong]),
+    "takuma.figures.figure_monopod": (before_drawing(takuma_figures.figure_monopod), [params_or_wrong, near(-6.8, 1e3),
+                                                                                      statics_names]),
+    "takuma.figures.figure_predicted_measured": (before_drawing(lambda p, s: takuma_figures.figure_predicted_measured(
+        p, reading_sign=s)), [params_or_wrong, near(-1.0, 1e3)]),
+    "takuma.figures.figure_robustness": (before_drawing(takuma_figures.figure_robustness),
+                                         [st.one_of(st.just(TRACE_FRAME), frames), integer(-1, 5)]),
+    "takuma.figures.figure_outcome_map": (before_drawing(lambda f, k, p, pulley: takuma_figures.figure_outcome_map(
+        f, k, p, pulley=pulley)), [st.one_of(st.just(MAP_FRAME), frames), st.one_of(st.none(), st.just({"a": (0.0, 0.1)}),
+                                                                                     bad_scalar),
+                                   st.one_of(st.none(), near((0.0, 0.1))), st.one_of(st.sampled_from(["knee", "hip"]), texts)]),
+    "takuma.figures.figure_force_trace": (before_drawing(lambda t, d, s: takuma_figures.figure_force_trace(t, d, reading_sign=s)),
+                                          [st.one_of(st.just({"a": {"welded": ([0.0, 0.1], [[1.0, 2.0], [1.0, 2.0]])}}),
+                                                     bad_scalar),
+                                           st.one_of(st.just({"a": 1.0}), bad_scalar), near(-1.0, 1e3)]),
+    "takuma.status.eq2_comparison": (takuma_status.eq2_comparison, [params_or_wrong]),
+    "takuma.status.construction_residual": (takuma_status.construction_residual, [params_or_wrong]),
+    **{f"takuma.status.{name}": (getattr(takuma_status, name), [params_or_wrong])
+       for name in ("eq5_entry", "eq2_entry", "table1_entry", "construction_entry", "pulley_positions_entry",
+                    "design_forces_entry", "measured_forces_entry", "xi_entry", "jump_entry", "wire_design_jump_entry",
+                    "force_traces_entry", "takuma_entries")},
+    # ------------------------------------------------ Ozawa's design, atlas, routing, tables and figures
+    "ozawa.design.has_series_rows": (ozawa_design.has_series_rows, [jacobians]),
+    "ozawa.design.is_stm": (ozawa_design.is_stm, [jacobians]),
+    "ozawa.design.is_cstm": (ozawa_design.is_cstm, [jacobians]),
+    "ozawa.design.is_tstm": (ozawa_design.is_tstm, [jacobians]),
+    "atlas.joint_symmetries": (ozawa_atlas.joint_symmetries, [integer(-1, 4), st.one_of(near([[1, 0], [0, 1]], 1), matrix)]),
+    "atlas.candidate_directions": (ozawa_atlas.candidate_directions, [integer(-1, 5)]),
+    "routing.route": (routing.route, [jacobians, near(0.005, 2.0)]),
+    "routing.draw_routing": (before_drawing(lambda a, s, labels: routing.draw_routing(Figure().add_subplot(), ROUTED, active=a,
+                                                                                      springs=s, labels=labels)),
+                             [st.one_of(st.none(), integer(-1, 4)), st.one_of(st.none(), near([1.0, 1.0], 1e8)),
+                              st.one_of(st.booleans(), bad_scalar)]),
+    "routing.legend_height": (routing.legend_height, [st.one_of(st.just(routing.routing_legend_handles()), bad_scalar),
+                                                      integer(-1, 4)]),
+    "ozawa.tables.label_class": (ozawa_tables.label_class, [st.one_of(st.sampled_from(["CS-2", "UF-1", "N-1", "X-1"]), texts)]),
+    "ozawa.tables.rows_as_set": (ozawa_tables.rows_as_set, [jacobians]),
+    "ozawa.tables.audit": (ozawa_tables.audit, [integer(-1, 3)]),
+    "ozawa.tables.reconstruct": (lambda row, m: ozawa_tables.reconstruct(row, None, m),
+                                 [st.one_of(st.just(PRINTED_ROW), bad_scalar), integer(-1, 3)]),
+    "ozawa.tables.regenerated_tables": (ozawa_tables.regenerated_tables, [st.one_of(st.sampled_from(["printed", "reconstructed"]),
+                                                                                    texts)]),
+    "ozawa.figures.figure_routing": (before_drawing(ozawa_figures.figure_routing),
+                                     [jacobians, st.one_of(st.none(), jacobians), texts,
+                                      st.one_of(st.none(), near([1.0, 1.0, 1.0], 1e8))]),
+    "ozawa.figures.figure_example_mechanisms": (before_drawing(ozawa_figures.figure_example_mechanisms), [integer(-1, 25)]),
+})  # fmt: skip
+
+
+#: A run and a jump as the figures take them (their drawing is tested in tests/test_figures.py).
+FINGER_RUN = finger_simulation.Run()
+GRASP_RUNS = {"b": FINGER_RUN}
+JUMP_RUN = takuma_simulation.Trajectory(time=[0.0, 0.001], com_velocity=[(0.0, 0.0), (0.0, 0.1)], frame_times=[0.0])
+#: Values that each argument of a figure refuses, beside its one valid value (refused_or_default).
+refused_runs = st.sampled_from([None, {}, "runs", {"b": 1.0}, [FINGER_RUN]])
+refused_trajectory = st.sampled_from([None, "run", {"time": [0.0]}, 1.0])
+refused_path = st.sampled_from(["", "a\0b", None, 3, b"x.gif"])
+refused_text = st.sampled_from([None, 3, ["t"]])
+refused_mass = st.sampled_from([0.0, -1.0, float("nan"), float("inf"), "1", 1e9, [0.1]])
+refused_length = st.sampled_from([0.0, -0.01, 2.0, float("nan"), "0.01", None, [0.01]])
+refused_time = st.sampled_from([-1.0, float("nan"), float("inf"), 1e9, "0.1", None, [0.1, 0.2]])
+refused_points = st.sampled_from(["x", [[0.0]], np.full((4, 2), np.nan), 1.0])
+refused_cylinder = st.sampled_from([None, (0.0, 0.0, 0.01), "cylinder"])
+
+PUBLIC.update({
+    "fingers.check_radius": (fingers.check_radius, [near(0.005, 2.0)]),
+    "fingers.contact_posture": (lambda c, q0, f: fingers.contact_posture(INDEX, c, q0, f),
+                                [near(INDEX.command_for([0.0, 0.5, 0.5, 0.5]), 10), near([0.0, 0.5, 0.5, 0.5], 10),
+                                 near(0.2, 1e3)]),
+    "setups.knee_routings": (setups.knee_routings, [params_or_wrong]),
+    "robotfile.monopod_toml": (robotfile.monopod_toml, [params_or_wrong, st.one_of(st.none(), st.just(BodyParameters()),
+                                                                                   bad_scalar)]),
+    "simulation.check_monopod_objects": (
+        lambda p, b, a, s, c: takuma_simulation.check_monopod_objects(p, body=b, actuator=a, settings=s, clamped=c),
+        [st.one_of(st.just(PARAMS), wrong_params), st.one_of(st.none(), st.just(BodyParameters()), bad_scalar),
+         st.one_of(st.none(), st.just(Actuator()), bad_scalar), st.one_of(st.none(), st.just(takuma_simulation.Settings()),
+                                                                          bad_scalar),
+         st.one_of(st.booleans(), bad_scalar)]),
+    "experiments.pulley_grid": (lambda p, pulley, step, w, n: experiments.pulley_grid(p, pulley, step=step, half_width=w,
+                                                                                      count=n),
+                                [params_or_wrong, st.one_of(st.sampled_from(["knee", "hip"]), texts), near(0.005, 0.1),
+                                 near(0.035, 0.5), st.one_of(st.none(), integer(-1, 12))]),
+    "experiments.knee_grid": (experiments.knee_grid, [params_or_wrong, near(0.005, 0.1), near(0.035, 0.5)]),
+    "experiments.outcome_map_tasks": (lambda p, pulley, step, w, n: experiments.outcome_map_tasks(p, pulley=pulley, step=step,
+                                                                                              half_width=w, count=n),
+                                      [params_or_wrong, st.one_of(st.sampled_from(["knee", "hip"]), texts), near(0.005, 0.1),
+                                       near(0.035, 0.5), st.one_of(st.none(), integer(-1, 12))]),
+    **{f"experiments.{name}": (getattr(experiments, name), [params_or_wrong])
+       for name in ("jump_designs", "design_knees", "jump_table", "trajectories", "force_plate_table")},
+    "takuma.figures.trajectories_with_contacts": (takuma_figures.trajectories_with_contacts, [params_or_wrong]),
+    "takuma.figures.ground_reaction": (takuma_figures.ground_reaction, [st.one_of(st.just(JUMP_RUN), refused_trajectory),
+                                                                        st.one_of(st.none(), near(0.2, 10.0))]),
+    "takuma.figures.jump_gif": (before_drawing(takuma_figures.jump_gif),
+                                [st.one_of(st.just(JUMP_RUN), refused_trajectory), st.one_of(st.just("j.gif"), refused_path),
+                                 st.one_of(st.just(""), refused_text), st.one_of(st.none(), refused_points),
+                                 st.one_of(st.none(), wrong_params), st.one_of(st.none(), refused_mass)]),
+    "takuma.figures.figure_jump_frames": (before_drawing(takuma_figures.figure_jump_frames),
+                                          [st.one_of(st.just({"a": JUMP_RUN}), refused_runs, st.just({"a": None})),
+                                           st.one_of(st.none(), st.sampled_from(["x", [1.0]])),
+                                           st.one_of(st.none(), wrong_params), st.one_of(st.none(), refused_mass)]),
+    "ozawa.figures.grasp_gif": (before_drawing(ozawa_figures.grasp_gif),
+                                [st.one_of(st.just(GRASP_RUNS), refused_runs),
+                                 st.one_of(st.just(finger_simulation.GRASP_CYLINDER), refused_cylinder),
+                                 st.one_of(st.just("g.gif"), refused_path), st.one_of(st.just(0.01), refused_length),
+                                 st.one_of(st.just(0.45), refused_time), st.one_of(st.just(0.01), refused_time, st.just(1e-9))]),
+    "ozawa.figures.figure_finger_grasp": (before_drawing(ozawa_figures.figure_finger_grasp),
+                                          [st.one_of(st.just(GRASP_RUNS), refused_runs),
+                                           st.one_of(st.just(finger_simulation.GRASP_CYLINDER), refused_cylinder),
+                                           st.one_of(st.just((0.0, 0.1)), refused_time),
+                                           st.one_of(st.just(0.01), refused_length)]),
+})  # fmt: skip
+
+#: Fewer examples for the functions whose every call takes milliseconds (a drawing, a construction).
+BUDGET = {"routing.draw_routing": 30, "tables.design_near_printed": 40, "tables.eq2_vs_wire_sample": 60}
+
 #: Functions whose valid inputs are expensive: only sizes this small are let through here.
 CHEAP = {
     "atlas.count": lambda joints, tendons: not (isinstance(joints, int) and isinstance(tendons, int) and joints * tendons > 4
@@ -361,6 +651,26 @@ CHEAP = {
     "atlas.atlas": lambda n: not (isinstance(n, int) and 2 <= n <= 3),
     "atlas.brute_force": lambda joints, tendons: not (isinstance(joints, int) and isinstance(tendons, int)
                                                        and 3 < joints * tendons <= 8),
+    **{name: wrong_params_only for name in ("tables.reading_scores", "tables.table1_hypotheses", "tables.rounding_table",
+                                            "tables.construction_gaps", "tables.construction_gap_search",
+                                            "takuma.status.construction_residual")},
+    **{name: wrong_params_only for name in PUBLIC if name.startswith("takuma.status.") and name.endswith("entries")},
+    **{name: wrong_params_only for name in PUBLIC if name.startswith("takuma.status.") and name.endswith("_entry")},
+    "ozawa.tables.audit": lambda m: m not in (1, 2, 3) or type(m) is not int,
+    "ozawa.tables.reconstruct": lambda row, m: m not in (2, 3) or type(m) is not int,
+    "ozawa.tables.regenerated_tables": lambda use: use not in ("printed", "reconstructed"),
+    **{f"experiments.{name}": wrong_params_only
+       for name in ("jump_designs", "design_knees", "jump_table", "trajectories", "force_plate_table")},
+    "takuma.figures.trajectories_with_contacts": wrong_params_only,
+    # A figure's all-valid call draws (tests/test_figures.py does): only calls with a refused argument.
+    "takuma.figures.jump_gif": refused_or_default(JUMP_RUN, "j.gif", "", None, None, None),
+    "takuma.figures.figure_jump_frames": lambda runs, routings, params, mass: not (
+        runs is not None and isinstance(runs, dict) and runs.get("a") is JUMP_RUN and routings is None and params is None
+        and mass is None),
+    "ozawa.figures.grasp_gif": refused_or_default(GRASP_RUNS, finger_simulation.GRASP_CYLINDER, "g.gif", 0.01, 0.45, 0.01),
+    "ozawa.figures.figure_finger_grasp": refused_or_default(GRASP_RUNS, finger_simulation.GRASP_CYLINDER, (0.0, 0.1), 0.01),
+    # The mechanisms are computed before any drawing (a second): only refused column counts.
+    "ozawa.figures.figure_example_mechanisms": lambda columns: not (type(columns) is int and 1 <= columns <= 23),
 }  # fmt: skip
 
 
@@ -368,7 +678,7 @@ CHEAP = {
 def test_every_public_function_checks_its_inputs(name):
     function, strategies = PUBLIC[name]
 
-    @LIBRARY
+    @settings(LIBRARY, max_examples=BUDGET.get(name, LIBRARY_EXAMPLES))
     @given(st.tuples(*strategies))
     def run(arguments):
         if name in CHEAP and not CHEAP[name](*arguments):

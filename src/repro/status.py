@@ -13,7 +13,9 @@ from html import escape
 import pandas as pd
 
 from repro import bridge
+from repro.common.errors import InvalidInputError
 from repro.common.status import BEYOND, REPRODUCED, STATUSES, Entry
+from repro.common.validate import describe
 from repro.ozawa.status import ozawa_entries
 from repro.takuma.status import takuma_entries
 
@@ -43,6 +45,10 @@ def status_table() -> pd.DataFrame:
 
 def badge(status: str, text: str | None = None) -> str:
     """A status as a coloured label (HTML)."""
+    if not isinstance(status, str) or status not in STATUSES:
+        raise InvalidInputError(f"status must be one of {list(STATUSES)}, got {describe(status)}")
+    if text is not None and not isinstance(text, str):
+        raise InvalidInputError(f"text must be a string or None, got {describe(text)}")
     colour = STATUSES[status]
     return (
         f'<span class="repro-badge" style="background:{colour};color:white;border-radius:0.6em;'

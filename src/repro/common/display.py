@@ -22,7 +22,7 @@ from typing import Mapping
 from pandas.api.types import is_float_dtype
 
 from repro.common.errors import InvalidInputError
-from repro.common.validate import MAX_SCALAR, as_array, as_count
+from repro.common.validate import MAX_SCALAR, as_array, as_count, describe
 
 #: A Styler uuid becomes part of HTML ids: letters, digits, ``-`` and ``_`` only.
 _UUID = re.compile(r"[A-Za-z][A-Za-z0-9_-]*")
@@ -91,8 +91,7 @@ def table(frame, uuid: str, formats: Mapping[str, str] | str | None = None) -> T
     """
     if not isinstance(uuid, str) or not _UUID.fullmatch(uuid):
         raise InvalidInputError(f"uuid must be letters, digits, '-' or '_' starting with a letter, got {uuid!r}")
-    if not hasattr(frame, "style") or not hasattr(frame, "columns"):
-        raise InvalidInputError(f"frame must be a pandas DataFrame, got {type(frame).__name__}")
+    _check_frame(frame)
     if isinstance(formats, Mapping):
         missing = [name for name in formats if name not in frame.columns]
         if missing:
@@ -113,6 +112,11 @@ def table(frame, uuid: str, formats: Mapping[str, str] | str | None = None) -> T
     return Table(styler.to_html(), text.to_string(index=False))
 
 
+def _check_frame(frame) -> None:
+    if not hasattr(frame, "style") or not hasattr(frame, "columns"):
+        raise InvalidInputError(f"frame must be a pandas DataFrame, got {type(frame).__name__}")
+
+
 def _missing(value) -> str:
     """An en dash for a missing scalar, else the empty string."""
     return "–" if value is None or (isinstance(value, float) and value != value) else ""
@@ -124,7 +128,12 @@ def split_table(frame, uuid: str, key, formats=None, max_columns: int = 8) -> Ta
     row: a wide frame read in parts instead of scrolled sideways.  The parts get the
     uuids ``uuid-1``, ``uuid-2``, …; ``formats`` as for :func:`table`.
     """
-    key = [key] if isinstance(key, str) else list(key)
+    _check_frame(frame)
+    if isinstance(key, str):
+        key = [key]
+    elif not isinstance(key, (list, tuple)) or not all(isinstance(name, str) for name in key):
+        raise InvalidInputError(f"key must be a column name or a list of them, got {describe(key)}")
+    key = list(key)
     missing = [name for name in key if name not in frame.columns]
     if missing:
         raise InvalidInputError(f"key names columns the frame does not have: {missing}")
@@ -163,6 +172,9 @@ def header(name: str) -> str:
 
 def worded(frame, names: Mapping[str, str] | None = None):
     """``frame`` with its columns renamed: ``names`` first, then :func:`header`."""
+    _check_frame(frame)
+    if names is not None and not isinstance(names, Mapping):
+        raise InvalidInputError(f"names must be a mapping of column names to names, got {describe(names)}")
     names = dict(names or {})
     return frame.rename(columns=lambda c: names.get(c, header(c)))
 
@@ -263,6 +275,8 @@ def matrix(values, name: str = "", decimals: int | None = None, unit: str = "") 
     >>> matrix([[1, 0], [0, 1]], "I").latex
     'I = \\begin{bmatrix} 1 & 0 \\\\ 0 & 1 \\end{bmatrix}'
     """
+    if not isinstance(name, str):
+        raise InvalidInputError(f"name must be a string, got {describe(name)}")
     return matrices({name: values}, decimals, unit)
 
 
@@ -273,6 +287,10 @@ def matrices(named: Mapping[str, object], decimals: int | None = None, unit: str
     """
     if not isinstance(named, Mapping) or not named:
         raise InvalidInputError("named must be a non-empty mapping of names to matrices")
+    if not all(isinstance(name, str) for name in named):
+        raise InvalidInputError(f"named must map names (strings) to matrices, got the names {describe(list(named))}")
+    if not isinstance(unit, str):
+        raise InvalidInputError(f"unit must be a string, got {describe(unit)}")
     suffix = rf"\ \mathrm{{{unit}}}" if unit else ""
     parts = [(f"{name} = " if name else "") + matrix_latex(values, decimals) + suffix for name, values in named.items()]
     return Matrix(r", \qquad ".join(parts))

@@ -10,7 +10,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from PIL import Image
 
-from repro.common.validate import as_path
+from repro.common.validate import as_finite, as_path
 
 
 def subplots(*args, **kwargs):
@@ -58,6 +58,8 @@ def small_texts(fig: Figure) -> list[tuple[str, float]]:
 
 def thousands(value: float) -> str:
     """An integer count with thousands separators: 12345678 → '12,345,678'."""
+    if not isinstance(value, int) or isinstance(value, bool):
+        value = as_finite(value, "value")  # an int is exact at any size; anything else must be a finite number
     return f"{int(round(value)):,}"
 
 

@@ -11,7 +11,8 @@ import numpy as np
 import pandas as pd
 
 from repro.common.datafiles import DATA_DIR, SYMBOLIC_TEXT, Column, Numbers, json_cell, read_known
-from repro.common.errors import DataFileError
+from repro.common.errors import DataFileError, InvalidInputError
+from repro.common.validate import describe
 
 #: Range of a printed matrix entry: the paper's Jacobians and examples print small
 #: integers and halves (``|entry|`` ≤ 2, moment arms in units of a pulley radius, or
@@ -80,6 +81,8 @@ def read(path: Path | str) -> pd.DataFrame:
 
 def load(name: str) -> pd.DataFrame:
     """Read ``data/<name>`` (e.g. ``"ozawa2014_table5.csv"``) with its schema."""
+    if not isinstance(name, str):
+        raise InvalidInputError(f"name must be the name of a data file, got {describe(name)}")
     return read(DATA_DIR / name)
 
 

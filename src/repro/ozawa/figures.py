@@ -10,8 +10,9 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Polygon
 
+from repro.common.errors import InvalidInputError
 from repro.common.plotting import LINK_COLOUR, TEXT_WIDTH_IN, gif_frame, save_gif, subplots, thousands
-from repro.common.validate import as_jacobian
+from repro.common.validate import as_array, as_bounded, as_count, as_jacobian, as_path, describe
 from repro.ozawa.routing import Routing, draw_routing, legend_height, plot_routing, route, routing_legend_handles
 
 
@@ -98,6 +99,8 @@ def _routed(active, passive) -> tuple[Routing, int]:
     active = as_jacobian(active, "active")
     passive = as_jacobian(passive, "passive", active.shape[1] if len(active) else None)
     joints = max(active.shape[1], passive.shape[1])
+    if joints == 0 or any(len(block) and block.shape[1] == 0 for block in (active, passive)):
+        raise InvalidInputError("active and passive must have at least one joint (column)")
     kept = [block[np.abs(block).max(axis=1) > 0] if len(block) else np.zeros((0, joints)) for block in (active, passive)]
     return route(np.vstack(kept), base_radius=1.0), len(kept[0])
 
@@ -135,6 +138,7 @@ def figure_example_mechanisms(columns: int = 5) -> Figure:
     explains the drawing)."""
     from repro.ozawa.tables import label_class
 
+    columns = as_count(columns, "columns", 1, 23)  # 23 mechanisms: one row at most
     mechanisms = _example_mechanisms()
     grid_rows = -(-len(mechanisms) // columns)
     note = Line2D([], [], ls="none", marker="none", label="* reconstructed row (damaged in the extraction)")
@@ -219,9 +223,32 @@ def _grasp_limits(runs: dict, cylinder, thickness: float) -> tuple[tuple[float, 
     return (float(low[0]), float(high[0])), (float(low[1]), float(high[1]))
 
 
+#: The most frames of an animation (at 100 ms a frame, two minutes).
+MAX_FRAMES = 1200
+
+
+def _check_grasp(runs, cylinder, thickness) -> float:
+    """Refuse runs that are not a non-empty dict of recorded runs (with their ``time``,
+    ``chain``, ``active`` and ``passive``), a cylinder without ``x``, ``y`` and ``radius``,
+    or a thickness outside a Body's [1 mm, 1 m] (:data:`repro.ozawa.finger_simulation.MIN_SIZE`,
+    ``MAX_SIZE``); return the thickness."""
+    fields = ("time", "chain", "active", "passive")
+    if not isinstance(runs, dict) or not runs or not all(all(hasattr(r, f) for f in fields) for r in runs.values()):
+        raise InvalidInputError(f"runs must be a non-empty dict of recorded runs (name → Run), got {describe(runs)}")
+    if not all(hasattr(cylinder, f) for f in ("x", "y", "radius")):
+        raise InvalidInputError(f"cylinder must be a Cylinder, got {describe(cylinder)}")
+    return as_bounded(thickness, "thickness", 1e-3, 1.0, " m")
+
+
 def grasp_gif(runs: dict, cylinder, path, thickness: float = 0.010, until: float = 0.45, every: float = 0.01) -> None:
     """Write an animation of the grippers closing on the cylinder (side by side) as a GIF,
     730 px wide, each panel holding every phalanx of the whole run and the cylinder."""
+    thickness = _check_grasp(runs, cylinder, thickness)
+    path = as_path(path, "path")
+    until = as_bounded(until, "until", 0.0, 60.0, " s")
+    every = as_bounded(every, "every", 0.0, 60.0, " s", low_open=True)
+    if until / every > MAX_FRAMES:
+        raise InvalidInputError(f"until / every gives {until / every:.0f} frames, more than {MAX_FRAMES}")
     images = []
     first = next(iter(runs.values()))
     (x0, x1), (y0, y1) = _grasp_limits(runs, cylinder, thickness)
@@ -249,6 +276,8 @@ def figure_finger_grasp(runs: dict, cylinder, snapshots=(0.0, 0.1, 0.2, 0.3, 1.0
     thick) at a few times (top row, x–y plane in mm, lighter = earlier) and the
     tendon tensions over time (bottom row; tensions that stay the same are drawn once,
     their legend entry naming each, :func:`coincident_groups`)."""
+    thickness = _check_grasp(runs, cylinder, thickness)
+    as_array(snapshots, (None,), "snapshots", 60.0, " s", low=0.0)
     fig, axes = subplots(2, len(runs), figsize=(TEXT_WIDTH_IN, 6.0), squeeze=False, sharey="row")
     (x0, x1), (y0, y1) = _grasp_limits(runs, cylinder, thickness)
     for column, (name, run) in enumerate(runs.items()):

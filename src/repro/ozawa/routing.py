@@ -39,7 +39,7 @@ from matplotlib.patches import Rectangle
 
 from repro.common.errors import InvalidInputError
 from repro.common.plotting import LINK_COLOUR, TEXT_WIDTH_IN, WIRE_COLOUR, subplots
-from repro.common.validate import as_bounded, as_count, as_jacobian, as_stiffness
+from repro.common.validate import as_bounded, as_count, as_jacobian, as_stiffness, describe
 from repro.ozawa.design import is_stm, series_property
 from repro.ozawa.mechanism import MAX_JOINTS, RANK_TOLERANCE
 
@@ -250,8 +250,15 @@ def routing_legend_handles(springs: bool = False) -> list:
     ]
 
 
+#: The most columns a legend of the text column holds.
+MAX_LEGEND_COLUMNS = 8
+
+
 def legend_height(handles: list, columns: int = 2) -> float:
     """Height (in) of a legend of ``handles`` in ``columns`` columns at 9 pt."""
+    if not isinstance(handles, list):
+        raise InvalidInputError(f"handles must be a list of legend handles, got {describe(handles)}")
+    columns = as_count(columns, "columns", 1, MAX_LEGEND_COLUMNS)
     return 0.2 * -(-len(handles) // columns)
 
 

@@ -23,6 +23,8 @@ from itertools import product
 import numpy as np
 import pandas as pd
 
+from repro.common.errors import InvalidInputError
+from repro.common.validate import MAX_SCALAR, as_array, as_count, describe
 from repro.ozawa.data import load, ozawa_finger_radii, ozawa_printed_examples, ozawa_printed_fingers, ozawa_printed_tables
 from repro.ozawa.design import design_product, is_cstm, is_stm, is_tstm
 from repro.ozawa.finger_studies import fingertip_table
@@ -30,6 +32,9 @@ from repro.ozawa.fingers import gripper_designs, index_matrices
 from repro.ozawa.mechanism import Mechanism, classify_ranks, positive_bias_force, rank
 
 #: Class named by a mechanism's label in Tables I–III.
+#: The most edits :func:`reconstruct` searches (the book uses 2).
+MAX_EDITS = 3
+
 LABEL_CLASSES = {"N": "non-drivable", "CF": "CF", "CS": "CS", "CP": "CP", "UF": "UF", "US": "US", "UP": "UP"}
 
 #: Entries a pulley-routed Jacobian with unified radii can have (Example 3.1).
@@ -38,11 +43,21 @@ ENTRY_VALUES = (-1.0, 0.0, 1.0)
 
 def label_class(label: str) -> str:
     """The class (Ozawa Table IV) that a label of Tables I–III names, e.g. 'CS' for 'CS-2'."""
+    if not isinstance(label, str) or label.split("-")[0] not in LABEL_CLASSES:
+        raise InvalidInputError(f"label must be a label of Tables I–III (one of {sorted(LABEL_CLASSES)}, a dash, a number), "
+                                f"got {describe(label)}")
     return LABEL_CLASSES[label.split("-")[0]]
 
 
 def rows_as_set(matrix) -> frozenset:
-    return frozenset(tuple(float(v) for v in row) for row in np.asarray(matrix, dtype=float))
+    """The rows of ``matrix`` (a 2-D array of finite numbers) as a set of tuples: equal when two
+    matrices hold the same rows in any order."""
+    array = as_array(matrix, None, "matrix", MAX_SCALAR)
+    if array.size == 0:
+        return frozenset()
+    if array.ndim != 2:
+        raise InvalidInputError(f"matrix must be a matrix (rows of numbers), got shape {array.shape}")
+    return frozenset(tuple(float(v) for v in row) for row in array)
 
 
 @dataclass(frozen=True)
@@ -357,7 +372,11 @@ def _fitting(node, row, statements) -> list[Candidate]:
 
 def reconstruct(row, frame: pd.DataFrame | None = None, max_edits: int = 2) -> Reconstruction:
     """Breadth-first search for the fewest edits that make ``row`` consistent with its
-    own listed properties and with the text (:func:`text_constraints`)."""
+    own listed properties and with the text (:func:`text_constraints`); ``max_edits`` is at most
+    :data:`MAX_EDITS` (the search grows about tenfold with each edit)."""
+    if not all(hasattr(row, name) for name in ("mechanism", "matrix", "bias_force")):
+        raise InvalidInputError(f"row must be a row of ozawa_printed_tables(), got {describe(row)}")
+    max_edits = as_count(max_edits, "max_edits", 0, MAX_EDITS)
     frame = ozawa_printed_tables() if frame is None else frame
     statements = text_constraints(row.mechanism, frame)
     start = (
@@ -385,6 +404,7 @@ def reconstruct(row, frame: pd.DataFrame | None = None, max_edits: int = 2) -> R
 def audit(max_edits: int = 2) -> pd.DataFrame:
     """Every printed row of Tables I–III: what is wrong with it, and the smallest
     reconstruction consistent with its listed properties and the text."""
+    max_edits = as_count(max_edits, "max_edits", 0, MAX_EDITS)
     frame = ozawa_printed_tables()
     rows = []
     for row in frame.itertuples(index=False):
@@ -586,6 +606,8 @@ def regenerated_tables(use: str = "printed") -> pd.DataFrame:
     class of the label and the listed bias force (J_jᵀ f_b = 0, f_b > 0, or 'none'
     when the library finds none) all match, i.e. :func:`problems` finds none.
     """
+    if not isinstance(use, str) or use not in ("printed", "reconstructed"):
+        raise InvalidInputError(f"use must be 'printed' or 'reconstructed', got {describe(use)}")
     frame = ozawa_printed_tables()
     fixes = {}
     if use == "reconstructed":

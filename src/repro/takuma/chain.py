@@ -895,8 +895,15 @@ def draw_design(ax, result: ChainDesign, *, labels: bool = True, title: str | No
         ax.set_title(title, fontsize=9)
 
 
+#: The most panels side by side that a figure of the text column can show.
+MAX_FIGURE_COLUMNS = 8
+
+
 def plot_designs(results: dict, columns: int = 2) -> Figure:
     """A figure with one :func:`draw_design` panel per entry of ``results`` (title → design)."""
+    if not isinstance(results, dict) or not results or not all(isinstance(r, ChainDesign) for r in results.values()):
+        raise InvalidInputError(f"results must be a non-empty dict of ChainDesign (title → design), got {describe(results)}")
+    columns = as_count(columns, "columns", 1, MAX_FIGURE_COLUMNS)
     rows = -(-len(results) // columns)
     fig, axes = subplots(rows, columns, figsize=(7.3, 4.6 * rows), squeeze=False)
     for ax, (title, result) in zip(axes.ravel(), results.items()):

@@ -13,7 +13,7 @@ import pandas as pd
 
 from repro.common.datafiles import DATA_DIR, Column, read_known, read_table
 from repro.common.errors import DataFileError, InvalidInputError
-from repro.common.validate import MAX_JOINT_ANGLE, as_path
+from repro.common.validate import MAX_JOINT_ANGLE, as_path, describe
 from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MIN_TENSION, MonopodParameters
 
 #: The schema of every file of this paper in ``data/``, by file name.
@@ -70,6 +70,8 @@ def read(path: Path | str) -> pd.DataFrame:
 
 def load(name: str) -> pd.DataFrame:
     """Read ``data/<name>`` (e.g. ``"takuma2020_table1.csv"``) with its schema."""
+    if not isinstance(name, str):
+        raise InvalidInputError(f"name must be the name of a data file, got {describe(name)}")
     return read(DATA_DIR / name)
 
 
@@ -162,5 +164,10 @@ def _parameters(values: dict) -> MonopodParameters:
 
 def parameters_or_default(params: MonopodParameters | None) -> MonopodParameters:
     """``params``, or the paper's parameters (:func:`takuma_parameters`) when it is None:
-    the default of every function that takes the monopod's parameters."""
-    return takuma_parameters() if params is None else params
+    the default of every function that takes the monopod's parameters; anything else is
+    refused, naming ``params``."""
+    if params is None:
+        return takuma_parameters()
+    if not isinstance(params, MonopodParameters):
+        raise InvalidInputError(f"params must be MonopodParameters or None, got {describe(params)}")
+    return params

@@ -9,16 +9,17 @@ from __future__ import annotations
 
 import matplotlib
 import numpy as np
+import pandas as pd
 from matplotlib.figure import Figure
 
 from repro.common.errors import InvalidInputError
 from repro.common.plotting import FORCE_COLOUR, LINK_COLOUR, TEXT_WIDTH_IN, WIRE_COLOUR, gif_frame, save_gif, subplots
-from repro.common.validate import as_bounded
+from repro.common.validate import as_array, as_bounded, as_count, as_finite, as_path, describe
 from repro.takuma.data import load, parameters_or_default
 from repro.takuma.design import Design, construct
-from repro.takuma.model import MonopodParameters, foot_rotation, joint_positions, sigma0_to_sigma_k
+from repro.takuma.model import MAX_LENGTH, MonopodParameters, foot_rotation, joint_positions, sigma0_to_sigma_k
 from repro.takuma.robot import MAX_LINK_MASS, BodyParameters, heel_length, pulley_locals
-from repro.takuma.simulation import GRAVITY, Monopod
+from repro.takuma.simulation import GRAVITY, Monopod, Trajectory
 from repro.takuma.tables import force_table, printed_routings, rounding_spread, table1
 
 CIRCLE_COLOURS = ("#2980b9", "#27ae60", "#8e44ad")
@@ -293,6 +294,19 @@ def trajectories_with_contacts(params: MonopodParameters | None = None) -> dict:
     return runs
 
 
+def _check_trajectory(trajectory, name: str = "trajectory") -> None:
+    if not isinstance(trajectory, Trajectory):
+        raise InvalidInputError(f"{name} must be a Trajectory, got {describe(trajectory)}")
+
+
+def _total_mass(total_mass) -> float:
+    """``total_mass`` (kg), or the mass of :class:`~repro.takuma.robot.BodyParameters` when None."""
+    if total_mass is None:
+        return float(BodyParameters().masses.sum())
+    # four links of at most MAX_LINK_MASS each
+    return as_bounded(total_mass, "total_mass", 0.0, 4 * MAX_LINK_MASS, " kg", low_open=True)
+
+
 def ground_reaction(trajectory, total_mass: float | None = None) -> np.ndarray:
     """The ground's reaction on the robot (N, world x and z) averaged over each
     stick-figure frame's interval (from the frame to the next; the last frame: the
@@ -311,6 +325,8 @@ def ground_reaction(trajectory, total_mass: float | None = None) -> np.ndarray:
     either (up to 0.035 m/s), and the book has not traced why, so the contacts are
     preferred.
     """
+    _check_trajectory(trajectory)
+    mass = _total_mass(total_mass)
     time = np.asarray(trajectory.time, dtype=float)
     velocity = np.asarray(trajectory.com_velocity, dtype=float)
     if len(time) < 2 or velocity.shape != (len(time), 2):
@@ -322,10 +338,6 @@ def ground_reaction(trajectory, total_mass: float | None = None) -> np.ndarray:
     contacts = np.asarray(trajectory.ground_force, dtype=float)
     if contacts.shape == (len(time), 2):
         return np.array([contacts[a + 1 : b + 1].mean(axis=0) for a, b in zip(start, stop)])
-    if total_mass is None:
-        mass = float(BodyParameters().masses.sum())
-    else:  # four links of at most MAX_LINK_MASS each
-        mass = as_bounded(total_mass, "total_mass", 0.0, 4 * MAX_LINK_MASS, " kg", low_open=True)
     span = (time[stop] - time[start])[:, None]
     gravity = np.array([0.0, GRAVITY])
     return mass * ((velocity[stop] - velocity[start]) / span + gravity)
@@ -406,6 +418,13 @@ def figure_jump_frames(trajectories: dict, routings: dict | None = None, params:
     is the path of the centre of mass.
     """
     params = parameters_or_default(params)
+    if not isinstance(trajectories, dict) or not trajectories:
+        raise InvalidInputError(f"trajectories must be a non-empty dict of Trajectory, got {describe(trajectories)}")
+    for name, trajectory in trajectories.items():
+        _check_trajectory(trajectory, f"trajectories[{name!r}]")
+    if routings is not None and not isinstance(routings, dict):
+        raise InvalidInputError(f"routings must be a dict (name → P0…P3) or None, got {describe(routings)}")
+    _total_mass(total_mass)
     locals_ = _routing_locals(trajectories, routings, params)
     heel = heel_length(params)
     fig, axes = subplots(1, len(trajectories), figsize=(TEXT_WIDTH_IN, 5.6), sharey=True, squeeze=False)
@@ -459,6 +478,11 @@ def jump_gif(trajectory, path, title: str = "", routing=None, params: MonopodPar
     reaction at the toe (:func:`ground_reaction`, :data:`FORCE_SCALE_MM_PER_N`), the
     path of the centre of mass so far, and the time and wire tension."""
     params = parameters_or_default(params)
+    _check_trajectory(trajectory)
+    path = as_path(path, "path")
+    if not isinstance(title, str):
+        raise InvalidInputError(f"title must be a string, got {describe(title)}")
+    _total_mass(total_mass)
     locals_ = None if routing is None else pulley_locals(params, routing, params.jump_posture)
     heel = heel_length(params)
     images = []
@@ -497,10 +521,15 @@ def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None, *, p
     frame), with the lines on which each statics says the geometric condition holds;
     ``knees`` marks the constructed knee pulleys (knee map only), ``printed_knee`` the
     printed position of the pulley that moves."""
-    if pulley not in ("knee", "hip"):
-        raise InvalidInputError(f"pulley must be 'knee' or 'hip', got {pulley!r}")
+    if not isinstance(pulley, str) or pulley not in ("knee", "hip"):
+        raise InvalidInputError(f"pulley must be 'knee' or 'hip', got {describe(pulley)}")
     k = "k" if pulley == "knee" else "h"
     x_name, y_name = f"x{k}_m", f"y{k}_m"
+    _check_frame(frame, {x_name, y_name, "push_angle_deg", "apex_rise_m"})
+    if knees is not None and not isinstance(knees, dict):
+        raise InvalidInputError(f"knees must be a dict of knee pulleys (x, y) or None, got {describe(knees)}")
+    if printed_knee is not None:
+        as_array(printed_knee, (2,), "printed_knee", MAX_LENGTH, " m")
     xs = np.unique(frame[x_name])
     ys = np.unique(frame[y_name])
 
@@ -555,9 +584,21 @@ PARAMETER_TITLES = {
 }
 
 
+#: The most panels side by side in a figure of the text column.
+MAX_COLUMNS = 8
+
+
+def _check_frame(frame, columns: set) -> None:
+    """Refuse a ``frame`` that is not a DataFrame holding ``columns``."""
+    if not isinstance(frame, pd.DataFrame) or not columns <= set(frame.columns):
+        raise InvalidInputError(f"frame must be a DataFrame with the columns {sorted(columns)}, got {describe(frame)}")
+
+
 def figure_robustness(frame, columns: int = 3) -> Figure:
     """Push direction of each routing under one-at-a-time parameter changes, one panel
     per parameter; the grey band is ±5° of vertical."""
+    _check_frame(frame, {"parameter", "routing", "value", "push_angle_deg"})
+    columns = as_count(columns, "columns", 1, MAX_COLUMNS)
     parameters = list(dict.fromkeys(frame["parameter"]))
     grid_rows = -(-(len(parameters) + 1) // columns)  # one cell more for the legend
     fig, axes = subplots(grid_rows, columns, figsize=(TEXT_WIDTH_IN, 2.7 * grid_rows), sharey=True, squeeze=False)
@@ -594,6 +635,10 @@ def figure_force_trace(traces: dict, desired: dict, *, reading_sign: float = -1.
     book (chapter *Experiments*): the printed Fx is the ground's reaction on the
     toe along +Xk, minus the toe's push.
     """
+    if not isinstance(traces, dict) or not traces or not isinstance(desired, dict) or not set(traces) <= set(desired):
+        raise InvalidInputError(f"traces and desired must be dicts, desired holding every title of traces, got "
+                                f"{describe(traces)} and {describe(desired)}")
+    reading_sign = as_finite(reading_sign, "reading_sign")
     fig, axes = subplots(1, len(traces), figsize=(TEXT_WIDTH_IN, 4.0), sharey=True, squeeze=False)
     for ax, (title, mounts) in zip(axes[0], traces.items()):
         for mount, (times, forces) in mounts.items():
@@ -631,6 +676,7 @@ def figure_predicted_measured(params: MonopodParameters | None = None, *, readin
     zero, and §3.3 reports that the foot did not slide).
     """
     params = parameters_or_default(params)
+    reading_sign = as_finite(reading_sign, "reading_sign")
     table = force_table(params)
     routings = printed_routings()
     labels = [f"{t.replace('Table ', 'T')}-{r}" for t, r in zip(table["table"], table["row"])]

@@ -18,7 +18,7 @@ import numpy as np
 
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
-from repro.common.validate import MAX_SCALAR, as_bounded, as_points, as_posture
+from repro.common.validate import MAX_SCALAR, as_bounded, as_points, as_posture, describe
 from repro.takuma.model import (
     FOOT,
     MAX_LENGTH,
@@ -98,7 +98,17 @@ class BodyParameters:
 
 def heel_length(params: MonopodParameters) -> float:
     """Length of the sole from the toe back to the heel anchor P3 (m)."""
+    _check_objects(params)
     return float(-params.p3_k[0])
+
+
+def _check_objects(params, body=None, *, body_given: bool = False) -> None:
+    """Refuse a ``params`` that is not a MonopodParameters (and, when ``body_given``, a
+    ``body`` that is not a BodyParameters), naming it."""
+    if not isinstance(params, MonopodParameters):
+        raise InvalidInputError(f"params must be MonopodParameters, got {describe(params)}")
+    if body_given and not isinstance(body, BodyParameters):
+        raise InvalidInputError(f"body must be BodyParameters, got {describe(body)}")
 
 
 def link_coms(params: MonopodParameters, trunk_distance: float) -> np.ndarray:
@@ -119,6 +129,7 @@ def link_coms(params: MonopodParameters, trunk_distance: float) -> np.ndarray:
 def trunk_com_distance(params: MonopodParameters, body: BodyParameters) -> float:
     """Distance from the hip up the trunk axis of the trunk's centre of mass that puts
     the whole-body centre of mass over the toe at the jumping posture (§3.1)."""
+    _check_objects(params, body, body_given=True)
     theta = np.asarray(params.jump_posture)
     lengths = params.lengths
     joints = joint_positions(theta, lengths)
@@ -166,6 +177,9 @@ def urdf(params: MonopodParameters, body: BodyParameters, *, planar_base: bool =
     z and a pitch joint (PyBullet has no planar joint); without it the trunk is the
     fixed base (the clamped set-up of the paper's Fig. 5).
     """
+    _check_objects(params, body, body_given=True)
+    if not isinstance(planar_base, (bool, np.bool_)):
+        raise InvalidInputError(f"planar_base must be true or false, got {describe(planar_base)}")
     l1, l2, l3, l4 = params.lengths
     w = body.link_width
     heel = heel_length(params)

@@ -279,6 +279,8 @@ def monopod_toml(params: MonopodParameters | None = None, body: BodyParameters |
     """The robot file of Takuma's monopod, generated from ``params`` (default: the paper's,
     :func:`repro.takuma.data.takuma_parameters`) and ``body`` (default :class:`~repro.takuma.robot.BodyParameters`)."""
     p = parameters_or_default(params)
+    if body is not None and not isinstance(body, BodyParameters):
+        raise InvalidInputError(f"body must be BodyParameters or None, got {describe(body)}")
     b = BodyParameters() if body is None else body
     names = ("trunk", "thigh", "shank", "foot")
     lines = [

@@ -71,7 +71,8 @@ def rms(a, b) -> float:
 
 def eq5_entry(params=None) -> Entry:
     """Takuma Eq. (5) follows from Takuma Eq. (4) at ξ = π/2: reproduced when sympy simplifies their
-    difference to zero."""
+    difference to zero (``params``, checked like every entry's, enters no step of it)."""
+    parameters_or_default(params)
     symbolic_ok = all(value == 0 for value in eq4_at_vertical_minus_eq5())
     return Entry(
         PAPER,

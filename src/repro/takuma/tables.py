@@ -16,7 +16,7 @@ from scipy.optimize import brentq, least_squares, minimize_scalar
 
 from repro.common.errors import InfeasibleDesignError, InvalidInputError, NoTangentError, ParallelLinesError
 from repro.common.memo import disk_cached
-from repro.common.validate import MAX_JOINT_ANGLE, MAX_SCALAR, as_array, as_bounded, as_points, as_posture
+from repro.common.validate import MAX_JOINT_ANGLE, MAX_SCALAR, as_array, as_bounded, as_count, as_points, as_posture, describe
 from repro.takuma.data import load, parameters_or_default
 from repro.takuma.design import Design, construct, wire_ends
 from repro.takuma.model import (
@@ -34,6 +34,7 @@ from repro.takuma.statics import (
     STATICS,
     Routing,
     ToeWrench,
+    check_statics,
     difference_matrix,
     eq4_rhs,
     forward_force,
@@ -56,6 +57,23 @@ TABLE_READING = "straight"
 #: Half a unit of the last printed digit: the printed pulley positions are in
 #: whole centimetres.
 POSITION_ROUNDING = 0.005
+
+
+#: The most random postures :func:`eq2_vs_wire_sample` draws, and the most positions of P1
+#: :func:`construction_gap_search` samples per routing.
+MAX_SAMPLE_POSTURES = 100_000
+MAX_GAP_SAMPLES = 10_000
+#: The columns of :func:`printed_routings` that :func:`construction_gap_search` reads, and
+#: those of Table 3 that :func:`xi_hypotheses` reads.
+ROUTING_COLUMNS = {"table", "row", "desired_fx_n", "desired_fy_n", "knee", "hip"}
+XI_COLUMNS = {"number", "desired_fx_n", "desired_fy_n", "xi_rad"}
+
+
+def _check_fx_sign(fx_sign) -> int:
+    """The sign (1 or −1) by which the printed desired Fx is multiplied."""
+    if isinstance(fx_sign, bool) or not isinstance(fx_sign, (int, np.integer)) or fx_sign not in (1, -1):
+        raise InvalidInputError(f"fx_sign must be 1 or -1, got {describe(fx_sign)}")
+    return int(fx_sign)
 
 
 def check_reading(reading: str) -> str:
@@ -340,8 +358,16 @@ def rounding_spread(params: MonopodParameters, knee_k, hip_k, statics: str) -> t
 
 def xi_hypotheses(frame: pd.DataFrame | None = None) -> pd.DataFrame:
     """Candidate formulas for Table 3's ξ column, each evaluated on the printed forces."""
-    frame = load("takuma2020_table3.csv") if frame is None else frame
+    if frame is None:
+        frame = load("takuma2020_table3.csv")
+    elif not (isinstance(frame, pd.DataFrame) and XI_COLUMNS <= set(frame.columns)):
+        raise InvalidInputError(f"frame must be a DataFrame with the columns {sorted(XI_COLUMNS)} of Table 3, "
+                                f"got {describe(frame)}")
     fx, fy = frame["desired_fx_n"].to_numpy(), frame["desired_fy_n"].to_numpy()
+    for name, values in (("desired_fx_n", fx), ("desired_fy_n", fy), ("xi_rad", frame["xi_rad"].to_numpy())):
+        as_array(values, (None,), f"frame column {name}", MAX_SCALAR)
+    if not np.all(fy != 0.0):
+        raise InvalidInputError("frame column desired_fy_n has a zero: atan(Fx/Fy) is undefined there")
     formulas = {
         "atan(Fx/Fy) (as printed)": np.arctan(fx / fy),
         "atan2(Fy, Fx)": np.arctan2(fy, fx),
@@ -392,6 +418,7 @@ def construction_gaps(params: MonopodParameters | None = None, statics: str = "p
     within √2 × 5 mm ≈ 7.1 mm of both.
     """
     params = parameters_or_default(params)
+    statics, fx_sign = check_statics(statics), _check_fx_sign(fx_sign)
     rows = []
     for _, row in printed_routings().iterrows():
         force = (fx_sign * row["desired_fx_n"], row["desired_fy_n"])
@@ -444,6 +471,11 @@ def construction_gap_search(
     ``routings`` (default :func:`printed_routings`) has its columns.
     """
     params = parameters_or_default(params)
+    statics, fx_sign = check_statics(statics), _check_fx_sign(fx_sign)
+    samples = as_count(samples, "samples", 2, MAX_GAP_SAMPLES)
+    if routings is not None and not (isinstance(routings, pd.DataFrame) and ROUTING_COLUMNS <= set(routings.columns)):
+        raise InvalidInputError(f"routings must be a DataFrame with the columns {sorted(ROUTING_COLUMNS)} of "
+                                f"printed_routings(), got {describe(routings)}")
     half = POSITION_ROUNDING * 1e3
     rows = []
     for _, row in (printed_routings() if routings is None else routings).iterrows():
@@ -549,6 +581,8 @@ def eq2_vs_wire_sample(params: MonopodParameters | None = None, count: int = 200
     """
 
     params = parameters_or_default(params)
+    count = as_count(count, "count", 1, MAX_SAMPLE_POSTURES)
+    seed = as_count(seed, "seed", 0, 2**63 - 1)
     jump = printed_routings().iloc[1]
     routing = Routing.from_sigma0(routing_points(params, jump["knee"], jump["hip"]), params.jump_posture, params.lengths)
     rng = np.random.default_rng(seed)

@@ -1,0 +1,393 @@
+"""Every public function and class of ``repro`` is covered by the boundary fuzzing, so
+that the next new module cannot skip it.
+
+The walk: every module of the package (``pkgutil.walk_packages``, ``repro.__main__``
+left out) and in it every function and class that the module itself defines under a
+name without a leading underscore.  Each must be
+
+* fuzzed by a registry: a key of ``PUBLIC`` in tests/test_robustness.py (fuzzed by
+  ``test_every_public_function_checks_its_inputs``) or in
+  tests/test_robustness_fingers.py (``test_every_public_function_refuses_bad_input_before_simulating``),
+  its short key resolved to the full name through :data:`REGISTRY_MODULES`;
+* or fed bad input by another test, named in :data:`FUZZED_ELSEWHERE`;
+* or without a boundary a user's value crosses, with the reason in :data:`NO_BOUNDARY`.
+
+The lists are checked too: a named test must exist, and an entry must name something
+that still exists and that no registry already covers.
+"""
+
+import ast
+import importlib
+import inspect
+import pkgutil
+from functools import cache
+from pathlib import Path
+
+import repro
+from tests import test_robustness, test_robustness_fingers
+
+REPOSITORY = Path(__file__).resolve().parents[1]
+
+#: The module that each short prefix of the registries' keys names: a key is
+#: ``prefix.name`` (or ``prefix.Class.method``), the prefix the part before the name.
+#: No prefix is the start of another followed by a dot, so each key has one reading.
+REGISTRY_MODULES = {
+    "atlas": "repro.ozawa.atlas",
+    "bridge": "repro.bridge",
+    "chain": "repro.takuma.chain",
+    "datafiles": "repro.common.datafiles",
+    "design": "repro.takuma.design",
+    "display": "repro.common.display",
+    "experiments": "repro.takuma.experiments",
+    "finger_experiments": "repro.ozawa.finger_experiments",
+    "finger_simulation": "repro.ozawa.finger_simulation",
+    "finger_studies": "repro.ozawa.finger_studies",
+    "fingers": "repro.ozawa.fingers",
+    "geometry": "repro.common.geometry",
+    "mechanism": "repro.ozawa.mechanism",
+    "model": "repro.takuma.model",
+    "ozawa.data": "repro.ozawa.data",
+    "ozawa.design": "repro.ozawa.design",
+    "ozawa.figures": "repro.ozawa.figures",
+    "ozawa.status": "repro.ozawa.status",
+    "ozawa.tables": "repro.ozawa.tables",
+    "pins": "repro.ozawa.pins",
+    "plotting": "repro.common.plotting",
+    "robot": "repro.takuma.robot",
+    "robotfile": "repro.takuma.robotfile",
+    "routing": "repro.ozawa.routing",
+    "setups": "repro.takuma.setups",
+    "simulation": "repro.takuma.simulation",
+    "statics": "repro.takuma.statics",
+    "status": "repro.status",
+    "sweep": "repro.common.sweep",
+    "tables": "repro.takuma.tables",
+    "takuma.data": "repro.takuma.data",
+    "takuma.figures": "repro.takuma.figures",
+    "takuma.status": "repro.takuma.status",
+    "validate": "repro.common.validate",
+}
+
+#: Keys that name a method (fuzzed through a bound method of a fixture object):
+#: the full name of the method, which the walk of module names does not list.
+REGISTRY_METHODS = {
+    "chain.carry": "repro.takuma.chain.Chain.carry",
+    "chain.k_to_sigma0": "repro.takuma.chain.Chain.k_to_sigma0",
+    "chain.points_to_k": "repro.takuma.chain.Chain.points_to_k",
+    "chain.to_k_reference": "repro.takuma.chain.Chain.to_k_reference",
+    "finger_simulation.FingerWorld.run": "repro.ozawa.finger_simulation.FingerWorld.run",
+    "fingers.active_tensions": "repro.ozawa.fingers.Finger.active_tensions",
+    "fingers.command_for": "repro.ozawa.fingers.Finger.command_for",
+    "fingers.hold": "repro.ozawa.fingers.Finger.hold",
+}
+
+_ROBUSTNESS = "tests/test_robustness.py::"
+_DATA = "tests/test_robustness_data.py::"
+_FINGERS = "tests/test_robustness_fingers.py::"
+_METRICS = "tests/test_robustness_metrics.py::"
+_SWEEP = "tests/common/test_sweep.py::"
+_DATAFILES = "tests/common/test_datafiles.py::"
+_MEMO = "tests/common/test_memo.py::"
+_FINGER_MUJOCO = "tests/ozawa/test_finger_mujoco.py::"
+_ROUTING = "tests/ozawa/test_routing.py::"
+_CHAIN = "tests/takuma/test_chain.py::"
+_EXPERIMENTS = "tests/takuma/test_experiments.py::"
+_MUJOCO_MONOPOD = "tests/takuma/test_mujoco_monopod.py::"
+_ROBOTFILE = "tests/takuma/test_robotfile.py::"
+_SIMULATION = "tests/takuma/test_simulation.py::"
+_STATUS = "tests/test_status.py::"
+_CLI_FUZZ = "tests/test_robustness_cli.py::test_every_command_line_keeps_the_promise"
+_CORRUPTED_FILES = _DATA + "test_a_corrupted_file_loads_correctly_or_is_refused_naming_it"
+_WRONG_OBJECTS = _MUJOCO_MONOPOD + "test_an_object_argument_of_the_wrong_type_is_refused_naming_it_in_either_engine"
+
+#: Fed bad input by a test of its own (not a registry): full name → "file::test".
+FUZZED_ELSEWHERE = {
+    "repro.cli.main": _CLI_FUZZ,
+    # The argparse types of the options (they raise argparse's error, which main turns
+    # into its one line): every option gets junk, numbers in every notation and "--".
+    "repro.cli.TENSION": _CLI_FUZZ,
+    "repro.cli.FORCE": _CLI_FUZZ,
+    "repro.cli.POSITION": _CLI_FUZZ,
+    "repro.cli.DISTANCE": _CLI_FUZZ,
+    "repro.cli.ANGLE": _CLI_FUZZ,
+    "repro.common.cachefile.read_entry": _SWEEP + "test_a_damaged_entry_is_reported_once_and_recomputed",
+    "repro.common.datafiles.strict_json": _DATA + "test_a_matrix_cell_is_read_exactly_when_it_is_a_matrix_in_range",
+    "repro.common.datafiles.json_cell": _DATA + "test_a_matrix_cell_is_read_exactly_when_it_is_a_matrix_in_range",
+    "repro.common.datafiles.read_regular_file": _DATAFILES + "test_only_a_regular_file_of_bounded_size_is_read",
+    "repro.common.datafiles.read_table": _CORRUPTED_FILES,
+    "repro.common.datafiles.read_known": _CORRUPTED_FILES,
+    "repro.common.geometry.tangent_directions": _ROBUSTNESS + "test_tangent_directions",
+    "repro.common.memo.disk_cached": _MEMO + "test_a_failing_study_stores_nothing_and_a_wrong_call_gets_its_own_error",
+    "repro.common.plotting.save": _ROBUSTNESS + "test_the_reported_library_failures_raise_invalid_input_naming_the_argument",
+    "repro.common.plotting.save_gif": _ROBUSTNESS + "test_the_reported_library_failures_raise_invalid_input_naming_the_argument",
+    "repro.common.status.Entry": _STATUS + "test_an_entry_refuses_a_status_that_is_not_one_of_the_six",
+    "repro.common.sweep.run": _SWEEP + "test_bad_run_options_are_named",
+    "repro.common.validate.describe": _ROBUSTNESS + "test_describe_is_safe_whatever_the_repr_raises",
+    "repro.ozawa.data.read": _CORRUPTED_FILES,
+    "repro.ozawa.data.ozawa_printed_tables": _CORRUPTED_FILES,
+    "repro.ozawa.data.ozawa_printed_examples": _CORRUPTED_FILES,
+    "repro.ozawa.data.ozawa_finger_radii": _CORRUPTED_FILES,
+    "repro.ozawa.data.ozawa_printed_fingers": _CORRUPTED_FILES,
+    "repro.ozawa.finger_mujoco.mjcf": _FINGER_MUJOCO + "test_bad_input_is_refused",
+    "repro.ozawa.finger_mujoco.MujocoFinger": _FINGERS + "test_the_mujoco_finger_runs_every_command_it_accepts_to_a_finite_state",
+    "repro.ozawa.finger_mujoco.bend": _FINGERS + "test_the_mujoco_finger_refuses_a_bad_command_before_stepping",
+    "repro.ozawa.pins.pin_crossing": _ROBUSTNESS + "test_pin_crossing",
+    "repro.ozawa.routing.plot_routing": _ROUTING + "test_schematic_bad_input",
+    "repro.takuma.chain.Chain": _CHAIN + "test_chain_input_is_checked",
+    "repro.takuma.data.read": _ROBUSTNESS + "test_corrupted_data_file",
+    "repro.takuma.data.takuma_parameters": _CORRUPTED_FILES,
+    "repro.takuma.design.construct": _ROBUSTNESS + "test_construct",
+    "repro.takuma.experiments.jump_task": _EXPERIMENTS + "test_jump_task_runs_or_refuses_any_entry",
+    "repro.takuma.experiments.timestep_convergence": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",
+    "repro.takuma.experiments.robustness": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",
+    "repro.takuma.experiments.robustness_summary": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",
+    "repro.takuma.experiments.vertical_counts": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",
+    "repro.takuma.model.check_tension": _FINGERS + "test_check_tension_accepts_exactly_its_interval",
+    "repro.takuma.mujoco_monopod.mjcf": _WRONG_OBJECTS,
+    "repro.takuma.mujoco_monopod.MujocoMonopod": _WRONG_OBJECTS,
+    "repro.takuma.mujoco_monopod.simulate_jump": _WRONG_OBJECTS,
+    "repro.takuma.mujoco_monopod.plate_runs": _WRONG_OBJECTS,
+    "repro.takuma.mujoco_monopod.force_plate": _WRONG_OBJECTS,
+    "repro.takuma.mujoco_monopod.simulate_jump_with": _MUJOCO_MONOPOD + "test_either_engine_gives_the_same_keys",
+    "repro.takuma.robotfile.load_robot": _DATA + "test_a_robot_file_with_any_value_for_a_number_loads_or_is_refused_naming_it",
+    "repro.takuma.robotfile.robot_from_dict": _ROBOTFILE
+    + "test_a_parsed_robot_with_values_beyond_a_float_is_refused_naming_the_key",
+    "repro.takuma.robotfile.write_monopod_file": _ROBOTFILE + "test_a_path_that_cannot_be_written_is_refused_naming_the_argument",
+    "repro.takuma.simulation.Settings": _SIMULATION + "test_settings_fields_are_bounded",
+    "repro.takuma.simulation.wire_tension": _SIMULATION + "test_wire_tension_refuses_what_is_not_a_state",
+    "repro.takuma.simulation.pulley_forces": _SIMULATION + "test_pulley_forces_refuse_bad_points_and_tension",
+    "repro.takuma.simulation.Monopod": _WRONG_OBJECTS,
+    "repro.takuma.simulation.simulate_jump": _WRONG_OBJECTS,
+    "repro.takuma.simulation.plate_runs": _WRONG_OBJECTS,
+    "repro.takuma.simulation.force_plate": _WRONG_OBJECTS,
+    "repro.takuma.simulation.force_trace": _SIMULATION + "test_run_and_plate_arguments",
+    "repro.takuma.simulation.JumpMetrics": _METRICS + "test_metrics_are_either_consistent_or_refused",
+    "repro.takuma.simulation.metrics": _METRICS + "test_a_malformed_trajectory_is_refused",
+    "repro.takuma.statics.forward_force": _ROBUSTNESS + "test_forward_force",
+    "repro.takuma.statics.required_moment_arms": _ROBUSTNESS + "test_required_moment_arms",
+    "repro.takuma.tables.printed_force": _ROBUSTNESS + "test_printed_force",
+}
+
+_EXCEPTION = "an exception class: the library raises it, no user value is passed to it"
+_NO_ARGUMENTS = "takes no arguments"
+_RECORD = "a frozen record of results (no checks, no computation on its fields)"
+
+#: No boundary that a user's value crosses: full name → why (specific, and true of the code).
+NO_BOUNDARY = {
+    # ---------------------------------------------------------------- exceptions
+    "repro.common.cachefile.DamagedEntry": _EXCEPTION,
+    "repro.common.errors.ReproError": _EXCEPTION,
+    "repro.common.errors.InvalidInputError": _EXCEPTION,
+    "repro.common.errors.NoTangentError": _EXCEPTION,
+    "repro.common.errors.ParallelLinesError": _EXCEPTION,
+    "repro.common.errors.SingularConfigurationError": _EXCEPTION,
+    "repro.common.errors.InfeasibleDesignError": _EXCEPTION,
+    "repro.common.errors.PulleyOffLinkError": _EXCEPTION,
+    "repro.common.errors.DataFileError": _EXCEPTION,
+    "repro.takuma.chain.WireThroughLinkError": _EXCEPTION,
+    "repro.takuma.chain.SlackWireError": _EXCEPTION,
+    "repro.takuma.chain.NoRoutingError": _EXCEPTION,
+    # ---------------------------------------------------------------- no arguments
+    "repro.cli.build_parser": _NO_ARGUMENTS,
+    "repro.common.memo.disabled": _NO_ARGUMENTS + " (reads REPRO_NO_CACHE: every text is a valid answer, True unless '' or '0')",
+    "repro.ozawa.figures.figure_decision_tree": _NO_ARGUMENTS,
+    "repro.ozawa.finger_studies.printed_comparison": _NO_ARGUMENTS,
+    "repro.ozawa.finger_studies.index_bias_basis": _NO_ARGUMENTS,
+    "repro.ozawa.finger_studies.routing_notes": _NO_ARGUMENTS,
+    "repro.ozawa.fingers.index_matrices": _NO_ARGUMENTS,
+    "repro.ozawa.fingers.uf_alone": _NO_ARGUMENTS,
+    "repro.ozawa.status.atlas_entry": _NO_ARGUMENTS,
+    "repro.ozawa.status.finger_entry": _NO_ARGUMENTS,
+    "repro.ozawa.status.finger_behaviour_entry": _NO_ARGUMENTS,
+    "repro.ozawa.status.finger_simulation_entry": _NO_ARGUMENTS,
+    "repro.ozawa.status.table5_entry": _NO_ARGUMENTS,
+    "repro.ozawa.status.ozawa_entries": _NO_ARGUMENTS,
+    "repro.ozawa.tables.statement_checks": _NO_ARGUMENTS,
+    "repro.ozawa.tables.reconstructed_matrices": _NO_ARGUMENTS,
+    "repro.ozawa.tables.statements_with_reconstructions": _NO_ARGUMENTS,
+    "repro.ozawa.tables.reconstruction_rows": _NO_ARGUMENTS,
+    "repro.ozawa.tables.reconstruction_csv": _NO_ARGUMENTS,
+    "repro.status.bridge_entry": _NO_ARGUMENTS,
+    "repro.status.status_table": _NO_ARGUMENTS,
+    "repro.takuma.statics.difference_matrix": _NO_ARGUMENTS,
+    "repro.takuma.symbolic.eq4_at_vertical_minus_eq5": _NO_ARGUMENTS,
+    "repro.takuma.symbolic.wire_minus_eq2_structure": _NO_ARGUMENTS,
+    "repro.takuma.tables.printed_routings": _NO_ARGUMENTS,
+    # ---------------------------------------------------------------- records of results
+    "repro.common.display.Table": _RECORD + ": the HTML and text that table and split_table made",
+    "repro.common.display.Matrix": _RECORD + ": the LaTeX that matrices made",
+    "repro.ozawa.finger_mujoco.Run": _RECORD + ": the lists MujocoFinger.run appends to",
+    "repro.ozawa.finger_simulation.Run": _RECORD + ": the lists FingerWorld.run appends to (run checks that it is given a Run)",
+    "repro.ozawa.routing.TendonRouting": _RECORD + ": one tendon of what route computes",
+    "repro.ozawa.routing.Routing": _RECORD + ": what route computes from its checked Jacobian",
+    "repro.ozawa.tables.Candidate": _RECORD + ": a reading of a printed row, built by check_row and reconstruct",
+    "repro.ozawa.tables.RowCheck": _RECORD + ": what check_row found",
+    "repro.ozawa.tables.Reconstruction": _RECORD + ": what reconstruct found",
+    "repro.takuma.chain.ChainWrench": _RECORD + ": what chain.forward_force computes",
+    "repro.takuma.chain.ChainDesign": _RECORD + ": what chain.design computes",
+    "repro.takuma.design.Design": _RECORD + ": what construct computes",
+    "repro.takuma.robotfile.Robot": _RECORD + ": what robot_from_dict builds from a checked file",
+    "repro.takuma.setups.Reading": _RECORD + ": what rig_reading reads",
+    "repro.takuma.statics.ToeWrench": _RECORD + ": what forward_force computes",
+    "repro.takuma.tables.Hypothesis": _RECORD + ": one fit of table1_hypotheses",
+    "repro.takuma.simulation.Trajectory": _RECORD + ": the lists a run appends to (metrics checks one before reading it)",
+    # ---------------------------------------------------------------- helpers called only with checked values
+    "repro.common.bullet.load_urdf": "called only by FingerWorld (repro.ozawa.finger_simulation) and Monopod "
+    "(repro.takuma.simulation) with the URDF text that urdf() of each module generates",
+    "repro.common.bullet.configure": "called only by FingerWorld and Monopod with the time step, solver iterations "
+    "and gravity of their Settings, which check them on construction",
+    "repro.common.bullet.free_link": "called only by FingerWorld and Monopod with a body and link they loaded and the "
+    "friction of a checked Body (or 1.0)",
+    "repro.common.bullet.World": "a base class without constructor arguments; FingerWorld and Monopod check theirs",
+    "repro.common.cachefile.write_entry": "called only by memo.disk_cached and sweep.run, with a path in their cache "
+    "folder named by the SHA-256 key they computed and the bytes of a result (sweep.run checks cache_dir first)",
+    "repro.common.datafiles.Numbers": "a schema declaration, built only in the SCHEMAS of repro.takuma.data and "
+    "repro.ozawa.data at import; no user value reaches it",
+    "repro.common.datafiles.Column": "a schema declaration, built only in the SCHEMAS of repro.takuma.data and "
+    "repro.ozawa.data at import; no user value reaches it",
+    "repro.common.memo.entry_key": "called only by disk_cached's wrapper with a study's bound arguments; one without "
+    "a canonical text raises _Unkeyable, which the wrapper catches (the study then runs uncached)",
+    "repro.common.plotting.subplots": "forwards its arguments to matplotlib's Figure and Figure.subplots: the layouts "
+    "that the figure functions and the book's cells write, not user data",
+    "repro.common.plotting.displayed_scale": "takes a Figure made by the library's figure functions (the book's "
+    "readability check, tests/test_figures.py)",
+    "repro.common.plotting.small_texts": "takes a Figure made by the library's figure functions (the book's "
+    "readability check, tests/test_figures.py)",
+    "repro.common.plotting.gif_frame": "takes a Figure that jump_gif or grasp_gif has just drawn",
+    "repro.common.sweep.fingerprinted_files": "its folders default to the package's and data/; code_fingerprint "
+    "calls it with those, the tests with temporary copies",
+    "repro.common.sweep.source_fingerprint": "its folders default to the package's and data/; code_fingerprint "
+    "calls it with those, the tests with temporary copies",
+    "repro.figures.computed_figures": "called only by the command line's figures command, with the folder that "
+    "cli._output_folder checked and created (tests/test_cli.py::test_figures_refuses_an_unusable_out_before_any_work)",
+    "repro.ozawa.figures.figure_atlas": "plotting function whose only input is the rows of repro.ozawa.atlas.atlas",
+    "repro.ozawa.figures.coincident_groups": "called only by figure_gripper_tensions and figure_finger_grasp with the "
+    "tension curves of tensions_over_bend and of simulated Runs",
+    "repro.ozawa.figures.figure_gripper_tensions": "plotting function whose only input is the rows of "
+    "repro.ozawa.finger_studies.tensions_over_bend (checked there)",
+    "repro.ozawa.figures.figure_index_fingertip": "plotting function whose only input is the rows of "
+    "repro.ozawa.finger_experiments.index_fingertip (checked there)",
+    "repro.ozawa.routing.routing_legend_handles": "legend entries; its one argument is a flag, read for its truth only",
+    "repro.ozawa.status.audit_entry": "its frame, when given, is repro.ozawa.tables.audit()'s, as ozawa_entries passes it",
+    "repro.ozawa.status.classification_entry": "its frame, when given, is repro.ozawa.tables.audit()'s, as "
+    "ozawa_entries passes it",
+    "repro.ozawa.status.statement_entries": "its frame, when given, is repro.ozawa.tables.statement_checks()'s, as "
+    "ozawa_entries passes it",
+    "repro.ozawa.tables.problems": "takes a Candidate and a row of ozawa_printed_tables() (checked on load); called by "
+    "check_row, reconstruct and regenerated_tables",
+    "repro.ozawa.tables.check_row": "takes a row of ozawa_printed_tables() (checked on load); called by audit",
+    "repro.ozawa.tables.text_constraints": "takes a label and the frame of ozawa_printed_tables() (checked on load); "
+    "called by reconstruct",
+    "repro.status.status_counts": "takes status_table()'s frame, built from the library's Entry records",
+    "repro.status.findings_html": "takes status_table()'s frame (the default), built from the library's Entry records",
+    "repro.status.status_html": "takes status_table()'s frame (the default), built from the library's Entry records",
+    "repro.takuma.chain.default_free": "takes the private _Setup that chain.design builds from its checked arguments; "
+    "called only by design",
+    "repro.takuma.chain.check_feasible": "takes a ChainDesign; called by chain.design on the design it just made",
+    "repro.takuma.chain.draw_design": "plotting function whose only inputs are an axis and a ChainDesign of chain.design",
+    "repro.takuma.design.default_p1_distance": "takes the private _Setup that construct builds from its checked "
+    "arguments; called only by construct",
+    "repro.takuma.figures.draw_design": "plotting function whose only inputs are an axis, a Design of construct and "
+    "the MonopodParameters it was made with",
+    "repro.takuma.simulation.run_plate": "called only by plate_runs of repro.takuma.simulation and of "
+    "repro.takuma.mujoco_monopod, with their world class and arguments",
+    "repro.takuma.simulation.plate_reading": "called only by force_plate of both engines, with the two runs of "
+    "plate_runs and their Settings",
+    "repro.takuma.status.rms": "called only by the entries of this module on arrays the library computed",
+}
+
+
+def public_names() -> dict[str, object]:
+    """Full name → object of every public function and class of the package."""
+    found = {}
+    for info in pkgutil.walk_packages(repro.__path__, "repro."):
+        if info.name == "repro.__main__":
+            continue
+        module = importlib.import_module(info.name)
+        for name, value in vars(module).items():
+            if name.startswith("_") or not (inspect.isfunction(value) or inspect.isclass(value)):
+                continue
+            if getattr(value, "__module__", None) == module.__name__:
+                found[f"{module.__name__}.{name}"] = value
+    return found
+
+
+def resolve(key: str) -> str:
+    """The full name of a registry key."""
+    if key in REGISTRY_METHODS:
+        return REGISTRY_METHODS[key]
+    prefixes = [prefix for prefix in REGISTRY_MODULES if key.startswith(prefix + ".")]
+    assert len(prefixes) == 1, f"registry key {key!r} has {len(prefixes)} readings in REGISTRY_MODULES: {prefixes}"
+    return REGISTRY_MODULES[prefixes[0]] + key[len(prefixes[0]) :]
+
+
+def registry_keys() -> list[str]:
+    return [*test_robustness.PUBLIC, *test_robustness_fingers.PUBLIC]
+
+
+def lookup(full: str):
+    """The object a full name names (a module attribute or a class's method), or None."""
+    parts = full.split(".")
+    for split in range(len(parts) - 1, 0, -1):
+        try:
+            value = importlib.import_module(".".join(parts[:split]))
+        except ImportError:
+            continue
+        for part in parts[split:]:
+            value = getattr(value, part, None)
+        return value
+    return None
+
+
+@cache
+def collectable_tests(path: str) -> frozenset[str]:
+    """The test functions pytest collects from ``path`` (module level, and in ``Test`` classes)."""
+    tree = ast.parse((REPOSITORY / path).read_text())
+    names = set()
+    for node in tree.body:
+        if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)) and node.name.startswith("test"):
+            names.add(node.name)
+        elif isinstance(node, ast.ClassDef) and node.name.startswith("Test"):
+            names |= {f"{node.name}::{n.name}" for n in node.body if isinstance(n, ast.FunctionDef) and n.name.startswith("test")}
+    return frozenset(names)
+
+
+def test_every_public_function_is_covered_by_the_boundary_fuzzing():
+    covered = {resolve(key) for key in registry_keys()} | set(FUZZED_ELSEWHERE) | set(NO_BOUNDARY)
+    missing = sorted(set(public_names()) - covered)
+    assert not missing, (
+        f"{len(missing)} public functions or classes are neither fuzzed nor exempt: add each to PUBLIC in "
+        "tests/test_robustness.py (or tests/test_robustness_fingers.py), name the test that feeds it bad input in "
+        "FUZZED_ELSEWHERE, or say in NO_BOUNDARY why it has no boundary:\n  " + "\n  ".join(missing)
+    )
+
+
+def test_every_registry_key_names_a_function_that_exists():
+    assert set(REGISTRY_METHODS) <= set(registry_keys()), sorted(set(REGISTRY_METHODS) - set(registry_keys()))
+    names = public_names()
+    wrong = [f"{key} → {resolve(key)}" for key in registry_keys()
+             if (resolve(key) not in names if key not in REGISTRY_METHODS else lookup(resolve(key)) is None)]  # fmt: skip
+    assert not wrong, "registry keys that name nothing in the package:\n  " + "\n  ".join(wrong)
+
+
+def test_the_lists_name_only_what_exists_and_no_registry_covers():
+    names = public_names()
+    registered = {resolve(key) for key in registry_keys()}
+    for listing in (FUZZED_ELSEWHERE, NO_BOUNDARY):
+        gone = sorted(set(listing) - set(names))
+        assert not gone, "listed but no longer in the package:\n  " + "\n  ".join(gone)
+        twice = sorted(set(listing) & registered)
+        assert not twice, "listed but already a registry key:\n  " + "\n  ".join(twice)
+    both = sorted(set(FUZZED_ELSEWHERE) & set(NO_BOUNDARY))
+    assert not both, f"both fuzzed elsewhere and without a boundary: {both}"
+    empty = sorted(name for name, reason in NO_BOUNDARY.items() if len(reason.strip()) < 15)
+    assert not empty, f"no specific reason given: {empty}"
+
+
+def test_every_test_named_in_fuzzed_elsewhere_exists():
+    wrong = []
+    for name, where in FUZZED_ELSEWHERE.items():
+        path, _, test = where.partition("::")
+        if not (REPOSITORY / path).is_file() or test not in collectable_tests(path):
+            wrong.append(f"{name}: {where}")
+    assert not wrong, "tests that do not exist:\n  " + "\n  ".join(wrong)
