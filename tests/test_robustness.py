@@ -367,6 +367,9 @@ PUBLIC = {
     "atlas.brute_force": (ozawa_atlas.brute_force, [integer(-1, 5), integer(-1, 12)]),
 }  # fmt: skip
 
+#: The registry before the walk of every public name added to it (below).
+_BEFORE_THE_WALK = set(PUBLIC)
+
 # ---------------------------------------------------------------- added with the walk of every public name
 # (tests/test_robustness_coverage.py): the helpers every check goes through, the display and table
 # helpers of the book, the studies' and figures' own arguments.
@@ -641,8 +644,14 @@ PUBLIC.update({
                                            st.one_of(st.just(0.01), refused_length)]),
 })  # fmt: skip
 
-#: Fewer examples for the functions whose every call takes milliseconds (a drawing, a construction).
-BUDGET = {"routing.draw_routing": 30, "tables.design_near_printed": 40, "tables.eq2_vs_wire_sample": 60}
+#: The entries the walk added take fewer examples each (there are as many of them as before, and
+#: most are thin checks): the suite stays fast.
+WALK_EXAMPLES = 30
+WALKED = set(PUBLIC) - _BEFORE_THE_WALK
+#: Fewer still for the functions whose every call takes milliseconds (a drawing, a construction).
+BUDGET = {**{name: WALK_EXAMPLES for name in WALKED}, "routing.draw_routing": 20, "tables.design_near_printed": 20,
+          **{f"takuma.figures.{name}": 10 for name in ("figure_p1_family", "figure_monopod", "figure_construction",
+                                                        "figure_predicted_measured")}}  # fmt: skip
 
 #: Functions whose valid inputs are expensive: only sizes this small are let through here.
 CHEAP = {

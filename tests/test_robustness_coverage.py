@@ -129,7 +129,7 @@ FUZZED_ELSEWHERE = {
     "repro.ozawa.data.ozawa_finger_radii": _CORRUPTED_FILES,
     "repro.ozawa.data.ozawa_printed_fingers": _CORRUPTED_FILES,
     "repro.ozawa.finger_mujoco.mjcf": _FINGER_MUJOCO + "test_bad_input_is_refused",
-    "repro.ozawa.finger_mujoco.MujocoFinger": _FINGERS + "test_the_mujoco_finger_runs_every_command_it_accepts_to_a_finite_state",
+    "repro.ozawa.finger_mujoco.MujocoFinger": _FINGER_MUJOCO + "test_bad_input_is_refused",
     "repro.ozawa.finger_mujoco.bend": _FINGERS + "test_the_mujoco_finger_refuses_a_bad_command_before_stepping",
     "repro.ozawa.pins.pin_crossing": _ROBUSTNESS + "test_pin_crossing",
     "repro.ozawa.routing.plot_routing": _ROUTING + "test_schematic_bad_input",
@@ -170,7 +170,7 @@ FUZZED_ELSEWHERE = {
 
 _EXCEPTION = "an exception class: the library raises it, no user value is passed to it"
 _NO_ARGUMENTS = "takes no arguments"
-_RECORD = "a frozen record of results (no checks, no computation on its fields)"
+_RECORD = "a record of results: a dataclass without checks of its own, filled by the library with what it computed"
 
 #: No boundary that a user's value crosses: full name → why (specific, and true of the code).
 NO_BOUNDARY = {
@@ -254,10 +254,10 @@ NO_BOUNDARY = {
     "repro.common.plotting.small_texts": "takes a Figure made by the library's figure functions (the book's "
     "readability check, tests/test_figures.py)",
     "repro.common.plotting.gif_frame": "takes a Figure that jump_gif or grasp_gif has just drawn",
-    "repro.common.sweep.fingerprinted_files": "its folders default to the package's and data/; code_fingerprint "
-    "calls it with those, the tests with temporary copies",
+    "repro.common.sweep.fingerprinted_files": "its folders default to the package's and data/; source_fingerprint "
+    "passes it its own folders, the defaults when code_fingerprint calls it, temporary copies in tests/common/test_sweep.py",
     "repro.common.sweep.source_fingerprint": "its folders default to the package's and data/; code_fingerprint "
-    "calls it with those, the tests with temporary copies",
+    "calls it with those, tests/common/test_sweep.py with temporary copies",
     "repro.figures.computed_figures": "called only by the command line's figures command, with the folder that "
     "cli._output_folder checked and created (tests/test_cli.py::test_figures_refuses_an_unusable_out_before_any_work)",
     "repro.ozawa.figures.figure_atlas": "plotting function whose only input is the rows of repro.ozawa.atlas.atlas",

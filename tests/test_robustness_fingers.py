@@ -42,6 +42,8 @@ INDEX = fingers.index_finger()
 POINTS = tables.routing_points(PARAMS, (-0.01, 0.09), (-0.03, 0.23))
 EXAMPLES = 120
 FAST = settings(max_examples=EXAMPLES, deadline=None, suppress_health_check=list(HealthCheck))
+#: For the checks and studies added with the walk of every public name (tests/test_robustness_coverage.py).
+WALK = settings(max_examples=30, deadline=None, suppress_health_check=list(HealthCheck))
 #: For the quasi-static studies that solve a few hundred equilibria per call.
 SLOW = settings(max_examples=25, deadline=None, suppress_health_check=list(HealthCheck))
 
@@ -226,25 +228,25 @@ PUBLIC = {
     "setups.knee_variations": (lambda v: setups.knee_variations(PARAMS, v), [KNEE_MAPPING], FAST),
     "setups.knee_sweep": (lambda g: setups.knee_sweep(PARAMS, g), [KNEE_MAPPING], FAST),
     # ---------------------------------------------------------- finger_studies' checks, which every study's arguments go through
-    "finger_studies.check_finger": (studies.check_finger, [fingers_and_junk(GRIPPER, INDEX)], FAST),
-    "finger_studies.check_angle_deg": (lambda v: studies.check_angle_deg(v, "alpha_deg"), [near(30.0, 1e4)], FAST),
+    "finger_studies.check_finger": (studies.check_finger, [fingers_and_junk(GRIPPER, INDEX)], WALK),
+    "finger_studies.check_angle_deg": (lambda v: studies.check_angle_deg(v, "alpha_deg"), [near(30.0, 1e4)], WALK),
     "finger_studies.check_series": (lambda v, low: studies.check_series(v, "forces", 10.0, " N", low=low, most=5),
                                     [st.one_of(near([1.0, 2.0], 20), st.lists(st.floats(0, 10), max_size=7)),
-                                     st.one_of(st.none(), st.just(0.0))], FAST),
+                                     st.one_of(st.none(), st.just(0.0))], WALK),
     "finger_studies.check_angles_deg": (lambda v: studies.check_angles_deg(v, "angles_deg", most=5),
-                                        [st.one_of(near([0.0, 30.0], 1e4), st.lists(st.floats(0, 90), max_size=7))], FAST),
-    "finger_studies.check_min_tension": (studies.check_min_tension, [near(1.0, 1e4)], FAST),
-    "finger_studies.check_forces": (lambda v: studies.check_forces(v, most=5), [near([0.0, 1.0], 1e4)], FAST),
-    "finger_studies.check_pin_distances": (lambda v: studies.check_pin_distances(v, most=5), [near([0.005], 2.0)], FAST),
+                                        [st.one_of(near([0.0, 30.0], 1e4), st.lists(st.floats(0, 90), max_size=7))], WALK),
+    "finger_studies.check_min_tension": (studies.check_min_tension, [near(1.0, 1e4)], WALK),
+    "finger_studies.check_forces": (lambda v: studies.check_forces(v, most=5), [near([0.0, 1.0], 1e4)], WALK),
+    "finger_studies.check_pin_distances": (lambda v: studies.check_pin_distances(v, most=5), [near([0.005], 2.0)], WALK),
     # ---------------------------------------------------------- the monopod's studies (no PyBullet, no sweep)
     "experiments.outcome_map": (
         lambda pulley, step, w, n: takuma_experiments.outcome_map(None, pulley=pulley, step=step, half_width=w, count=n),
         [st.one_of(st.sampled_from(["knee", "hip"]), bad_scalar), near(0.005, 0.1), near(0.035, 0.5),
-         st.one_of(st.none(), integer(-1, 12))], FAST),
+         st.one_of(st.none(), integer(-1, 12))], WALK),
     "simulation.jump_metrics": (
         lambda p, points, b, s: takuma_simulation.jump_metrics(p, points, body=b, settings=s),
         [st.one_of(st.just(PARAMS), bad_scalar, st.just(PARAMS.as_dict())), near(POINTS, 0.1),
-         st.one_of(st.none(), st.just(BodyParameters()), bad_scalar), st.one_of(st.none(), bad_scalar)], FAST),
+         st.one_of(st.none(), st.just(BodyParameters()), bad_scalar), st.one_of(st.none(), bad_scalar)], WALK),
     "setups.knee_matches": (setups.knee_matches, [st.one_of(st.tuples(near([30.0, 40.0], 1e3)).map(safe_frame(match_frame)),
                                                             bad_scalar)], FAST),
 }  # fmt: skip
