@@ -10,7 +10,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from PIL import Image
 
-from repro.common.validate import as_finite, as_path
+from repro.common.validate import as_array, as_path
 
 
 def subplots(*args, **kwargs):
@@ -59,7 +59,8 @@ def small_texts(fig: Figure) -> list[tuple[str, float]]:
 def thousands(value: float) -> str:
     """An integer count with thousands separators: 12345678 → '12,345,678'."""
     if not isinstance(value, int) or isinstance(value, bool):
-        value = as_finite(value, "value")  # an int is exact at any size; anything else must be a finite number
+        # An int is exact at any size; anything else must be one finite number (a tick of a log axis may be large).
+        value = float(as_array(value, (), "value", float(np.finfo(float).max)))
     return f"{int(round(value)):,}"
 
 
