@@ -232,8 +232,9 @@ NO_BOUNDARY = {
     "repro.takuma.tables.Hypothesis": _RECORD + ": one fit of table1_hypotheses",
     "repro.takuma.simulation.Trajectory": _RECORD + ": the lists a run appends to (metrics checks one before reading it)",
     # ---------------------------------------------------------------- helpers called only with checked values
-    "repro.common.bullet.load_urdf": "called only by FingerWorld (repro.ozawa.finger_simulation) and Monopod "
-    "(repro.takuma.simulation) with the URDF text that urdf() of each module generates",
+    "repro.common.bullet.load_urdf": "called by FingerWorld (repro.ozawa.finger_simulation) and Monopod "
+    "(repro.takuma.simulation, and its subclass Rig of repro.takuma.setups) with the URDF text that the library "
+    "generates (urdf() of each module, setups.body_urdf); the book's engines chapter loads robot.urdf()'s text too",
     "repro.common.bullet.configure": "called only by FingerWorld and Monopod with the time step, solver iterations "
     "and gravity of their Settings, which check them on construction",
     "repro.common.bullet.free_link": "called only by FingerWorld and Monopod with a body and link they loaded and the "
@@ -284,11 +285,12 @@ NO_BOUNDARY = {
     "repro.takuma.chain.default_free": "takes the private _Setup that chain.design builds from its checked arguments; "
     "called only by design",
     "repro.takuma.chain.check_feasible": "takes a ChainDesign; called by chain.design on the design it just made",
-    "repro.takuma.chain.draw_design": "plotting function whose only inputs are an axis and a ChainDesign of chain.design",
+    "repro.takuma.chain.draw_design": "plotting function whose inputs are an axis and a ChainDesign of chain.design, "
+    "besides a labels flag (read for its truth) and a title that matplotlib writes as text",
     "repro.takuma.design.default_p1_distance": "takes the private _Setup that construct builds from its checked "
     "arguments; called only by construct",
-    "repro.takuma.figures.draw_design": "plotting function whose only inputs are an axis, a Design of construct and "
-    "the MonopodParameters it was made with",
+    "repro.takuma.figures.draw_design": "plotting function whose inputs are an axis, a Design of construct and the "
+    "MonopodParameters it was made with, besides a labels flag read for its truth",
     "repro.takuma.simulation.run_plate": "called only by plate_runs of repro.takuma.simulation and of "
     "repro.takuma.mujoco_monopod, with their world class and arguments",
     "repro.takuma.simulation.plate_reading": "called only by force_plate of both engines, with the two runs of "
