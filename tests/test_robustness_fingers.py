@@ -1,7 +1,9 @@
 """Bad and extreme inputs to the simulated studies: the fingers of Ozawa §VI
 (:mod:`repro.ozawa.finger_studies`, :mod:`repro.ozawa.finger_simulation`,
 :mod:`repro.ozawa.finger_experiments`) and the monopod's measurement set-ups
-(:mod:`repro.takuma.setups`), and the wire tension's lower bound.
+(:mod:`repro.takuma.setups`), with the checks of finger_studies, the monopod's outcome
+map and jump metrics (added by the walk of tests/test_robustness_coverage.py), and the
+wire tension's lower bound.
 
 Every public function gets a valid answer or the project's own error (a ReproError),
 never another exception or a NaN; and a bad input is refused *before* any simulation
@@ -134,7 +136,8 @@ def safe_frame(build):
     return make
 
 
-#: Every public function of the four modules: name → (function, argument strategies, settings).
+#: Every public function of the four modules (and those of other modules that start a simulation or a
+#: sweep): name → (function, argument strategies, settings).
 PUBLIC = {
     # ---------------------------------------------------------- finger_studies (quasi-static, run for real)
     "finger_studies.tensions_over_bend": (studies.tensions_over_bend,
