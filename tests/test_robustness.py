@@ -793,6 +793,8 @@ def test_describe_is_safe_whatever_the_repr_raises(value, shown):
     assert validate.describe(value) == shown
     with pytest.raises(InvalidInputError, match="tension must be"):
         validate.as_bounded(value, "tension", 0.0, 50.0)
+    with pytest.raises(InvalidInputError, match="tension must be"):
+        validate.as_finite(value, "tension")
 
 
 def test_the_mechanism_size_limits_are_enforced():

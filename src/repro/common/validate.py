@@ -189,7 +189,7 @@ def as_finite(value, name: str) -> float:
     try:
         number = float(value)
     except (TypeError, ValueError, OverflowError) as exc:
-        raise InvalidInputError(f"{name} must be a number, got {value!r}") from exc
+        raise InvalidInputError(f"{name} must be a number, got {describe(value)}") from exc
     return float(as_array(number, (), name, MAX_SCALAR))
 
 
