@@ -373,7 +373,7 @@ def _fitting(node, row, statements) -> list[Candidate]:
 def reconstruct(row, frame: pd.DataFrame | None = None, max_edits: int = 2) -> Reconstruction:
     """Breadth-first search for the fewest edits that make ``row`` consistent with its
     own listed properties and with the text (:func:`text_constraints`); ``max_edits`` is at most
-    :data:`MAX_EDITS` (the search grows about tenfold with each edit)."""
+    :data:`MAX_EDITS` (each edit makes the search several times longer: audit takes 0.2 s at 1, 1.3 s at 2)."""
     if not all(hasattr(row, name) for name in ("mechanism", "matrix", "bias_force")):
         raise InvalidInputError(f"row must be a row of ozawa_printed_tables(), got {describe(row)}")
     max_edits = as_count(max_edits, "max_edits", 0, MAX_EDITS)
