@@ -31,10 +31,9 @@ from repro.ozawa import design as ozawa_design
 from repro.ozawa import figures as ozawa_figures
 from repro.ozawa import finger_scene, finger_simulation, fingers, mechanism, pins, routing
 from repro.ozawa import tables as ozawa_tables
-from repro.takuma import chain, design, experiments, model, robot, robotfile, setups, statics, tables
+from repro.takuma import chain, design, experiments, model, robot, robotfile, scene, setups, statics, tables
 from repro.takuma import data as takuma_data
 from repro.takuma import figures as takuma_figures
-from repro.takuma import simulation as takuma_simulation
 from repro.takuma import status as takuma_status
 from repro.takuma.data import takuma_parameters
 from repro.takuma.robot import BodyParameters
@@ -591,7 +590,7 @@ PUBLIC.update({
 #: A run and a jump as the figures take them (their drawing is tested in tests/test_figures.py).
 FINGER_RUN = finger_simulation.Run()
 GRASP_RUNS = {"b": FINGER_RUN}
-JUMP_RUN = takuma_simulation.Trajectory(time=[0.0, 0.001], com_velocity=[(0.0, 0.0), (0.0, 0.1)], frame_times=[0.0])
+JUMP_RUN = scene.Trajectory(time=[0.0, 0.001], com_velocity=[(0.0, 0.0), (0.0, 0.1)], frame_times=[0.0])
 #: Values that each argument of a figure refuses, beside its one valid value (refused_or_default).
 refused_runs = st.sampled_from([None, {}, "runs", {"b": 1.0}, [FINGER_RUN]])
 refused_trajectory = st.sampled_from([None, "run", {"time": [0.0]}, 1.0])
@@ -612,9 +611,9 @@ PUBLIC.update({
     "robotfile.monopod_toml": (robotfile.monopod_toml, [params_or_wrong, st.one_of(st.none(), st.just(BodyParameters()),
                                                                                    bad_scalar)]),
     "scene.check_monopod_objects": (
-        lambda p, b, a, s, c: takuma_simulation.check_monopod_objects(p, body=b, actuator=a, settings=s, clamped=c),
+        lambda p, b, a, s, c: scene.check_monopod_objects(p, body=b, actuator=a, settings=s, clamped=c),
         [st.one_of(st.just(PARAMS), wrong_params), st.one_of(st.none(), st.just(BodyParameters()), bad_scalar),
-         st.one_of(st.none(), st.just(Actuator()), bad_scalar), st.one_of(st.none(), st.just(takuma_simulation.Settings()),
+         st.one_of(st.none(), st.just(Actuator()), bad_scalar), st.one_of(st.none(), st.just(scene.Settings()),
                                                                           bad_scalar),
          st.one_of(st.booleans(), bad_scalar)]),
     "experiments.pulley_grid": (lambda p, pulley, step, w, n: experiments.pulley_grid(p, pulley, step=step, half_width=w,

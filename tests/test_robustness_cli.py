@@ -42,13 +42,14 @@ def stand_ins(tmp_path_factory):
     import repro.takuma.figures
     import repro.takuma.mujoco_monopod as mujoco_monopod
     import repro.takuma.simulation as simulation
+    from repro.takuma.scene import NO_LIFTOFF
 
     calls = {"jump": [], "figures": 0}
 
     def fake_jump(params, points, *, actuator, **options):  # options: the body, when the command line sets one
         assert MIN_TENSION <= actuator.tension <= MAX_TENSION
         calls["jump"].append(points)
-        return simulation.NO_LIFTOFF, None
+        return NO_LIFTOFF, None
 
     def fake_gif(trajectory, path, title):
         with open(path, "wb") as file:
