@@ -131,6 +131,7 @@ def test_prose_helpers_word_what_a_sentence_glues():
     from repro.common.display import listing, power_of_ten
 
     assert listing(["a"]) == "a" and listing("ab") == "a and b" and listing("abc", last=" or ") == "a, b or c"
+    assert listing(f"{n}" for n in (1, 2)) == "1 and 2"  # the chapters pass generators
     assert power_of_ten(4e-4) == "4·10⁻⁴" and power_of_ten(1e-9) == "10⁻⁹" and power_of_ten(0) == "0"
     with pytest.raises(InvalidInputError, match="at least one"):
         listing([])

@@ -309,7 +309,10 @@ def glue(name: str, value) -> None:
 
 def listing(items, last: str = " and ") -> str:
     """Items as a sentence lists them: ``a``, ``a and b``, ``a, b and c``."""
-    items = list(items) if isinstance(items, (list, tuple, str)) else None
+    try:
+        items = list(items)
+    except TypeError:
+        items = None
     if not items or not all(isinstance(item, str) for item in items):
         raise InvalidInputError("listing needs at least one item, each a text")
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + last + items[-1]
