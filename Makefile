@@ -13,10 +13,17 @@ FIGURES_STAMP := .cache/figures.stamp
 
 setup: $(STAMP)
 
+# uv (pinned in environment.txt) installs the same pinned releases as pip does, in
+# seconds instead of a minute and a half; pip does it where uv cannot be had.
 $(STAMP): environment.txt pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
-	$(PY) -m pip install --quiet --disable-pip-version-check -r environment.txt
-	$(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	if $(PY) -m pip install --quiet --disable-pip-version-check "$$(grep '^uv==' environment.txt)"; then \
+	  $(VENV)/bin/uv pip install --quiet --python $(PY) -r environment.txt && \
+	  $(VENV)/bin/uv pip install --quiet --python $(PY) --no-deps --no-build-isolation -e .; \
+	else \
+	  $(PY) -m pip install --quiet --disable-pip-version-check -r environment.txt && \
+	  $(PY) -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .; \
+	fi
 	touch $(STAMP)
 
 # `python -m repro figures` when the package, its data or the environment changed

@@ -217,16 +217,28 @@ def brute_force(joints: int, tendons: int) -> dict[str, dict[str, int]]:
         )
     totals = {universe: {c: 0 for c in CLASSES} for universe in UNIVERSES}
     values = (-1, 0, 1)
+    # Whether rows admit a positive bias force, and their rank, do not depend on the
+    # rows' order: each is computed once per sorted tuple of rows, on the matrix itself.
+    mechanisms, ranks = {}, {}
+
+    def mechanism_of(rows):
+        if rows not in mechanisms:
+            base = Mechanism(np.array(rows, dtype=float), np.zeros((0, joints)))
+            mechanisms[rows] = (base.bias_force is not None, base.rank_j)
+        return mechanisms[rows]
+
+    def rank_of(rows):
+        if rows not in ranks:
+            ranks[rows] = rank(np.array(rows, dtype=float)) if rows else 0
+        return ranks[rows]
+
     for entries in product(values, repeat=joints * tendons):
-        matrix = np.array(entries, dtype=float).reshape(tendons, joints)
-        base = Mechanism(matrix, np.zeros((0, joints)))
-        biased = base.bias_force is not None
-        rank_j = base.rank_j
-        distinct = {tuple(r) for r in matrix.tolist()}
-        admissible = len(distinct) == tendons and all(any(r) for r in matrix.tolist())
+        matrix = [entries[i * joints : (i + 1) * joints] for i in range(tendons)]
+        biased, rank_j = mechanism_of(tuple(sorted(matrix)))
+        admissible = len(set(matrix)) == tendons and all(any(r) for r in matrix)
         for flags in product((True, False), repeat=tendons):
-            active = matrix[list(flags)]
-            klass = classify_ranks(biased, rank_j, rank(active) if len(active) else 0, joints)
+            active = tuple(sorted(r for r, on in zip(matrix, flags) if on))
+            klass = classify_ranks(biased, rank_j, rank_of(active), joints)
             totals["all"][klass] += 1
             if admissible:
                 totals["admissible"][klass] += 1
