@@ -1,6 +1,6 @@
 """Speed of the atlas against the plain one-LP-per-labelled-matrix baseline, in the same run.
 
-Run with ``make bench``; prints JSON.  The baseline (:func:`repro.ozawa.atlas.brute_force`)
+Run with ``make bench``; prints JSON.  The baseline (:func:`repro.ozawa.tdm.atlas.brute_force`)
 classifies every labelled matrix with a linear programme and every split with a
 rank; it is timed on N = 2, L = 4, where it finishes, and the atlas is timed on
 the same size and on the whole range N ≤ 3, L ≤ 2N.
@@ -11,7 +11,7 @@ from __future__ import annotations
 import json
 import time
 
-from repro.ozawa.atlas import atlas, brute_force, count
+from repro.ozawa.tdm.atlas import atlas, brute_force, count
 
 
 def timed(function, *args):

@@ -14,12 +14,12 @@ in wall time: on a machine that other work shares, the wall clock also counts th
 time the process waited for a core.
 
 * the wire's cost per step, for both wire models of
-  :class:`repro.takuma.scene.Settings`: a whole run without recording, split into
+  :class:`repro.takuma.sim.scene.Settings`: a whole run without recording, split into
   the time spent inside ``stepSimulation`` (the bare step: same motion, same
   contacts) and the rest of the loop;
 * complete jumps per second on one core, for both wire models: a lone jump (building
   the world, 0.2 s settle, 0.6 s run, recording, metrics) and a jump of a sweep
-  (:func:`repro.takuma.simulation.jump_metrics`: the settled state of the sweep's
+  (:func:`repro.takuma.sim.bullet.jump_metrics`: the settled state of the sweep's
   first jump restored instead of the build and the settle);
 * sweeps of 20…800 jumps (:func:`repro.common.sweep.run`, no cache): serially, on the
   local pool forced (``serial=False``), as the default chooses, and on a local Dask
@@ -42,16 +42,16 @@ from importlib.metadata import version
 from repro.common import sweep
 from repro.common.bullet import pybullet
 from repro.takuma.data import takuma_parameters
-from repro.takuma.scene import WIRE_MODELS, Settings, metrics
-from repro.takuma.simulation import Monopod, jump_metrics
-from repro.takuma.tables import routing_points
+from repro.takuma.paper.tables import routing_points
+from repro.takuma.sim.bullet import Monopod, jump_metrics
+from repro.takuma.sim.scene import WIRE_MODELS, Settings, metrics
 
 REPEATS = 5
 #: Runs of the per-step split (each a fraction of a second).
 SPLIT_REPEATS = 20
 STEPS = 600
 SWEEP_SIZES = (20, 40, 80, 160, 400, 800)
-JUMP = "repro.takuma.experiments.jump_task"
+JUMP = "repro.takuma.studies.jump_task"
 NAMES = {"points": "point forces", "torques": "joint torques"}
 
 

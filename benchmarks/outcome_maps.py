@@ -16,7 +16,7 @@ import os
 import time
 
 from repro.common import sweep
-from repro.takuma import experiments
+from repro.takuma import studies as experiments
 
 COUNT = 41
 HALF_WIDTH = 0.035
@@ -25,7 +25,7 @@ HALF_WIDTH = 0.035
 def cached_before(pulley: str) -> int:
     """How many of the map's jumps the cache holds already."""
     tasks = experiments.outcome_map_tasks(pulley=pulley, half_width=HALF_WIDTH, count=COUNT)
-    keys = [sweep.task_key("repro.takuma.experiments.jump_task", task) for task in tasks]
+    keys = [sweep.task_key("repro.takuma.studies.jump_task", task) for task in tasks]
     return sum((sweep.CACHE_DIR / f"{key}.json").exists() for key in keys)
 
 

@@ -1,6 +1,7 @@
 """The layout's import rules, read from the source (every import statement, also
-those inside functions): each paper's package stands alone, and what they share
-depends on neither."""
+those inside functions): each paper's package stands alone, what they share
+depends on neither, and inside each paper a floor imports only its own floor and
+those below it."""
 
 import ast
 from pathlib import Path
@@ -40,8 +41,10 @@ def test_subpackages_import_only_what_the_layout_allows(subpackage):
 
 def test_the_rule_reader_sees_every_kind_of_import(tmp_path):
     source = tmp_path / "sample.py"
-    source.write_text("import repro.ozawa.mechanism\nfrom repro import takuma\ndef f():\n    from repro.ozawa.data import load\n")
-    assert {"repro.ozawa.mechanism", "repro.takuma", "repro.ozawa.data"} <= imported_modules(source)
+    source.write_text(
+        "import repro.ozawa.tdm.mechanism\nfrom repro import takuma\ndef f():\n    from repro.ozawa.data import load\n"
+    )
+    assert {"repro.ozawa.tdm.mechanism", "repro.takuma", "repro.ozawa.data"} <= imported_modules(source)
 
 
 def test_only_the_composing_modules_sit_at_the_top():
@@ -55,13 +58,18 @@ def test_only_the_composing_modules_sit_at_the_top():
 #: Modules that must not import others of the same paper: each simulation engine
 #: builds on the engine-neutral scene, never on the other engine.
 ENGINE_RULES = {
-    "takuma/scene.py": ("repro.takuma.simulation", "repro.takuma.mujoco_monopod", "pybullet", "mujoco", "repro.common.bullet"),
-    "takuma/mujoco_monopod.py": ("repro.takuma.simulation", "pybullet", "repro.common.bullet"),
-    "takuma/simulation.py": ("repro.takuma.mujoco_monopod", "mujoco"),
-    "ozawa/finger_scene.py": ("repro.ozawa.finger_simulation", "repro.ozawa.finger_mujoco", "pybullet", "mujoco",
-                              "repro.common.bullet"),
-    "ozawa/finger_mujoco.py": ("repro.ozawa.finger_simulation", "pybullet", "repro.common.bullet"),
-    "ozawa/finger_simulation.py": ("repro.ozawa.finger_mujoco", "mujoco"),
+    "takuma/sim/scene.py": ("repro.takuma.sim.bullet", "repro.takuma.sim.mujoco", "pybullet", "mujoco", "repro.common.bullet"),
+    "takuma/sim/mujoco.py": ("repro.takuma.sim.bullet", "pybullet", "repro.common.bullet"),
+    "takuma/sim/bullet.py": ("repro.takuma.sim.mujoco", "mujoco"),
+    "ozawa/fingers/scene.py": (
+        "repro.ozawa.fingers.bullet",
+        "repro.ozawa.fingers.mujoco",
+        "pybullet",
+        "mujoco",
+        "repro.common.bullet",
+    ),
+    "ozawa/fingers/mujoco.py": ("repro.ozawa.fingers.bullet", "pybullet", "repro.common.bullet"),
+    "ozawa/fingers/bullet.py": ("repro.ozawa.fingers.mujoco", "mujoco"),
 }
 
 
@@ -70,3 +78,49 @@ def test_neither_engine_builds_on_the_other(module):
     imported = imported_modules(PACKAGE / module)
     offending = sorted(m for m in imported for banned in ENGINE_RULES[module] if m == banned or m.startswith(banned + "."))
     assert not offending, f"{module} imports {offending}"
+
+
+#: Each paper's floors, lowest first: a module imports modules of its paper only
+#: from its own floor or a lower one.  Takuma: the leg (kinematics, statics, the
+#: construction, the body, robot files) knows nothing of the paper; the paper's
+#: numbers are read into the leg's records; the paper's tables recompute them; the
+#: simulations build the printed routings; the studies run them; the report draws
+#: and judges.  Ozawa: the printed numbers, then the theory of tendon-driven
+#: mechanisms, the fingers built with it, the paper's tables, the report.
+FLOORS = {
+    "takuma": ("leg", "data", "paper", "sim", "studies", "report"),
+    "ozawa": ("data", "tdm", "fingers", "paper", "report"),
+}
+
+
+def floor_of(paper: str, module: str) -> int:
+    """The floor of ``repro.<paper>.<part>[...]`` (``module`` dotted, or a path below the paper)."""
+    part = module.replace("/", ".").removesuffix(".py").split(".")[0]
+    return FLOORS[paper].index(part)
+
+
+def test_every_module_of_a_paper_stands_on_a_floor():
+    for paper, floors in FLOORS.items():
+        parts = {path.relative_to(PACKAGE / paper).parts[0].removesuffix(".py") for path in (PACKAGE / paper).rglob("*.py")}
+        assert parts - {"__init__"} == set(floors), paper
+
+
+@pytest.mark.parametrize("paper", sorted(FLOORS))
+def test_no_floor_imports_one_above_it(paper):
+    offending = []
+    for path in sorted((PACKAGE / paper).rglob("*.py")):
+        if path.name == "__init__.py" and path.parent == PACKAGE / paper:
+            continue
+        own = floor_of(paper, str(path.relative_to(PACKAGE / paper)))
+        for module in imported_modules(path):
+            prefix = f"repro.{paper}."
+            if module.startswith(prefix) and floor_of(paper, module[len(prefix) :]) > own:
+                offending.append(f"{path.relative_to(PACKAGE)} imports {module}")
+    assert not offending
+
+
+def test_the_floor_rule_sees_an_import_from_above(tmp_path):
+    source = tmp_path / "sample.py"
+    source.write_text("def f():\n    from repro.takuma.sim.bullet import Monopod\n")
+    modules = imported_modules(source)
+    assert any(floor_of("takuma", m.removeprefix("repro.takuma.")) > floor_of("takuma", "leg/model.py") for m in modules)

@@ -291,9 +291,9 @@ def test_figures_writes_into_a_new_folder_and_reports_a_failing_write(capsys, tm
 
 @pytest.mark.parametrize("where", ["missing folder", "a folder", "not a gif", "empty", "under a file"])
 def test_jump_refuses_an_unusable_gif_before_simulating(capsys, tmp_path, monkeypatch, where):
-    import repro.takuma.simulation
+    import repro.takuma.sim.bullet
 
-    monkeypatch.setattr(repro.takuma.simulation, "simulate_jump", lambda *a, **k: pytest.fail("simulated"))
+    monkeypatch.setattr(repro.takuma.sim.bullet, "simulate_jump", lambda *a, **k: pytest.fail("simulated"))
     (tmp_path / "a_file").write_text("")
     gif = {
         "missing folder": str(tmp_path / "missing" / "jump.gif"),
@@ -307,8 +307,8 @@ def test_jump_refuses_an_unusable_gif_before_simulating(capsys, tmp_path, monkey
 
 
 def test_jump_reports_no_liftoff_consistently(capsys, monkeypatch):
-    import repro.takuma.simulation as simulation
-    from repro.takuma.scene import NO_LIFTOFF
+    import repro.takuma.sim.bullet as simulation
+    from repro.takuma.sim.scene import NO_LIFTOFF
 
     monkeypatch.setattr(simulation, "simulate_jump", lambda *a, **k: (NO_LIFTOFF, None))
     code, out, _ = run(capsys, "jump", "--knee", "-0.01", "0.09", "--hip", "-0.03", "0.23", "--json")
@@ -318,7 +318,7 @@ def test_jump_reports_no_liftoff_consistently(capsys, monkeypatch):
 
 
 def test_help_states_every_bound(capsys):
-    from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MAX_TOE_FORCE
+    from repro.takuma.leg.model import MAX_LENGTH, MAX_TENSION, MAX_TOE_FORCE
 
     texts = {}
     for command in ("design", "force", "jump", "atlas", "classify"):
@@ -337,7 +337,7 @@ def test_readme_states_every_bound():
     from pathlib import Path
 
     from repro.common.datafiles import MAX_FILE_BYTES
-    from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MAX_TOE_FORCE
+    from repro.takuma.leg.model import MAX_LENGTH, MAX_TENSION, MAX_TOE_FORCE
 
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
     section = readme[readme.index("## Command line") :]

@@ -11,8 +11,8 @@ import pytest
 from repro.cli import main
 from repro.common.datafiles import REPOSITORY
 from repro.takuma.data import takuma_parameters
-from repro.takuma.design import construct
-from repro.takuma.tables import table_coordinates
+from repro.takuma.leg.design import construct
+from repro.takuma.paper.tables import table_coordinates
 
 LONG_LEG = str(REPOSITORY / "examples" / "robots" / "long_leg.toml")
 TOE_LEG = str(REPOSITORY / "examples" / "robots" / "toe_leg.toml")
@@ -187,7 +187,7 @@ def test_a_fifo_as_robot_file_is_refused_at_once(capsys, tmp_path, command):
 )
 @pytest.mark.parametrize("command", ROBOT_COMMANDS, ids=lambda argv: argv[0])
 def test_a_robot_file_value_beyond_a_float_is_one_line_naming_file_and_key(capsys, tmp_path, command, old, new, message):
-    from repro.takuma.robotfile import monopod_toml
+    from repro.takuma.paper.monopod import monopod_toml
 
     text = monopod_toml()
     assert old in text

@@ -9,19 +9,19 @@ from matplotlib.figure import Figure
 from PIL import Image
 
 import repro.figures
-import repro.ozawa.figures
-import repro.takuma.figures
+import repro.ozawa.report.figures
+import repro.takuma.report.figures
 from repro.common.plotting import TEXT_WIDTH_IN, gif_frame, save_gif, small_texts, subplots, thousands
 from repro.figures import FIGURES
-from repro.ozawa.figures import coincident_groups, figure_atlas, figure_example_mechanisms, figure_routing
-from repro.takuma.figures import _pulleys_world, _until_apex, figure_jump_frames, ground_reaction, jump_gif
-from repro.takuma.scene import GRAVITY, Trajectory
+from repro.ozawa.report.figures import coincident_groups, figure_atlas, figure_example_mechanisms, figure_routing
+from repro.takuma.report.figures import _pulleys_world, _until_apex, figure_jump_frames, ground_reaction, jump_gif
+from repro.takuma.sim.scene import GRAVITY, Trajectory
 
 #: Figure functions that only a chapter calls, with data the chapter computes (a
 #: registry entry would have to repeat that computation); every other figure_* of
 #: the two figure modules must be in the registry.
 CHAPTER_ONLY = {
-    "figure_routing": "a (J_a, J_e) pair drawn by repro.ozawa.routing.plot_routing, which the chapters call directly",
+    "figure_routing": "a (J_a, J_e) pair drawn by repro.ozawa.tdm.routing.plot_routing, which the chapters call directly",
     "figure_gripper_tensions": "the fingers chapter computes the tensions over the bend",
     "figure_force_trace": "the simulation chapter runs the 5 s force traces of Fig. 8",
 }
@@ -66,7 +66,7 @@ def test_registered_figures_are_readable(name):
 
 def test_the_registry_holds_every_figure_function():
     registry = inspect.getsource(repro.figures)
-    for module in (repro.takuma.figures, repro.ozawa.figures):
+    for module in (repro.takuma.report.figures, repro.ozawa.report.figures):
         for name, function in inspect.getmembers(module, inspect.isfunction):
             if name.startswith("figure_") and function.__module__ == module.__name__:
                 assert name in registry or name in CHAPTER_ONLY, f"{module.__name__}.{name} is in no registry entry"
@@ -149,8 +149,8 @@ def test_ground_reaction_is_the_weight_at_rest_and_zero_in_free_fall():
 @pytest.fixture(scope="module")
 def designed_jump():
     from repro.takuma.data import takuma_parameters
-    from repro.takuma.experiments import jump_designs
-    from repro.takuma.simulation import simulate_jump
+    from repro.takuma.sim.bullet import simulate_jump
+    from repro.takuma.studies import jump_designs
 
     params = takuma_parameters()
     points = jump_designs(params)["paper, designed"]
@@ -172,8 +172,8 @@ def test_the_drawn_pulleys_ride_rigidly_on_their_links(designed_jump):
     """The figure rebuilds P0…P3 from each recorded frame's links; on every frame each
     pulley must sit where the routing put it on its link (the settling before firing
     already moves the joints a little, so the posture itself is not the design's)."""
-    from repro.takuma.model import joint_positions, sigma0_to_sigma_k
-    from repro.takuma.robot import pulley_locals
+    from repro.takuma.leg.body import pulley_locals
+    from repro.takuma.leg.model import joint_positions, sigma0_to_sigma_k
 
     params, points, trajectory = designed_jump
     theta, lengths = params.jump_posture, params.lengths
@@ -215,8 +215,8 @@ def test_gifs_are_the_same_bytes_twice(tmp_path):
 
 
 def test_the_runs_with_contacts_are_the_chapter_runs():
-    from repro.takuma.experiments import trajectories
-    from repro.takuma.figures import trajectories_with_contacts
+    from repro.takuma.report.figures import trajectories_with_contacts
+    from repro.takuma.studies import trajectories
 
     plain, probed = trajectories(), trajectories_with_contacts()
     assert list(plain) == list(probed)

@@ -156,8 +156,8 @@ def _jump(trial: str, *columns: str, scale: float = 1e3) -> Callable[[], list[fl
 
 def _plate_run_duration() -> list[float]:
     """The duration of a virtual force plate run, as :func:`force_trace` reports its last sample."""
-    from repro.takuma.simulation import force_trace
-    from repro.takuma.tables import printed_routings, routing_points
+    from repro.takuma.paper.tables import printed_routings, routing_points
+    from repro.takuma.sim.bullet import force_trace
 
     row = printed_routings().iloc[0]
     times, _ = force_trace(_takuma(), routing_points(_takuma(), row.knee, row.hip), sample_every=0.1)
@@ -205,7 +205,7 @@ def _foot_axes_angle() -> list[float]:
     """The angle (deg) from the first column of Eq. (1)'s R to its second, at the jumping posture."""
     import numpy as np
 
-    from repro.takuma.model import foot_rotation
+    from repro.takuma.leg.model import foot_rotation
 
     r = foot_rotation(np.asarray(_takuma().jump_posture))
     (a, b), (c, d) = r[:, 0], r[:, 1]
@@ -213,7 +213,7 @@ def _foot_axes_angle() -> list[float]:
 
 
 def _pulley_radius_mm() -> list[float]:
-    from repro.ozawa.fingers import PULLEY_RADIUS
+    from repro.ozawa.fingers.model import PULLEY_RADIUS
 
     return [PULLEY_RADIUS * 1e3]
 
@@ -230,7 +230,7 @@ PARAMETERS = "data/takuma2020_parameters.csv"
 TENSION = Typed("", "$T = 10$ N", lambda: [_takuma().tension], f"{PARAMETERS}, tension")
 JUMP_FORCE = Typed("", "$F_y = -6.8$ N", _jump("successful", "desired_fy_n", scale=1.0), f"{JUMPS}, successful trial")
 RADII = "data/ozawa2014_finger_parameters.csv (repro.ozawa.data.ozawa_finger_radii)"
-PULLEY = "repro.ozawa.fingers.PULLEY_RADIUS"
+PULLEY = "repro.ozawa.fingers.model.PULLEY_RADIUS"
 
 
 def _in(chapter: str, *entries: Typed) -> tuple[Typed, ...]:
@@ -241,7 +241,7 @@ def _in(chapter: str, *entries: Typed) -> tuple[Typed, ...]:
 TYPED_INPUTS: tuple[Typed, ...] = (
     # The monopod model
     *_in("monopod_model", JUMP_FORCE),
-    Typed("monopod_model", "turned by $+90°$", _foot_axes_angle, "repro.takuma.model.foot_rotation (Eq. 1's R)"),
+    Typed("monopod_model", "turned by $+90°$", _foot_axes_angle, "repro.takuma.leg.model.foot_rotation (Eq. 1's R)"),
     Typed("monopod_model", "$c = -60$ mm", lambda: [_takuma().p3_k[0] * 1e3], f"{PARAMETERS}, p3_x"),
     # Geometric design
     *_in("geometric_design", TENSION, JUMP_FORCE),
@@ -266,7 +266,7 @@ TYPED_INPUTS: tuple[Typed, ...] = (
     Typed("simulation", "knee $(-10, 90)$ mm", _jump("successful", "xk_m", "yk_m"), f"{JUMPS}, successful trial"),
     Typed("simulation", "hip $(-30, 230)$ mm", _jump("successful", "xh_m", "yh_m"), f"{JUMPS}, successful trial"),
     Typed("simulation", "knee $(-10, 60)$ mm", _jump("failed", "xk_m", "yk_m"), f"{JUMPS}, failed trial"),
-    Typed("simulation", "of a 1 s run", _plate_run_duration, "repro.takuma.simulation.force_trace, default run"),
+    Typed("simulation", "of a 1 s run", _plate_run_duration, "repro.takuma.sim.bullet.force_trace, default run"),
     # Ozawa's fingers
     Typed("fingers", "$\\rho = 5$ mm", _pulley_radius_mm, PULLEY),
     Typed("fingers", "$r = 5$ mm", _pulley_radius_mm, PULLEY),

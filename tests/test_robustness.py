@@ -25,20 +25,29 @@ from repro.common import display, geometry, plotting, sweep, validate
 from repro.common.datafiles import REPOSITORY
 from repro.common.errors import InvalidInputError, ReproError
 from repro.common.status import STATUSES
-from repro.ozawa import atlas as ozawa_atlas
 from repro.ozawa import data as ozawa_data
-from repro.ozawa import design as ozawa_design
-from repro.ozawa import figures as ozawa_figures
-from repro.ozawa import finger_scene, finger_simulation, fingers, mechanism, pins, routing
-from repro.ozawa import tables as ozawa_tables
-from repro.takuma import chain, design, experiments, model, robot, robotfile, scene, setups, statics, tables
+from repro.ozawa.fingers import bullet as finger_simulation
+from repro.ozawa.fingers import model as fingers
+from repro.ozawa.fingers import pins
+from repro.ozawa.fingers import scene as finger_scene
+from repro.ozawa.paper import tables as ozawa_tables
+from repro.ozawa.report import figures as ozawa_figures
+from repro.ozawa.tdm import atlas as ozawa_atlas
+from repro.ozawa.tdm import design as ozawa_design
+from repro.ozawa.tdm import mechanism, routing
 from repro.takuma import data as takuma_data
-from repro.takuma import figures as takuma_figures
-from repro.takuma import status as takuma_status
+from repro.takuma import studies as experiments
 from repro.takuma.data import takuma_parameters
-from repro.takuma.robot import BodyParameters
-from repro.takuma.robotfile import load_robot
-from repro.takuma.scene import Actuator
+from repro.takuma.leg import body as robot
+from repro.takuma.leg import chain, design, model, statics
+from repro.takuma.leg.body import BodyParameters
+from repro.takuma.leg.robotfile import load_robot
+from repro.takuma.paper import monopod, tables
+from repro.takuma.report import figures as takuma_figures
+from repro.takuma.report import status as takuma_status
+from repro.takuma.sim import rig as setups
+from repro.takuma.sim import scene
+from repro.takuma.sim.scene import Actuator
 from tests.conftest import ROBUSTNESS_COUNTS
 
 PARAMS = takuma_parameters()
@@ -348,15 +357,17 @@ PUBLIC = {
     "pins.pin_spreads": (pins.pin_spreads, [near(GRIPPER.active, 1), near([0.3, 0.3, 0.3], 10), near(0.005, 2.0)]),
     "pins.pin_stiffness": (lambda q, c, d: pins.pin_stiffness(GRIPPER, q, c, d), [near([0.3, 0.3, 0.3], 10), near([0.0, 0.0]),
                                                                                 near(0.005, 2.0)]),
-    "ozawa.design.series_property": (ozawa_design.series_property, [near([[1.0, 1.0, 0.0]], 2)]),
-    "ozawa.design.canonical_w": (lambda dof, tendons, a: ozawa_design.canonical_w(dof, tendons, a=a),
+    "ozawa.tdm.design.series_property": (ozawa_design.series_property, [near([[1.0, 1.0, 0.0]], 2)]),
+    "ozawa.tdm.design.canonical_w": (lambda dof, tendons, a: ozawa_design.canonical_w(dof, tendons, a=a),
                                  [integer(-1, 12), integer(-1, 12),
                                   near([1.0, 1.0], 2)]),
-    "ozawa.design.design_product": (ozawa_design.design_product, [near(np.eye(2), 1), near([[1.0], [-1.0]]), near([[0.5, 0.5]])]),
-    "ozawa.design.design_subtdm": (lambda t, tendons, seed: ozawa_design.design_subtdm(t, tendons, seed=seed),
+    "ozawa.tdm.design.design_product": (
+        ozawa_design.design_product, [near(np.eye(2), 1), near([[1.0], [-1.0]]), near([[0.5, 0.5]])]
+    ),
+    "ozawa.tdm.design.design_subtdm": (lambda t, tendons, seed: ozawa_design.design_subtdm(t, tendons, seed=seed),
                                    [near([[1.0, 1.0]], 1), integer(-1, 12),
                                     integer(-1, 10)]),
-    "ozawa.design.design_tdm": (lambda t: ozawa_design.design_tdm([{"T": t, "tendons": 2}]), [near([[1.0]], 1)]),
+    "ozawa.tdm.design.design_tdm": (lambda t: ozawa_design.design_tdm([{"T": t, "tendons": 2}]), [near([[1.0]], 1)]),
     "atlas.surjections": (ozawa_atlas.surjections, [integer(-2, 70), integer(-2, 70)]),
     "atlas.pair_weight": (ozawa_atlas.pair_weight, [integer(-2, 70), st.integers(-1, 8), st.integers(-1, 8)]),
     "atlas.row_vectors": (ozawa_atlas.row_vectors, [integer(-1, 6)]),
@@ -480,7 +491,7 @@ PUBLIC.update({
         st.sampled_from(["successful", "failed"]), texts, bad_scalar)]),
     "plotting.thousands": (plotting.thousands, [st.one_of(st.integers(-(10**20), 10**20), near(12345.6, 1e9))]),
     "status.badge": (repro_status.badge, [STATUS_NAMES, st.one_of(st.none(), texts)]),
-    "sweep.task_key": (sweep.task_key, [st.one_of(st.just("repro.takuma.experiments.jump_task"), texts),
+    "sweep.task_key": (sweep.task_key, [st.one_of(st.just("repro.takuma.studies.jump_task"), texts),
                                         st.one_of(st.dictionaries(st.text(max_size=3), anything, max_size=3), anything)]),
     "ozawa.data.load": (ozawa_data.load, [st.one_of(st.sampled_from(["ozawa2014_table5.csv", "takuma2020_table1.csv", "../x"]),
                                                     texts)]),
@@ -533,37 +544,40 @@ PUBLIC.update({
     "tables.construction_gaps": (tables.construction_gaps, [params_or_wrong, statics_names, integer(-2, 2)]),
     "tables.construction_gap_search": (tables.construction_gap_search, [params_or_wrong, statics_names, integer(-2, 2),
                                                                         integer(-1, 70), st.one_of(st.none(), frames)]),
-    "takuma.figures.figure_construction": (before_drawing(takuma_figures.figure_construction),
+    "takuma.report.figures.figure_construction": (before_drawing(takuma_figures.figure_construction),
                                            [params_or_wrong, near(-7.0, 1e3), statics_names]),
-    "takuma.figures.figure_force_panels": (before_drawing(takuma_figures.figure_force_panels), [params_or_wrong, statics_names]),
-    "takuma.figures.figure_p1_family": (before_drawing(takuma_figures.figure_p1_family),
+    "takuma.report.figures.figure_force_panels": (
+        before_drawing(takuma_figures.figure_force_panels), [params_or_wrong, statics_names]
+    ),
+    "takuma.report.figures.figure_p1_family": (before_drawing(takuma_figures.figure_p1_family),
                                         [params_or_wrong, near(-6.8, 1e3), statics_names, integer(-1, 9)]),
-    "takuma.figures.figure_table1": (before_drawing(takuma_figures.figure_table1), [params_or_wrong]),
-    "takuma.figures.figure_monopod": (before_drawing(takuma_figures.figure_monopod), [params_or_wrong, near(-6.8, 1e3),
+    "takuma.report.figures.figure_table1": (before_drawing(takuma_figures.figure_table1), [params_or_wrong]),
+    "takuma.report.figures.figure_monopod": (before_drawing(takuma_figures.figure_monopod), [params_or_wrong, near(-6.8, 1e3),
                                                                                       statics_names]),
-    "takuma.figures.figure_predicted_measured": (before_drawing(lambda p, s: takuma_figures.figure_predicted_measured(
+    "takuma.report.figures.figure_predicted_measured": (before_drawing(lambda p, s: takuma_figures.figure_predicted_measured(
         p, reading_sign=s)), [params_or_wrong, near(-1.0, 1e3)]),
-    "takuma.figures.figure_robustness": (before_drawing(takuma_figures.figure_robustness),
+    "takuma.report.figures.figure_robustness": (before_drawing(takuma_figures.figure_robustness),
                                          [st.one_of(st.just(TRACE_FRAME), frames), integer(-1, 5)]),
-    "takuma.figures.figure_outcome_map": (before_drawing(lambda f, k, p, pulley: takuma_figures.figure_outcome_map(
+    "takuma.report.figures.figure_outcome_map": (before_drawing(lambda f, k, p, pulley: takuma_figures.figure_outcome_map(
         f, k, p, pulley=pulley)), [st.one_of(st.just(MAP_FRAME), frames), st.one_of(st.none(), st.just({"a": (0.0, 0.1)}),
                                                                                      bad_scalar),
                                    st.one_of(st.none(), near((0.0, 0.1))), st.one_of(st.sampled_from(["knee", "hip"]), texts)]),
-    "takuma.figures.figure_force_trace": (before_drawing(lambda t, d, s: takuma_figures.figure_force_trace(t, d, reading_sign=s)),
+    "takuma.report.figures.figure_force_trace": (
+        before_drawing(lambda t, d, s: takuma_figures.figure_force_trace(t, d, reading_sign=s)),
                                           [st.one_of(st.just({"a": {"welded": ([0.0, 0.1], [[1.0, 2.0], [1.0, 2.0]])}}),
                                                      bad_scalar),
                                            st.one_of(st.just({"a": 1.0}), bad_scalar), near(-1.0, 1e3)]),
-    "takuma.status.eq2_comparison": (takuma_status.eq2_comparison, [params_or_wrong]),
-    "takuma.status.construction_residual": (takuma_status.construction_residual, [params_or_wrong]),
-    **{f"takuma.status.{name}": (getattr(takuma_status, name), [params_or_wrong])
+    "takuma.report.status.eq2_comparison": (takuma_status.eq2_comparison, [params_or_wrong]),
+    "takuma.report.status.construction_residual": (takuma_status.construction_residual, [params_or_wrong]),
+    **{f"takuma.report.status.{name}": (getattr(takuma_status, name), [params_or_wrong])
        for name in ("eq5_entry", "eq2_entry", "table1_entry", "construction_entry", "pulley_positions_entry",
                     "design_forces_entry", "measured_forces_entry", "xi_entry", "jump_entry", "wire_design_jump_entry",
                     "force_traces_entry", "takuma_entries")},
     # ------------------------------------------------ Ozawa's design, atlas, routing, tables and figures
-    "ozawa.design.has_series_rows": (ozawa_design.has_series_rows, [jacobians]),
-    "ozawa.design.is_stm": (ozawa_design.is_stm, [jacobians]),
-    "ozawa.design.is_cstm": (ozawa_design.is_cstm, [jacobians]),
-    "ozawa.design.is_tstm": (ozawa_design.is_tstm, [jacobians]),
+    "ozawa.tdm.design.has_series_rows": (ozawa_design.has_series_rows, [jacobians]),
+    "ozawa.tdm.design.is_stm": (ozawa_design.is_stm, [jacobians]),
+    "ozawa.tdm.design.is_cstm": (ozawa_design.is_cstm, [jacobians]),
+    "ozawa.tdm.design.is_tstm": (ozawa_design.is_tstm, [jacobians]),
     "atlas.joint_symmetries": (ozawa_atlas.joint_symmetries, [integer(-1, 4), st.one_of(near([[1, 0], [0, 1]], 1), matrix)]),
     "atlas.candidate_directions": (ozawa_atlas.candidate_directions, [integer(-1, 5)]),
     "routing.route": (routing.route, [jacobians, near(0.005, 2.0)]),
@@ -573,17 +587,22 @@ PUBLIC.update({
                               st.one_of(st.booleans(), bad_scalar)]),
     "routing.legend_height": (routing.legend_height, [st.one_of(st.just(routing.routing_legend_handles()), bad_scalar),
                                                       integer(-1, 4)]),
-    "ozawa.tables.label_class": (ozawa_tables.label_class, [st.one_of(st.sampled_from(["CS-2", "UF-1", "N-1", "X-1"]), texts)]),
-    "ozawa.tables.rows_as_set": (ozawa_tables.rows_as_set, [jacobians]),
-    "ozawa.tables.audit": (ozawa_tables.audit, [integer(-1, 3)]),
-    "ozawa.tables.reconstruct": (lambda row, m: ozawa_tables.reconstruct(row, None, m),
+    "ozawa.paper.tables.label_class": (
+        ozawa_tables.label_class, [st.one_of(st.sampled_from(["CS-2", "UF-1", "N-1", "X-1"]), texts)]
+    ),
+    "ozawa.paper.tables.rows_as_set": (ozawa_tables.rows_as_set, [jacobians]),
+    "ozawa.paper.tables.audit": (ozawa_tables.audit, [integer(-1, 3)]),
+    "ozawa.paper.tables.reconstruct": (lambda row, m: ozawa_tables.reconstruct(row, None, m),
                                  [st.one_of(st.just(PRINTED_ROW), bad_scalar), integer(-1, 3)]),
-    "ozawa.tables.regenerated_tables": (ozawa_tables.regenerated_tables, [st.one_of(st.sampled_from(["printed", "reconstructed"]),
+    "ozawa.paper.tables.regenerated_tables": (
+        ozawa_tables.regenerated_tables, [st.one_of(st.sampled_from(["printed", "reconstructed"]),
                                                                                     texts)]),
-    "ozawa.figures.figure_routing": (before_drawing(ozawa_figures.figure_routing),
+    "ozawa.report.figures.figure_routing": (before_drawing(ozawa_figures.figure_routing),
                                      [jacobians, st.one_of(st.none(), jacobians), texts,
                                       st.one_of(st.none(), near([1.0, 1.0, 1.0], 1e8))]),
-    "ozawa.figures.figure_example_mechanisms": (before_drawing(ozawa_figures.figure_example_mechanisms), [integer(-1, 25)]),
+    "ozawa.report.figures.figure_example_mechanisms": (
+        before_drawing(ozawa_figures.figure_example_mechanisms), [integer(-1, 25)]
+    ),
 })  # fmt: skip
 
 
@@ -608,7 +627,7 @@ PUBLIC.update({
                                 [near(INDEX.command_for([0.0, 0.5, 0.5, 0.5]), 10), near([0.0, 0.5, 0.5, 0.5], 10),
                                  near(0.2, 1e3)]),
     "setups.knee_routings": (setups.knee_routings, [params_or_wrong]),
-    "robotfile.monopod_toml": (robotfile.monopod_toml, [params_or_wrong, st.one_of(st.none(), st.just(BodyParameters()),
+    "monopod.monopod_toml": (monopod.monopod_toml, [params_or_wrong, st.one_of(st.none(), st.just(BodyParameters()),
                                                                                    bad_scalar)]),
     "scene.check_monopod_objects": (
         lambda p, b, a, s, c: scene.check_monopod_objects(p, body=b, actuator=a, settings=s, clamped=c),
@@ -627,23 +646,23 @@ PUBLIC.update({
                                        near(0.035, 0.5), st.one_of(st.none(), integer(-1, 12))]),
     **{f"experiments.{name}": (getattr(experiments, name), [params_or_wrong])
        for name in ("jump_designs", "design_knees", "jump_table", "trajectories", "force_plate_table")},
-    "takuma.figures.trajectories_with_contacts": (takuma_figures.trajectories_with_contacts, [params_or_wrong]),
-    "takuma.figures.ground_reaction": (takuma_figures.ground_reaction, [st.one_of(st.just(JUMP_RUN), refused_trajectory),
+    "takuma.report.figures.trajectories_with_contacts": (takuma_figures.trajectories_with_contacts, [params_or_wrong]),
+    "takuma.report.figures.ground_reaction": (takuma_figures.ground_reaction, [st.one_of(st.just(JUMP_RUN), refused_trajectory),
                                                                         st.one_of(st.none(), near(0.2, 10.0))]),
-    "takuma.figures.jump_gif": (before_drawing(takuma_figures.jump_gif),
+    "takuma.report.figures.jump_gif": (before_drawing(takuma_figures.jump_gif),
                                 [st.one_of(st.just(JUMP_RUN), refused_trajectory), st.one_of(st.just("j.gif"), refused_path),
                                  st.one_of(st.just(""), refused_text), st.one_of(st.none(), refused_points),
                                  st.one_of(st.none(), wrong_params), st.one_of(st.none(), refused_mass)]),
-    "takuma.figures.figure_jump_frames": (before_drawing(takuma_figures.figure_jump_frames),
+    "takuma.report.figures.figure_jump_frames": (before_drawing(takuma_figures.figure_jump_frames),
                                           [st.one_of(st.just({"a": JUMP_RUN}), refused_runs, st.just({"a": None})),
                                            st.one_of(st.none(), st.sampled_from(["x", [1.0]])),
                                            st.one_of(st.none(), wrong_params), st.one_of(st.none(), refused_mass)]),
-    "ozawa.figures.grasp_gif": (before_drawing(ozawa_figures.grasp_gif),
+    "ozawa.report.figures.grasp_gif": (before_drawing(ozawa_figures.grasp_gif),
                                 [st.one_of(st.just(GRASP_RUNS), refused_runs),
                                  st.one_of(st.just(finger_scene.GRASP_CYLINDER), refused_cylinder),
                                  st.one_of(st.just("g.gif"), refused_path), st.one_of(st.just(0.01), refused_length),
                                  st.one_of(st.just(0.45), refused_time), st.one_of(st.just(0.01), refused_time, st.just(1e-9))]),
-    "ozawa.figures.figure_finger_grasp": (before_drawing(ozawa_figures.figure_finger_grasp),
+    "ozawa.report.figures.figure_finger_grasp": (before_drawing(ozawa_figures.figure_finger_grasp),
                                           [st.one_of(st.just(GRASP_RUNS), refused_runs),
                                            st.one_of(st.just(finger_scene.GRASP_CYLINDER), refused_cylinder),
                                            st.one_of(st.just((0.0, 0.1)), refused_time),
@@ -656,7 +675,7 @@ WALK_EXAMPLES = 30
 WALKED = set(PUBLIC) - _BEFORE_THE_WALK
 #: Fewer still for the functions whose every call takes milliseconds (a drawing, a construction).
 BUDGET = {**{name: WALK_EXAMPLES for name in WALKED}, "routing.draw_routing": 20, "tables.design_near_printed": 20,
-          **{f"takuma.figures.{name}": 10 for name in ("figure_p1_family", "figure_monopod", "figure_construction",
+          **{f"takuma.report.figures.{name}": 10 for name in ("figure_p1_family", "figure_monopod", "figure_construction",
                                                         "figure_predicted_measured")}}  # fmt: skip
 
 #: Functions whose valid inputs are expensive: only sizes this small are let through here.
@@ -668,24 +687,24 @@ CHEAP = {
                                                        and 3 < joints * tendons <= 8),
     **{name: wrong_params_only for name in ("tables.reading_scores", "tables.table1_hypotheses", "tables.rounding_table",
                                             "tables.construction_gaps", "tables.construction_gap_search",
-                                            "takuma.status.construction_residual")},
-    **{name: wrong_params_only for name in PUBLIC if name.startswith("takuma.status.") and name.endswith("entries")},
-    **{name: wrong_params_only for name in PUBLIC if name.startswith("takuma.status.") and name.endswith("_entry")},
-    "ozawa.tables.audit": lambda m: m not in (1, 2, 3) or type(m) is not int,
-    "ozawa.tables.reconstruct": lambda row, m: m not in (2, 3) or type(m) is not int,
-    "ozawa.tables.regenerated_tables": lambda use: use not in ("printed", "reconstructed"),
+                                            "takuma.report.status.construction_residual")},
+    **{name: wrong_params_only for name in PUBLIC if name.startswith("takuma.report.status.") and name.endswith("entries")},
+    **{name: wrong_params_only for name in PUBLIC if name.startswith("takuma.report.status.") and name.endswith("_entry")},
+    "ozawa.paper.tables.audit": lambda m: m not in (1, 2, 3) or type(m) is not int,
+    "ozawa.paper.tables.reconstruct": lambda row, m: m not in (2, 3) or type(m) is not int,
+    "ozawa.paper.tables.regenerated_tables": lambda use: use not in ("printed", "reconstructed"),
     **{f"experiments.{name}": wrong_params_only
        for name in ("jump_designs", "design_knees", "jump_table", "trajectories", "force_plate_table")},
-    "takuma.figures.trajectories_with_contacts": wrong_params_only,
+    "takuma.report.figures.trajectories_with_contacts": wrong_params_only,
     # A figure's all-valid call draws (tests/test_figures.py does): only calls with a refused argument.
-    "takuma.figures.jump_gif": refused_or_default(JUMP_RUN, "j.gif", "", None, None, None),
-    "takuma.figures.figure_jump_frames": lambda runs, routings, params, mass: not (
+    "takuma.report.figures.jump_gif": refused_or_default(JUMP_RUN, "j.gif", "", None, None, None),
+    "takuma.report.figures.figure_jump_frames": lambda runs, routings, params, mass: not (
         runs is not None and isinstance(runs, dict) and runs.get("a") is JUMP_RUN and routings is None and params is None
         and mass is None),
-    "ozawa.figures.grasp_gif": refused_or_default(GRASP_RUNS, finger_scene.GRASP_CYLINDER, "g.gif", 0.01, 0.45, 0.01),
-    "ozawa.figures.figure_finger_grasp": refused_or_default(GRASP_RUNS, finger_scene.GRASP_CYLINDER, (0.0, 0.1), 0.01),
+    "ozawa.report.figures.grasp_gif": refused_or_default(GRASP_RUNS, finger_scene.GRASP_CYLINDER, "g.gif", 0.01, 0.45, 0.01),
+    "ozawa.report.figures.figure_finger_grasp": refused_or_default(GRASP_RUNS, finger_scene.GRASP_CYLINDER, (0.0, 0.1), 0.01),
     # The mechanisms are computed before any drawing (a second): only refused column counts.
-    "ozawa.figures.figure_example_mechanisms": lambda columns: not (type(columns) is int and 1 <= columns <= 23),
+    "ozawa.report.figures.figure_example_mechanisms": lambda columns: not (type(columns) is int and 1 <= columns <= 23),
 }  # fmt: skip
 
 

@@ -18,9 +18,9 @@ from hypothesis import strategies as st
 
 from repro import cli
 from repro.common.datafiles import REPOSITORY
-from repro.ozawa.atlas import atlas
-from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MIN_TENSION
-from repro.takuma.robotfile import monopod_toml
+from repro.ozawa.tdm.atlas import atlas
+from repro.takuma.leg.model import MAX_LENGTH, MAX_TENSION, MIN_TENSION
+from repro.takuma.paper.monopod import monopod_toml
 from tests.conftest import ROBUSTNESS_COUNTS
 
 FUZZ = settings(max_examples=1200, deadline=None, suppress_health_check=list(HealthCheck))
@@ -39,10 +39,10 @@ def stand_ins(tmp_path_factory):
     import os
 
     import repro.figures
-    import repro.takuma.figures
-    import repro.takuma.mujoco_monopod as mujoco_monopod
-    import repro.takuma.simulation as simulation
-    from repro.takuma.scene import NO_LIFTOFF
+    import repro.takuma.report.figures
+    import repro.takuma.sim.bullet as simulation
+    import repro.takuma.sim.mujoco as mujoco_monopod
+    from repro.takuma.sim.scene import NO_LIFTOFF
 
     calls = {"jump": [], "figures": 0}
 
@@ -62,7 +62,7 @@ def stand_ins(tmp_path_factory):
     patch = pytest.MonkeyPatch()
     patch.setattr(simulation, "simulate_jump", fake_jump)
     patch.setattr(mujoco_monopod, "simulate_jump", fake_jump)
-    patch.setattr(repro.takuma.figures, "jump_gif", fake_gif)
+    patch.setattr(repro.takuma.report.figures, "jump_gif", fake_gif)
     patch.setattr(repro.figures, "FIGURES", {})
     patch.setattr(repro.figures, "computed_figures", fake_figures)
     patch.setattr(cli, "atlas", lambda n: SMALL_ATLAS)

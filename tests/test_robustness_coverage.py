@@ -32,55 +32,56 @@ REPOSITORY = Path(__file__).resolve().parents[1]
 #: ``prefix.name`` (or ``prefix.Class.method``), the prefix the part before the name.
 #: No prefix is the start of another followed by a dot, so each key has one reading.
 REGISTRY_MODULES = {
-    "atlas": "repro.ozawa.atlas",
+    "atlas": "repro.ozawa.tdm.atlas",
     "bridge": "repro.bridge",
-    "chain": "repro.takuma.chain",
+    "chain": "repro.takuma.leg.chain",
     "datafiles": "repro.common.datafiles",
-    "design": "repro.takuma.design",
+    "design": "repro.takuma.leg.design",
     "display": "repro.common.display",
-    "experiments": "repro.takuma.experiments",
-    "finger_experiments": "repro.ozawa.finger_experiments",
-    "finger_scene": "repro.ozawa.finger_scene",
-    "finger_simulation": "repro.ozawa.finger_simulation",
-    "finger_studies": "repro.ozawa.finger_studies",
-    "fingers": "repro.ozawa.fingers",
+    "experiments": "repro.takuma.studies",
+    "finger_experiments": "repro.ozawa.fingers.experiments",
+    "finger_scene": "repro.ozawa.fingers.scene",
+    "finger_simulation": "repro.ozawa.fingers.bullet",
+    "finger_studies": "repro.ozawa.fingers.studies",
+    "fingers": "repro.ozawa.fingers.model",
     "geometry": "repro.common.geometry",
-    "mechanism": "repro.ozawa.mechanism",
-    "model": "repro.takuma.model",
+    "mechanism": "repro.ozawa.tdm.mechanism",
+    "model": "repro.takuma.leg.model",
+    "monopod": "repro.takuma.paper.monopod",
     "ozawa.data": "repro.ozawa.data",
-    "ozawa.design": "repro.ozawa.design",
-    "ozawa.figures": "repro.ozawa.figures",
-    "ozawa.status": "repro.ozawa.status",
-    "ozawa.tables": "repro.ozawa.tables",
-    "pins": "repro.ozawa.pins",
+    "ozawa.tdm.design": "repro.ozawa.tdm.design",
+    "ozawa.report.figures": "repro.ozawa.report.figures",
+    "ozawa.report.status": "repro.ozawa.report.status",
+    "ozawa.paper.tables": "repro.ozawa.paper.tables",
+    "pins": "repro.ozawa.fingers.pins",
     "plotting": "repro.common.plotting",
-    "robot": "repro.takuma.robot",
-    "robotfile": "repro.takuma.robotfile",
-    "scene": "repro.takuma.scene",
-    "routing": "repro.ozawa.routing",
-    "setups": "repro.takuma.setups",
-    "simulation": "repro.takuma.simulation",
-    "statics": "repro.takuma.statics",
+    "robot": "repro.takuma.leg.body",
+    "robotfile": "repro.takuma.leg.robotfile",
+    "scene": "repro.takuma.sim.scene",
+    "routing": "repro.ozawa.tdm.routing",
+    "setups": "repro.takuma.sim.rig",
+    "simulation": "repro.takuma.sim.bullet",
+    "statics": "repro.takuma.leg.statics",
     "status": "repro.status",
     "sweep": "repro.common.sweep",
-    "tables": "repro.takuma.tables",
+    "tables": "repro.takuma.paper.tables",
     "takuma.data": "repro.takuma.data",
-    "takuma.figures": "repro.takuma.figures",
-    "takuma.status": "repro.takuma.status",
+    "takuma.report.figures": "repro.takuma.report.figures",
+    "takuma.report.status": "repro.takuma.report.status",
     "validate": "repro.common.validate",
 }
 
 #: Keys that name a method (fuzzed through a bound method of a fixture object):
 #: the full name of the method, which the walk of module names does not list.
 REGISTRY_METHODS = {
-    "chain.carry": "repro.takuma.chain.Chain.carry",
-    "chain.k_to_sigma0": "repro.takuma.chain.Chain.k_to_sigma0",
-    "chain.points_to_k": "repro.takuma.chain.Chain.points_to_k",
-    "chain.to_k_reference": "repro.takuma.chain.Chain.to_k_reference",
-    "finger_simulation.FingerWorld.run": "repro.ozawa.finger_simulation.FingerWorld.run",
-    "fingers.active_tensions": "repro.ozawa.fingers.Finger.active_tensions",
-    "fingers.command_for": "repro.ozawa.fingers.Finger.command_for",
-    "fingers.hold": "repro.ozawa.fingers.Finger.hold",
+    "chain.carry": "repro.takuma.leg.chain.Chain.carry",
+    "chain.k_to_sigma0": "repro.takuma.leg.chain.Chain.k_to_sigma0",
+    "chain.points_to_k": "repro.takuma.leg.chain.Chain.points_to_k",
+    "chain.to_k_reference": "repro.takuma.leg.chain.Chain.to_k_reference",
+    "finger_simulation.FingerWorld.run": "repro.ozawa.fingers.bullet.FingerWorld.run",
+    "fingers.active_tensions": "repro.ozawa.fingers.model.Finger.active_tensions",
+    "fingers.command_for": "repro.ozawa.fingers.model.Finger.command_for",
+    "fingers.hold": "repro.ozawa.fingers.model.Finger.hold",
 }
 
 _ROBUSTNESS = "tests/test_robustness.py::"
@@ -90,13 +91,13 @@ _METRICS = "tests/test_robustness_metrics.py::"
 _SWEEP = "tests/common/test_sweep.py::"
 _DATAFILES = "tests/common/test_datafiles.py::"
 _MEMO = "tests/common/test_memo.py::"
-_FINGER_MUJOCO = "tests/ozawa/test_finger_mujoco.py::"
-_ROUTING = "tests/ozawa/test_routing.py::"
-_CHAIN = "tests/takuma/test_chain.py::"
-_EXPERIMENTS = "tests/takuma/test_experiments.py::"
-_MUJOCO_MONOPOD = "tests/takuma/test_mujoco_monopod.py::"
-_ROBOTFILE = "tests/takuma/test_robotfile.py::"
-_SIMULATION = "tests/takuma/test_simulation.py::"
+_FINGER_MUJOCO = "tests/ozawa/fingers/test_mujoco.py::"
+_ROUTING = "tests/ozawa/tdm/test_routing.py::"
+_CHAIN = "tests/takuma/leg/test_chain.py::"
+_EXPERIMENTS = "tests/takuma/test_studies.py::"
+_MUJOCO_MONOPOD = "tests/takuma/sim/test_mujoco.py::"
+_ROBOTFILE = "tests/takuma/leg/test_robotfile.py::"
+_SIMULATION = "tests/takuma/sim/test_bullet.py::"
 _STATUS = "tests/test_status.py::"
 _CLI_FUZZ = "tests/test_robustness_cli.py::test_every_command_line_keeps_the_promise"
 _CORRUPTED_FILES = _DATA + "test_a_corrupted_file_loads_correctly_or_is_refused_naming_it"
@@ -130,43 +131,45 @@ FUZZED_ELSEWHERE = {
     "repro.ozawa.data.ozawa_printed_examples": _CORRUPTED_FILES,
     "repro.ozawa.data.ozawa_finger_radii": _CORRUPTED_FILES,
     "repro.ozawa.data.ozawa_printed_fingers": _CORRUPTED_FILES,
-    "repro.ozawa.finger_mujoco.mjcf": _FINGER_MUJOCO + "test_bad_input_is_refused",
-    "repro.ozawa.finger_mujoco.MujocoFinger": _FINGER_MUJOCO + "test_bad_input_is_refused",
-    "repro.ozawa.finger_mujoco.bend": _FINGERS + "test_the_mujoco_finger_refuses_a_bad_command_before_stepping",
-    "repro.ozawa.pins.pin_crossing": _ROBUSTNESS + "test_pin_crossing",
-    "repro.ozawa.routing.plot_routing": _ROUTING + "test_schematic_bad_input",
-    "repro.takuma.chain.Chain": _CHAIN + "test_chain_input_is_checked",
+    "repro.ozawa.fingers.mujoco.mjcf": _FINGER_MUJOCO + "test_bad_input_is_refused",
+    "repro.ozawa.fingers.mujoco.MujocoFinger": _FINGER_MUJOCO + "test_bad_input_is_refused",
+    "repro.ozawa.fingers.mujoco.bend": _FINGERS + "test_the_mujoco_finger_refuses_a_bad_command_before_stepping",
+    "repro.ozawa.fingers.pins.pin_crossing": _ROBUSTNESS + "test_pin_crossing",
+    "repro.ozawa.tdm.routing.plot_routing": _ROUTING + "test_schematic_bad_input",
+    "repro.takuma.leg.chain.Chain": _CHAIN + "test_chain_input_is_checked",
     "repro.takuma.data.read": _ROBUSTNESS + "test_corrupted_data_file",
     "repro.takuma.data.takuma_parameters": _CORRUPTED_FILES,
-    "repro.takuma.design.construct": _ROBUSTNESS + "test_construct",
-    "repro.takuma.experiments.jump_task": _EXPERIMENTS + "test_jump_task_runs_or_refuses_any_entry",
-    "repro.takuma.experiments.timestep_convergence": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",
-    "repro.takuma.experiments.robustness": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",
-    "repro.takuma.experiments.robustness_summary": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",
-    "repro.takuma.experiments.vertical_counts": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",
-    "repro.takuma.model.check_tension": _FINGERS + "test_check_tension_accepts_exactly_its_interval",
-    "repro.takuma.mujoco_monopod.mjcf": _WRONG_OBJECTS,
-    "repro.takuma.mujoco_monopod.MujocoMonopod": _WRONG_OBJECTS,
-    "repro.takuma.mujoco_monopod.simulate_jump": _WRONG_OBJECTS,
-    "repro.takuma.mujoco_monopod.plate_runs": _WRONG_OBJECTS,
-    "repro.takuma.mujoco_monopod.force_plate": _WRONG_OBJECTS,
-    "repro.takuma.robotfile.load_robot": _DATA + "test_a_robot_file_with_any_value_for_a_number_loads_or_is_refused_naming_it",
-    "repro.takuma.robotfile.robot_from_dict": _ROBOTFILE
+    "repro.takuma.leg.design.construct": _ROBUSTNESS + "test_construct",
+    "repro.takuma.studies.jump_task": _EXPERIMENTS + "test_jump_task_runs_or_refuses_any_entry",
+    "repro.takuma.studies.timestep_convergence": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",
+    "repro.takuma.studies.robustness": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",
+    "repro.takuma.studies.robustness_summary": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",
+    "repro.takuma.studies.vertical_counts": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",
+    "repro.takuma.leg.model.check_tension": _FINGERS + "test_check_tension_accepts_exactly_its_interval",
+    "repro.takuma.sim.mujoco.mjcf": _WRONG_OBJECTS,
+    "repro.takuma.sim.mujoco.MujocoMonopod": _WRONG_OBJECTS,
+    "repro.takuma.sim.mujoco.simulate_jump": _WRONG_OBJECTS,
+    "repro.takuma.sim.mujoco.plate_runs": _WRONG_OBJECTS,
+    "repro.takuma.sim.mujoco.force_plate": _WRONG_OBJECTS,
+    "repro.takuma.leg.robotfile.load_robot": _DATA
+    + "test_a_robot_file_with_any_value_for_a_number_loads_or_is_refused_naming_it",
+    "repro.takuma.leg.robotfile.robot_from_dict": _ROBOTFILE
     + "test_a_parsed_robot_with_values_beyond_a_float_is_refused_naming_the_key",
-    "repro.takuma.robotfile.write_monopod_file": _ROBOTFILE + "test_a_path_that_cannot_be_written_is_refused_naming_the_argument",
-    "repro.takuma.scene.Settings": _SIMULATION + "test_settings_fields_are_bounded",
-    "repro.takuma.scene.wire_tension": _SIMULATION + "test_wire_tension_refuses_what_is_not_a_state",
-    "repro.takuma.simulation.pulley_forces": _SIMULATION + "test_pulley_forces_refuse_bad_points_and_tension",
-    "repro.takuma.simulation.Monopod": _WRONG_OBJECTS,
-    "repro.takuma.simulation.simulate_jump": _WRONG_OBJECTS,
-    "repro.takuma.simulation.plate_runs": _WRONG_OBJECTS,
-    "repro.takuma.simulation.force_plate": _WRONG_OBJECTS,
-    "repro.takuma.simulation.force_trace": _SIMULATION + "test_run_and_plate_arguments",
-    "repro.takuma.scene.JumpMetrics": _METRICS + "test_metrics_are_either_consistent_or_refused",
-    "repro.takuma.scene.metrics": _METRICS + "test_a_malformed_trajectory_is_refused",
-    "repro.takuma.statics.forward_force": _ROBUSTNESS + "test_forward_force",
-    "repro.takuma.statics.required_moment_arms": _ROBUSTNESS + "test_required_moment_arms",
-    "repro.takuma.tables.printed_force": _ROBUSTNESS + "test_printed_force",
+    "repro.takuma.paper.monopod.write_monopod_file": _ROBOTFILE
+    + "test_a_path_that_cannot_be_written_is_refused_naming_the_argument",
+    "repro.takuma.sim.scene.Settings": _SIMULATION + "test_settings_fields_are_bounded",
+    "repro.takuma.sim.scene.wire_tension": _SIMULATION + "test_wire_tension_refuses_what_is_not_a_state",
+    "repro.takuma.sim.bullet.pulley_forces": _SIMULATION + "test_pulley_forces_refuse_bad_points_and_tension",
+    "repro.takuma.sim.bullet.Monopod": _WRONG_OBJECTS,
+    "repro.takuma.sim.bullet.simulate_jump": _WRONG_OBJECTS,
+    "repro.takuma.sim.bullet.plate_runs": _WRONG_OBJECTS,
+    "repro.takuma.sim.bullet.force_plate": _WRONG_OBJECTS,
+    "repro.takuma.sim.bullet.force_trace": _SIMULATION + "test_run_and_plate_arguments",
+    "repro.takuma.sim.scene.JumpMetrics": _METRICS + "test_metrics_are_either_consistent_or_refused",
+    "repro.takuma.sim.scene.metrics": _METRICS + "test_a_malformed_trajectory_is_refused",
+    "repro.takuma.leg.statics.forward_force": _ROBUSTNESS + "test_forward_force",
+    "repro.takuma.leg.statics.required_moment_arms": _ROBUSTNESS + "test_required_moment_arms",
+    "repro.takuma.paper.tables.printed_force": _ROBUSTNESS + "test_printed_force",
 }
 
 _EXCEPTION = "an exception class: the library raises it, no user value is passed to it"
@@ -175,6 +178,8 @@ _RECORD = "a record of results: a dataclass without checks of its own, filled by
 
 #: No boundary that a user's value crosses: full name → why (specific, and true of the code).
 NO_BOUNDARY = {
+    "repro.takuma.leg.robotfile.toml_value": "writes the values that repro.takuma.paper.monopod.monopod_toml took from "
+    "checked parameters; no user value reaches it",
     # ---------------------------------------------------------------- exceptions
     "repro.common.cachefile.DamagedEntry": _EXCEPTION,
     "repro.common.errors.ReproError": _EXCEPTION,
@@ -185,56 +190,56 @@ NO_BOUNDARY = {
     "repro.common.errors.InfeasibleDesignError": _EXCEPTION,
     "repro.common.errors.PulleyOffLinkError": _EXCEPTION,
     "repro.common.errors.DataFileError": _EXCEPTION,
-    "repro.takuma.chain.WireThroughLinkError": _EXCEPTION,
-    "repro.takuma.chain.SlackWireError": _EXCEPTION,
-    "repro.takuma.chain.NoRoutingError": _EXCEPTION,
+    "repro.takuma.leg.chain.WireThroughLinkError": _EXCEPTION,
+    "repro.takuma.leg.chain.SlackWireError": _EXCEPTION,
+    "repro.takuma.leg.chain.NoRoutingError": _EXCEPTION,
     # ---------------------------------------------------------------- no arguments
     "repro.cli.build_parser": _NO_ARGUMENTS,
     "repro.common.memo.disabled": _NO_ARGUMENTS + " (reads REPRO_NO_CACHE: every text is a valid answer, True unless '' or '0')",
-    "repro.ozawa.figures.figure_decision_tree": _NO_ARGUMENTS,
-    "repro.ozawa.finger_studies.printed_comparison": _NO_ARGUMENTS,
-    "repro.ozawa.finger_studies.index_bias_basis": _NO_ARGUMENTS,
-    "repro.ozawa.finger_studies.routing_notes": _NO_ARGUMENTS,
-    "repro.ozawa.fingers.index_matrices": _NO_ARGUMENTS,
-    "repro.ozawa.fingers.uf_alone": _NO_ARGUMENTS,
-    "repro.ozawa.status.atlas_entry": _NO_ARGUMENTS,
-    "repro.ozawa.status.finger_entry": _NO_ARGUMENTS,
-    "repro.ozawa.status.finger_behaviour_entry": _NO_ARGUMENTS,
-    "repro.ozawa.status.finger_simulation_entry": _NO_ARGUMENTS,
-    "repro.ozawa.status.table5_entry": _NO_ARGUMENTS,
-    "repro.ozawa.status.ozawa_entries": _NO_ARGUMENTS,
-    "repro.ozawa.tables.statement_checks": _NO_ARGUMENTS,
-    "repro.ozawa.tables.reconstructed_matrices": _NO_ARGUMENTS,
-    "repro.ozawa.tables.statements_with_reconstructions": _NO_ARGUMENTS,
-    "repro.ozawa.tables.reconstruction_rows": _NO_ARGUMENTS,
-    "repro.ozawa.tables.reconstruction_csv": _NO_ARGUMENTS,
+    "repro.ozawa.report.figures.figure_decision_tree": _NO_ARGUMENTS,
+    "repro.ozawa.fingers.studies.printed_comparison": _NO_ARGUMENTS,
+    "repro.ozawa.fingers.studies.index_bias_basis": _NO_ARGUMENTS,
+    "repro.ozawa.fingers.studies.routing_notes": _NO_ARGUMENTS,
+    "repro.ozawa.fingers.model.index_matrices": _NO_ARGUMENTS,
+    "repro.ozawa.fingers.model.uf_alone": _NO_ARGUMENTS,
+    "repro.ozawa.report.status.atlas_entry": _NO_ARGUMENTS,
+    "repro.ozawa.report.status.finger_entry": _NO_ARGUMENTS,
+    "repro.ozawa.report.status.finger_behaviour_entry": _NO_ARGUMENTS,
+    "repro.ozawa.report.status.finger_simulation_entry": _NO_ARGUMENTS,
+    "repro.ozawa.report.status.table5_entry": _NO_ARGUMENTS,
+    "repro.ozawa.report.status.ozawa_entries": _NO_ARGUMENTS,
+    "repro.ozawa.paper.tables.statement_checks": _NO_ARGUMENTS,
+    "repro.ozawa.paper.tables.reconstructed_matrices": _NO_ARGUMENTS,
+    "repro.ozawa.paper.tables.statements_with_reconstructions": _NO_ARGUMENTS,
+    "repro.ozawa.paper.tables.reconstruction_rows": _NO_ARGUMENTS,
+    "repro.ozawa.paper.tables.reconstruction_csv": _NO_ARGUMENTS,
     "repro.status.bridge_entry": _NO_ARGUMENTS,
     "repro.status.status_table": _NO_ARGUMENTS,
-    "repro.takuma.statics.difference_matrix": _NO_ARGUMENTS,
-    "repro.takuma.symbolic.eq4_at_vertical_minus_eq5": _NO_ARGUMENTS,
-    "repro.takuma.symbolic.wire_minus_eq2_structure": _NO_ARGUMENTS,
-    "repro.takuma.tables.printed_routings": _NO_ARGUMENTS,
+    "repro.takuma.leg.statics.difference_matrix": _NO_ARGUMENTS,
+    "repro.takuma.paper.symbolic.eq4_at_vertical_minus_eq5": _NO_ARGUMENTS,
+    "repro.takuma.paper.symbolic.wire_minus_eq2_structure": _NO_ARGUMENTS,
+    "repro.takuma.paper.tables.printed_routings": _NO_ARGUMENTS,
     # ---------------------------------------------------------------- records of results
     "repro.common.display.Table": _RECORD + ": the HTML and text that table and split_table made",
     "repro.common.display.Matrix": _RECORD + ": the LaTeX that matrices made",
-    "repro.ozawa.finger_mujoco.Run": _RECORD + ": the lists MujocoFinger.run appends to",
-    "repro.ozawa.finger_simulation.Run": _RECORD + ": the lists FingerWorld.run appends to (run checks that it is given a Run)",
-    "repro.ozawa.routing.TendonRouting": _RECORD + ": one tendon of what route computes",
-    "repro.ozawa.routing.Routing": _RECORD + ": what route computes from its checked Jacobian",
-    "repro.ozawa.tables.Candidate": _RECORD + ": a reading of a printed row, built by check_row and reconstruct",
-    "repro.ozawa.tables.RowCheck": _RECORD + ": what check_row found",
-    "repro.ozawa.tables.Reconstruction": _RECORD + ": what reconstruct found",
-    "repro.takuma.chain.ChainWrench": _RECORD + ": what chain.forward_force computes",
-    "repro.takuma.chain.ChainDesign": _RECORD + ": what chain.design computes",
-    "repro.takuma.design.Design": _RECORD + ": what construct computes",
-    "repro.takuma.robotfile.Robot": _RECORD + ": what robot_from_dict builds from a checked file",
-    "repro.takuma.setups.Reading": _RECORD + ": what rig_reading reads",
-    "repro.takuma.statics.ToeWrench": _RECORD + ": what forward_force computes",
-    "repro.takuma.tables.Hypothesis": _RECORD + ": one fit of table1_hypotheses",
-    "repro.takuma.scene.Trajectory": _RECORD + ": the lists a run appends to (metrics checks one before reading it)",
+    "repro.ozawa.fingers.mujoco.Run": _RECORD + ": the lists MujocoFinger.run appends to",
+    "repro.ozawa.fingers.bullet.Run": _RECORD + ": the lists FingerWorld.run appends to (run checks that it is given a Run)",
+    "repro.ozawa.tdm.routing.TendonRouting": _RECORD + ": one tendon of what route computes",
+    "repro.ozawa.tdm.routing.Routing": _RECORD + ": what route computes from its checked Jacobian",
+    "repro.ozawa.paper.tables.Candidate": _RECORD + ": a reading of a printed row, built by check_row and reconstruct",
+    "repro.ozawa.paper.tables.RowCheck": _RECORD + ": what check_row found",
+    "repro.ozawa.paper.tables.Reconstruction": _RECORD + ": what reconstruct found",
+    "repro.takuma.leg.chain.ChainWrench": _RECORD + ": what chain.forward_force computes",
+    "repro.takuma.leg.chain.ChainDesign": _RECORD + ": what chain.design computes",
+    "repro.takuma.leg.design.Design": _RECORD + ": what construct computes",
+    "repro.takuma.leg.robotfile.Robot": _RECORD + ": what robot_from_dict builds from a checked file",
+    "repro.takuma.sim.rig.Reading": _RECORD + ": what rig_reading reads",
+    "repro.takuma.leg.statics.ToeWrench": _RECORD + ": what forward_force computes",
+    "repro.takuma.paper.tables.Hypothesis": _RECORD + ": one fit of table1_hypotheses",
+    "repro.takuma.sim.scene.Trajectory": _RECORD + ": the lists a run appends to (metrics checks one before reading it)",
     # ---------------------------------------------------------------- helpers called only with checked values
-    "repro.common.bullet.load_urdf": "called by FingerWorld (repro.ozawa.finger_simulation) and Monopod "
-    "(repro.takuma.simulation, and its subclass Rig of repro.takuma.setups) with the URDF text that the library "
+    "repro.common.bullet.load_urdf": "called by FingerWorld (repro.ozawa.fingers.bullet) and Monopod "
+    "(repro.takuma.sim.bullet, and its subclass Rig of repro.takuma.sim.rig) with the URDF text that the library "
     "generates (urdf() of each module, setups.body_urdf); the book's engines chapter loads robot.urdf()'s text too",
     "repro.common.bullet.configure": "called only by FingerWorld and Monopod with the time step, solver iterations "
     "and gravity of their Settings, which check them on construction",
@@ -262,52 +267,53 @@ NO_BOUNDARY = {
     "calls it with those, tests/common/test_sweep.py with temporary copies",
     "repro.figures.computed_figures": "called only by the command line's figures command, with the folder that "
     "cli._output_folder checked and created (tests/test_cli.py::test_figures_refuses_an_unusable_out_before_any_work)",
-    "repro.ozawa.figures.figure_atlas": "plotting function whose only input is the rows of repro.ozawa.atlas.atlas",
-    "repro.ozawa.figures.coincident_groups": "called only by figure_gripper_tensions and figure_finger_grasp with the "
+    "repro.ozawa.report.figures.figure_atlas": "plotting function whose only input is the rows of repro.ozawa.tdm.atlas.atlas",
+    "repro.ozawa.report.figures.coincident_groups": "called only by figure_gripper_tensions and figure_finger_grasp with the "
     "tension curves of tensions_over_bend and of simulated Runs",
-    "repro.ozawa.figures.figure_gripper_tensions": "plotting function whose only input is the rows of "
-    "repro.ozawa.finger_studies.tensions_over_bend (checked there)",
-    "repro.ozawa.figures.figure_index_fingertip": "plotting function whose only input is the rows of "
-    "repro.ozawa.finger_experiments.index_fingertip (checked there)",
-    "repro.ozawa.routing.routing_legend_handles": "legend entries; its one argument is a flag, read for its truth only",
-    "repro.ozawa.status.audit_entry": "its frame, when given, is repro.ozawa.tables.audit()'s, as ozawa_entries passes it",
-    "repro.ozawa.status.classification_entry": "its frame, when given, is repro.ozawa.tables.audit()'s, as "
+    "repro.ozawa.report.figures.figure_gripper_tensions": "plotting function whose only input is the rows of "
+    "repro.ozawa.fingers.studies.tensions_over_bend (checked there)",
+    "repro.ozawa.report.figures.figure_index_fingertip": "plotting function whose only input is the rows of "
+    "repro.ozawa.fingers.experiments.index_fingertip (checked there)",
+    "repro.ozawa.tdm.routing.routing_legend_handles": "legend entries; its one argument is a flag, read for its truth only",
+    "repro.ozawa.report.status.audit_entry": "its frame, when given, is repro.ozawa.paper.tables.audit()'s, as "
     "ozawa_entries passes it",
-    "repro.ozawa.status.statement_entries": "its frame, when given, is repro.ozawa.tables.statement_checks()'s, as "
+    "repro.ozawa.report.status.classification_entry": "its frame, when given, is repro.ozawa.paper.tables.audit()'s, as "
     "ozawa_entries passes it",
-    "repro.ozawa.tables.problems": "takes a Candidate and a row of ozawa_printed_tables() (checked on load); called by "
+    "repro.ozawa.report.status.statement_entries": "its frame, when given, is repro.ozawa.paper.tables.statement_checks()'s, as "
+    "ozawa_entries passes it",
+    "repro.ozawa.paper.tables.problems": "takes a Candidate and a row of ozawa_printed_tables() (checked on load); called by "
     "check_row, reconstruct and regenerated_tables",
-    "repro.ozawa.tables.check_row": "takes a row of ozawa_printed_tables() (checked on load); called by audit",
-    "repro.ozawa.tables.text_constraints": "takes a label and the frame of ozawa_printed_tables() (checked on load); "
+    "repro.ozawa.paper.tables.check_row": "takes a row of ozawa_printed_tables() (checked on load); called by audit",
+    "repro.ozawa.paper.tables.text_constraints": "takes a label and the frame of ozawa_printed_tables() (checked on load); "
     "called by reconstruct",
     "repro.status.status_counts": "takes status_table()'s frame, built from the library's Entry records",
     "repro.status.findings_html": "takes status_table()'s frame (the default), built from the library's Entry records",
     "repro.status.status_html": "takes status_table()'s frame (the default), built from the library's Entry records",
-    "repro.takuma.chain.default_free": "takes the private _Setup that chain.design builds from its checked arguments; "
+    "repro.takuma.leg.chain.default_free": "takes the private _Setup that chain.design builds from its checked arguments; "
     "called only by design",
-    "repro.takuma.chain.check_feasible": "takes a ChainDesign; called by chain.design on the design it just made",
-    "repro.takuma.chain.draw_design": "plotting function whose inputs are an axis and a ChainDesign of chain.design, "
+    "repro.takuma.leg.chain.check_feasible": "takes a ChainDesign; called by chain.design on the design it just made",
+    "repro.takuma.leg.chain.draw_design": "plotting function whose inputs are an axis and a ChainDesign of chain.design, "
     "besides a labels flag (read for its truth) and a title that matplotlib writes as text",
-    "repro.takuma.design.default_p1_distance": "takes the private _Setup that construct builds from its checked "
+    "repro.takuma.leg.design.default_p1_distance": "takes the private _Setup that construct builds from its checked "
     "arguments; called only by construct",
-    "repro.takuma.figures.draw_design": "plotting function whose inputs are an axis, a Design of construct and the "
+    "repro.takuma.report.figures.draw_design": "plotting function whose inputs are an axis, a Design of construct and the "
     "MonopodParameters it was made with, besides a labels flag read for its truth",
-    "repro.takuma.scene.cylinder_tension": "called only by the step loops of both engines, with the engine's own state; "
+    "repro.takuma.sim.scene.cylinder_tension": "called only by the step loops of both engines, with the engine's own state; "
     "wire_tension is the checked entry",
-    "repro.takuma.scene.metrics_of_series": "called only by repro.takuma.simulation._jump, on series it has just checked "
+    "repro.takuma.sim.scene.metrics_of_series": "called only by repro.takuma.sim.bullet._jump, on series it has just checked "
     "finite and of one length; metrics is the checked entry",
-    "repro.takuma.scene.plate_settings": "picks settings out of the keywords of plate_runs, force_plate and force_trace and "
+    "repro.takuma.sim.scene.plate_settings": "picks settings out of the keywords of plate_runs, force_plate and force_trace and "
     "refuses any that is not a Settings; those three are fuzzed with wrong objects (test_mujoco_monopod)",
-    "repro.ozawa.mechanism.classify_ranks_unchecked": "called only by repro.ozawa.atlas.count on ranks it computed from "
+    "repro.ozawa.tdm.mechanism.classify_ranks_unchecked": "called only by repro.ozawa.tdm.atlas.count on ranks it computed from "
     "its checked joints and tendons; classify_ranks is the checked entry",
     "repro.takuma.data.PrintedJump": _RECORD + ": built by printed_jump from the validated data file",
     "repro.common.display.glue": "hands a value that a chapter computed to myst-nb's glue; it formats nothing and reads "
     "no user value",
-    "repro.takuma.scene.run_plate": "called only by plate_runs of repro.takuma.simulation and of "
-    "repro.takuma.mujoco_monopod, with their world class and arguments",
-    "repro.takuma.scene.plate_reading": "called only by force_plate of both engines, with the two runs of "
+    "repro.takuma.sim.scene.run_plate": "called only by plate_runs of repro.takuma.sim.bullet and of "
+    "repro.takuma.sim.mujoco, with their world class and arguments",
+    "repro.takuma.sim.scene.plate_reading": "called only by force_plate of both engines, with the two runs of "
     "plate_runs and their Settings",
-    "repro.takuma.status.rms": "called only by the entries of this module on arrays the library computed",
+    "repro.takuma.report.status.rms": "called only by the entries of this module on arrays the library computed",
 }
 
 

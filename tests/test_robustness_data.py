@@ -329,8 +329,9 @@ ROBOT_NUMBER = re.compile(r"^(tension|length|mass|reach|p0|pn|design|reference|j
 @given(st.integers(0, 100), toml_value)
 def test_a_robot_file_with_any_value_for_a_number_loads_or_is_refused_naming_it(tmp_path_factory, which, value):
     from repro.common.validate import MAX_JOINT_ANGLE
-    from repro.takuma.model import MAX_LENGTH, MAX_TENSION
-    from repro.takuma.robotfile import load_robot, monopod_toml
+    from repro.takuma.leg.model import MAX_LENGTH, MAX_TENSION
+    from repro.takuma.leg.robotfile import load_robot
+    from repro.takuma.paper.monopod import monopod_toml
 
     ROBUSTNESS_COUNTS["robot files: any value for a number"] += 1
     text = monopod_toml()

@@ -1,7 +1,7 @@
 """Bad and extreme inputs to the simulated studies: the fingers of Ozawa §VI
-(:mod:`repro.ozawa.finger_studies`, :mod:`repro.ozawa.finger_simulation`,
-:mod:`repro.ozawa.finger_experiments`) and the monopod's measurement set-ups
-(:mod:`repro.takuma.setups`), with the checks of finger_studies, the monopod's outcome
+(:mod:`repro.ozawa.fingers.studies`, :mod:`repro.ozawa.fingers.bullet`,
+:mod:`repro.ozawa.fingers.experiments`) and the monopod's measurement set-ups
+(:mod:`repro.takuma.sim.rig`), with the checks of finger_studies, the monopod's outcome
 map and jump metrics (added by the walk of tests/test_robustness_coverage.py), and the
 wire tension's lower bound.
 
@@ -26,15 +26,17 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from repro.common.errors import InvalidInputError, ReproError
-from repro.ozawa import finger_experiments as experiments
-from repro.ozawa import finger_scene, fingers
-from repro.ozawa import finger_simulation as simulation
-from repro.ozawa import finger_studies as studies
-from repro.takuma import experiments as takuma_experiments
-from repro.takuma import model, setups, statics, tables
-from repro.takuma import simulation as takuma_simulation
+from repro.ozawa.fingers import bullet as simulation
+from repro.ozawa.fingers import experiments, studies
+from repro.ozawa.fingers import model as fingers
+from repro.ozawa.fingers import scene as finger_scene
+from repro.takuma import studies as takuma_experiments
 from repro.takuma.data import takuma_parameters
-from repro.takuma.robot import BodyParameters
+from repro.takuma.leg import model, statics
+from repro.takuma.leg.body import BodyParameters
+from repro.takuma.paper import tables
+from repro.takuma.sim import bullet as takuma_simulation
+from repro.takuma.sim import rig as setups
 from tests.conftest import ROBUSTNESS_COUNTS
 from tests.test_robustness import bad_scalar, finite_result, integer, near
 
@@ -64,7 +66,7 @@ def no_simulation():
     :class:`Started`."""
     with contextlib.ExitStack() as stack:
         stack.enter_context(mock.patch.object(simulation.pybullet, "connect", _start))
-        stack.enter_context(mock.patch("repro.takuma.simulation.Monopod.__init__", _start))
+        stack.enter_context(mock.patch("repro.takuma.sim.bullet.Monopod.__init__", _start))
         stack.enter_context(mock.patch.object(setups, "_run_in", _start))
         stack.enter_context(mock.patch.object(setups.sweep, "run", _start))
         yield
@@ -197,7 +199,7 @@ PUBLIC = {
                                           FAST),
     "finger_experiments.fingertip_press_table": (experiments.fingertip_press_table, [near(30.0, 500), near([45.0], 500)],
                                                  FAST),
-    # ---------------------------------------------------------- takuma.setups (no PyBullet, no sweep)
+    # ---------------------------------------------------------- takuma.sim.rig (no PyBullet, no sweep)
     "setups.Setup": (setups.Setup, [st.one_of(st.sampled_from(setups.TRUNK_HOLDS), bad_scalar, st.just(np.array(["a"]))),
                                     st.one_of(st.sampled_from(setups.FOOT_MOUNTS), bad_scalar)], FAST),
     "setups.trunk_com_for_offset": (setups.trunk_com_for_offset, [st.one_of(st.just(PARAMS), bad_scalar),
@@ -403,7 +405,7 @@ def test_a_command_or_fingertip_force_gone_bad_during_a_run_is_refused():
                  st.sampled_from([[np.nan, 0.0], [0.0, np.inf], [10**400, 0.0], "ab", None])),
        st.one_of(st.just(0.001), bad_scalar))  # fmt: skip
 def test_the_mujoco_finger_runs_every_command_it_accepts_to_a_finite_state(command, duration):
-    from repro.ozawa.finger_mujoco import MujocoFinger
+    from repro.ozawa.fingers.mujoco import MujocoFinger
 
     ROBUSTNESS_COUNTS["finger_mujoco.MujocoFinger.run"] += 1
     try:
@@ -415,7 +417,7 @@ def test_the_mujoco_finger_runs_every_command_it_accepts_to_a_finite_state(comma
 
 
 def test_the_mujoco_finger_refuses_a_bad_command_before_stepping():
-    from repro.ozawa.finger_mujoco import MujocoFinger, bend
+    from repro.ozawa.fingers.mujoco import MujocoFinger, bend
 
     world = MujocoFinger(GRIPPER)
     for command, message in (([np.nan, 0.0], r"command\(t\) must be finite"), ([0.0, np.inf], r"command\(t\) must be finite"),

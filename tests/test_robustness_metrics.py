@@ -13,7 +13,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from repro.common.errors import InvalidInputError, ReproError
-from repro.takuma.scene import LIFT_CLEARANCE, NO_LIFTOFF, JumpMetrics, Trajectory, metrics
+from repro.takuma.sim.scene import LIFT_CLEARANCE, NO_LIFTOFF, JumpMetrics, Trajectory, metrics
 from tests.conftest import ROBUSTNESS_COUNTS
 
 FAST = settings(max_examples=400, deadline=None, suppress_health_check=list(HealthCheck))
@@ -189,9 +189,9 @@ def test_the_toppling_run_of_the_robustness_study_reports_no_liftoff():
     # In PyBullet: the paper's non-designed routing with a cylinder whose force is gone
     # at 1 m/s tips backwards; the sole rises and the body falls 0.1 m.
     from repro.takuma.data import takuma_parameters
-    from repro.takuma.experiments import jump_designs
-    from repro.takuma.scene import Actuator
-    from repro.takuma.simulation import simulate_jump
+    from repro.takuma.sim.bullet import simulate_jump
+    from repro.takuma.sim.scene import Actuator
+    from repro.takuma.studies import jump_designs
 
     params = takuma_parameters()
     points = jump_designs(params)["paper, not designed"]

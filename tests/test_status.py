@@ -9,8 +9,8 @@ import pytest
 from repro import status
 from repro.common import status as common_status
 from repro.common.memo import DISABLE_VARIABLE
-from repro.ozawa import status as ozawa_status
-from repro.takuma import status as takuma_status
+from repro.ozawa.report import status as ozawa_status
+from repro.takuma.report import status as takuma_status
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 

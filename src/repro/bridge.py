@@ -4,19 +4,19 @@ package, beside the command line and the status table.
 
 Ozawa writes a tendon's effect on the joints as ``τ = −Jᵀ f`` with ``J = ∂L/∂θ``
 (Ozawa Eq. (3)); for Takuma's wire ``∂L/∂θ = −(ρ1, ρ2, ρ3)``, the moment arms of
-Takuma Eq. (3) (the first-principles statics of :func:`repro.takuma.statics.wire_torques`).
+Takuma Eq. (3) (the first-principles statics of :func:`repro.takuma.leg.statics.wire_torques`).
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from repro.ozawa.design import canonical_w, design_product
-from repro.ozawa.mechanism import Mechanism
+from repro.ozawa.tdm.design import canonical_w, design_product
+from repro.ozawa.tdm.mechanism import Mechanism
 from repro.takuma.data import parameters_or_default
-from repro.takuma.model import MonopodParameters, joint_positions, toe_jacobian
-from repro.takuma.statics import moment_arms
-from repro.takuma.tables import printed_jump_points
+from repro.takuma.leg.model import MonopodParameters, joint_positions, toe_jacobian
+from repro.takuma.leg.statics import moment_arms
+from repro.takuma.paper.tables import printed_jump_points
 
 
 def jump_routing(params: MonopodParameters | None = None) -> np.ndarray:

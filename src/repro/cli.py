@@ -26,20 +26,20 @@ from repro.common.datafiles import REPOSITORY, strict_json
 from repro.common.errors import ReproError
 from repro.common.geometry import distance_to_segment
 from repro.common.validate import MAX_ENTRY, MAX_JOINT_ANGLE, as_path
-from repro.ozawa.atlas import MAX_ATLAS_JOINTS, atlas
-from repro.ozawa.finger_studies import index_bias_basis, tensions_over_bend
-from repro.ozawa.fingers import INDEX_MIN_TENSION, MIN_TENSION, gripper_designs, index_finger
-from repro.ozawa.mechanism import CLASSES, MAX_DECOMPOSITION_TENDONS, MAX_JOINTS, Mechanism
-from repro.ozawa.routing import DEFAULT_BASE_RADIUS, MAX_BASE_RADIUS
-from repro.takuma.chain import design as chain_design
-from repro.takuma.chain import force_from_polar
-from repro.takuma.chain import forward_force as chain_forward_force
+from repro.ozawa.fingers.model import INDEX_MIN_TENSION, MIN_TENSION, gripper_designs, index_finger
+from repro.ozawa.fingers.studies import index_bias_basis, tensions_over_bend
+from repro.ozawa.tdm.atlas import MAX_ATLAS_JOINTS, atlas
+from repro.ozawa.tdm.mechanism import CLASSES, MAX_DECOMPOSITION_TENDONS, MAX_JOINTS, Mechanism
+from repro.ozawa.tdm.routing import DEFAULT_BASE_RADIUS, MAX_BASE_RADIUS
 from repro.takuma.data import takuma_parameters
-from repro.takuma.design import check_on_links, construct
-from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MAX_TOE_FORCE, check_tension, joint_positions
-from repro.takuma.model import MIN_TENSION as MIN_WIRE_TENSION
-from repro.takuma.statics import STATICS, forward_force
-from repro.takuma.tables import routing_points, table1, table_coordinates
+from repro.takuma.leg.chain import design as chain_design
+from repro.takuma.leg.chain import force_from_polar
+from repro.takuma.leg.chain import forward_force as chain_forward_force
+from repro.takuma.leg.design import check_on_links, construct
+from repro.takuma.leg.model import MAX_LENGTH, MAX_TENSION, MAX_TOE_FORCE, check_tension, joint_positions
+from repro.takuma.leg.model import MIN_TENSION as MIN_WIRE_TENSION
+from repro.takuma.leg.statics import STATICS, forward_force
+from repro.takuma.paper.tables import routing_points, table1, table_coordinates
 
 #: Exit status of a command given bad input (after the one-line ``error: …`` on stderr).
 EXIT_BAD_INPUT = 2
@@ -186,7 +186,7 @@ def _jump(args) -> None:
     params, body, points, tension = _jump_inputs(args)
     result, trajectory = _simulate(params, body, points, tension, args.engine)
     if gif is not None:
-        from repro.takuma.figures import jump_gif  # matplotlib: see _figures
+        from repro.takuma.report.figures import jump_gif  # matplotlib: see _figures
 
         with _writing(gif, "--gif"):
             jump_gif(trajectory, gif, "jump", routing=points)
@@ -208,13 +208,13 @@ def _jump_inputs(args):
         points = routing_points(params, args.knee, args.hip)
         check_on_links(points, joint_positions(params.jump_posture, params.lengths)[:3])
         return params, None, points, params.tension_or_own(args.tension)
-    from repro.takuma.robot import JOINT_LIMITS
+    from repro.takuma.leg.body import JOINT_LIMITS
 
     robot, pulleys, tension, _ = _robot_routing(args, "jump")
     chain = robot.chain
     if chain.joints != 3:
         raise ReproError(
-            f"jump simulates a chain of 3 joints (the monopod model of repro.takuma.simulation); {robot.path} has {chain.joints}"
+            f"jump simulates a chain of 3 joints (the monopod model of repro.takuma.sim.bullet); {robot.path} has {chain.joints}"
         )
     if chain.toe != (0.0, -chain.lengths[-1]) or chain.pn_k[0] >= 0:
         raise ReproError(f"{robot.path}: jump needs the toe at the tip of the last link ([toe] left out) and the wire's end "
@@ -222,7 +222,7 @@ def _jump_inputs(args):
     for k, (angle, (low, high)) in enumerate(zip(chain.posture, JOINT_LIMITS), start=1):
         if not low <= angle <= high:
             raise ReproError(f"{robot.path}: posture.design θ{k} = {angle:g} rad lies outside the simulated joint's "
-                             f"limits [{low:g}, {high:g}] rad (repro.takuma.robot.JOINT_LIMITS)")  # fmt: skip
+                             f"limits [{low:g}, {high:g}] rad (repro.takuma.leg.body.JOINT_LIMITS)")  # fmt: skip
     points = chain.points_from_k(pulleys)
     _check_reaches(robot, points)
     return robot.monopod_parameters(), robot.body_parameters(), points, tension
@@ -232,17 +232,17 @@ def _simulate(params, body, points, tension: float, engine: str = "pybullet"):
     """One jump of the routing ``points`` in ``engine`` (PyBullet, the book's, or MuJoCo)."""
     # Imported here, as in _figures: neither engine is loaded until a jump asks for it.
     if engine == "mujoco":
-        from repro.takuma.mujoco_monopod import simulate_jump
+        from repro.takuma.sim.mujoco import simulate_jump
     else:
-        from repro.takuma.simulation import simulate_jump
-    from repro.takuma.scene import Actuator
+        from repro.takuma.sim.bullet import simulate_jump
+    from repro.takuma.sim.scene import Actuator
 
     extra = {} if body is None else {"body": body}  # None: the paper's monopod, as before robot files
     return simulate_jump(params, points, actuator=Actuator(tension=tension), **extra)
 
 
 def _monopod_file(args) -> None:
-    from repro.takuma.robotfile import monopod_toml
+    from repro.takuma.paper.monopod import monopod_toml
 
     out = _output_file(args.out, "--out", ".toml")
     with _writing(out, "--out"):
@@ -352,7 +352,7 @@ def _force(args) -> None:
 
 
 def _load_robot(text: str):
-    from repro.takuma.robotfile import load_robot
+    from repro.takuma.leg.robotfile import load_robot
 
     return load_robot(as_path(text, "--robot"))
 
@@ -416,7 +416,7 @@ def _check_reaches(robot, points) -> None:
 
 
 def _route(args) -> None:
-    from repro.ozawa.routing import route  # matplotlib: see _figures
+    from repro.ozawa.tdm.routing import route  # matplotlib: see _figures
 
     text = args.jacobian
     if re.fullmatch(r"\s*\[\s*[^\[\s].*", text, re.DOTALL):
@@ -549,9 +549,9 @@ def _finger(args) -> None:
 
 
 def _simulated_bends(finger, index: bool) -> list[dict]:
-    """Free bends of the finger in PyBullet (repro.ozawa.finger_simulation.bend): the rest posture
+    """Free bends of the finger in PyBullet (repro.ozawa.fingers.bullet.bend): the rest posture
     and the tensions at the end, for common bends of 30, 60 and 90°."""
-    from repro.ozawa.finger_simulation import bend  # PyBullet: see _figures
+    from repro.ozawa.fingers.bullet import bend  # PyBullet: see _figures
 
     rows = []
     for alpha in (30.0, 60.0, 90.0):
@@ -567,9 +567,9 @@ def _print_json(payload: dict) -> None:
 
 
 #: The option types of the monopod's physical inputs, with the bounds of the library
-#: (:mod:`repro.takuma.model`): the same numbers refuse them here and there.
-#: The engines of ``jump --engine``: PyBullet (:mod:`repro.takuma.simulation`, the
-#: book's) and MuJoCo (:mod:`repro.takuma.mujoco_monopod`).
+#: (:mod:`repro.takuma.leg.model`): the same numbers refuse them here and there.
+#: The engines of ``jump --engine``: PyBullet (:mod:`repro.takuma.sim.bullet`, the
+#: book's) and MuJoCo (:mod:`repro.takuma.sim.mujoco`).
 ENGINES = ("pybullet", "mujoco")
 TENSION = _quantity(MIN_WIRE_TENSION, MAX_TENSION, "N")
 TENSION_HELP = (f"wire tension [N], in (0, {MAX_TENSION:g}] and at least {MIN_WIRE_TENSION:g}, the force plate's tare "
@@ -623,7 +623,7 @@ def build_parser() -> argparse.ArgumentParser:
         default=None,
         metavar="S",
         help=f"with --robot: the N - 2 free distances [m], each in (0, {MAX_LENGTH:g}] (default: the rule "
-        "of repro.takuma.chain.default_free)",
+        "of repro.takuma.leg.chain.default_free)",
     )
     design.add_argument("--tension", type=TENSION, default=None, help=TENSION_HELP)
     design.add_argument("--statics", choices=STATICS, default="paper")

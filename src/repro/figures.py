@@ -6,8 +6,9 @@ name (:data:`FIGURES`) and those that need a simulation or a sweep
 from __future__ import annotations
 
 from repro.common.plotting import save
-from repro.ozawa.atlas import atlas
-from repro.ozawa.figures import (
+from repro.ozawa.fingers.experiments import grasp_table, index_fingertip
+from repro.ozawa.fingers.scene import GRASP_CYLINDER, Body
+from repro.ozawa.report.figures import (
     figure_atlas,
     figure_decision_tree,
     figure_example_mechanisms,
@@ -15,11 +16,9 @@ from repro.ozawa.figures import (
     figure_index_fingertip,
     grasp_gif,
 )
-from repro.ozawa.finger_experiments import grasp_table, index_fingertip
-from repro.ozawa.finger_scene import GRASP_CYLINDER, Body
+from repro.ozawa.tdm.atlas import atlas
 from repro.takuma.data import printed_jump
-from repro.takuma.experiments import design_knees, jump_designs, outcome_map, robustness
-from repro.takuma.figures import (
+from repro.takuma.report.figures import (
     figure_construction,
     figure_force_panels,
     figure_jump_frames,
@@ -32,6 +31,7 @@ from repro.takuma.figures import (
     jump_gif,
     trajectories_with_contacts,
 )
+from repro.takuma.studies import design_knees, jump_designs, outcome_map, robustness
 
 #: Every figure of ``python -m repro figures``: file name → function.
 FIGURES = {

@@ -2,8 +2,8 @@
 from the comparisons, and the introduction's findings and status table drawn from it.
 
 Each entry runs the comparison it reports on; none of the statuses is typed in.
-The thresholds are stated with each entry (:mod:`repro.takuma.status`,
-:mod:`repro.ozawa.status`); the statuses are those of :mod:`repro.common.status`.
+The thresholds are stated with each entry (:mod:`repro.takuma.report.status`,
+:mod:`repro.ozawa.report.status`); the statuses are those of :mod:`repro.common.status`.
 """
 
 from __future__ import annotations
@@ -16,8 +16,8 @@ from repro import bridge
 from repro.common.errors import InvalidInputError
 from repro.common.status import BEYOND, REPRODUCED, STATUSES, Entry
 from repro.common.validate import describe
-from repro.ozawa.status import ozawa_entries
-from repro.takuma.status import takuma_entries
+from repro.ozawa.report.status import ozawa_entries
+from repro.takuma.report.status import takuma_entries
 
 
 def bridge_entry() -> Entry:

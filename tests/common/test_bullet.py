@@ -1,12 +1,12 @@
 import pytest
 
 from repro.common.bullet import free_link, pybullet
-from repro.ozawa.finger_scene import GRASP_CYLINDER, OBSTACLE_FRICTION
-from repro.ozawa.finger_simulation import FingerWorld
-from repro.ozawa.fingers import gripper_designs
-from repro.takuma.robot import BodyParameters
-from repro.takuma.simulation import LEG_LINKS, Monopod
-from repro.takuma.tables import routing_points
+from repro.ozawa.fingers.bullet import FingerWorld
+from repro.ozawa.fingers.model import gripper_designs
+from repro.ozawa.fingers.scene import GRASP_CYLINDER, OBSTACLE_FRICTION
+from repro.takuma.leg.body import BodyParameters
+from repro.takuma.paper.tables import routing_points
+from repro.takuma.sim.bullet import LEG_LINKS, Monopod
 
 
 def _two_link_body(client: int) -> int:

@@ -12,7 +12,7 @@ from repro.common.cachefile import read_entry
 from repro.common.errors import InvalidInputError
 
 TASKS = [{"knee": [-0.01, 0.09 + 0.01 * i], "hip": [-0.03, 0.23]} for i in range(4)]
-JUMP = "repro.takuma.experiments.jump_task"
+JUMP = "repro.takuma.studies.jump_task"
 
 
 def test_two_worker_pool_equals_serial(tmp_path):
@@ -114,13 +114,13 @@ def test_a_sweep_through_a_running_scheduler_equals_serial(scheduler, monkeypatc
 
 def test_cache_reuses_and_keys_on_every_input(tmp_path, monkeypatch):
     calls = []
-    first = sweep.run("repro.takuma.experiments.jump_task", TASKS[:2], cache_dir=tmp_path, serial=True, progress=False)
+    first = sweep.run("repro.takuma.studies.jump_task", TASKS[:2], cache_dir=tmp_path, serial=True, progress=False)
     assert len(list(tmp_path.glob(f"*{sweep.ENTRY_SUFFIX}"))) == 2
     monkeypatch.setattr(sweep, "_evaluate", lambda name, task: calls.append(task) or {"fresh": True})
-    again = sweep.run("repro.takuma.experiments.jump_task", TASKS[:2], cache_dir=tmp_path, serial=True, progress=False)
+    again = sweep.run("repro.takuma.studies.jump_task", TASKS[:2], cache_dir=tmp_path, serial=True, progress=False)
     assert again == first and calls == []  # served from the cache
     changed = [dict(TASKS[0], tension=9.0)]
-    fresh = sweep.run("repro.takuma.experiments.jump_task", changed, cache_dir=tmp_path, serial=True, progress=False)
+    fresh = sweep.run("repro.takuma.studies.jump_task", changed, cache_dir=tmp_path, serial=True, progress=False)
     assert fresh == [{"fresh": True}]
     path = next(tmp_path.glob(f"*{sweep.ENTRY_SUFFIX}"))
     assert isinstance(json.loads(read_entry(path, path.name.removesuffix(sweep.ENTRY_SUFFIX))), dict)
@@ -141,9 +141,9 @@ def test_keys_differ_for_different_tasks():
 def test_bad_tasks_are_named():
     with pytest.raises(InvalidInputError, match="JSON"):
         sweep.task_key("f", {"a": object()})
-    for name, message in (("repro.takuma.experiments.no_such_function", "names no function"),
+    for name, message in (("repro.takuma.studies.no_such_function", "names no function"),
                           ("repro.no_such_module.f", "names no function"), ("jump_task", "module.function"),
-                          (7, "module.function"), ("repro.takuma.experiments.VERTICAL_TOLERANCE_DEG", "not a function")):
+                          (7, "module.function"), ("repro.takuma.studies.VERTICAL_TOLERANCE_DEG", "not a function")):
         with pytest.raises(InvalidInputError, match=message):
             sweep.run(name, TASKS, cache_dir=None, serial=True)
     with pytest.raises(InvalidInputError, match="tasks must be a list"):
@@ -152,7 +152,7 @@ def test_bad_tasks_are_named():
 
 def test_fingerprint_covers_every_subpackage_and_the_data():
     files = {p.relative_to(sweep.PACKAGE_DIR.parent).as_posix() for p in sweep.fingerprinted_files() if p.suffix == ".py"}
-    assert {"repro/takuma/simulation.py", "repro/ozawa/finger_simulation.py", "repro/common/sweep.py", "repro/cli.py"} <= files
+    assert {"repro/takuma/sim/bullet.py", "repro/ozawa/fingers/bullet.py", "repro/common/sweep.py", "repro/cli.py"} <= files
     assert any(name.endswith("takuma2020_parameters.csv") for name in (p.name for p in sweep.fingerprinted_files()))
 
 
@@ -220,7 +220,7 @@ KILLED_SWEEP = """
 import sys
 from repro.common import sweep
 tasks = [{"knee": [-0.01, 0.08 + 0.0005 * i], "hip": [-0.03, 0.23]} for i in range(int(sys.argv[2]))]
-sweep.run("repro.takuma.experiments.jump_task", tasks, cache_dir=sys.argv[1], serial=sys.argv[3] == "serial", progress=False)
+sweep.run("repro.takuma.studies.jump_task", tasks, cache_dir=sys.argv[1], serial=sys.argv[3] == "serial", progress=False)
 """
 
 

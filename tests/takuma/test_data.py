@@ -36,7 +36,7 @@ def test_missing_parameter(tmp_path):
 
 def test_the_printed_jumps_are_read_once_for_every_caller():
     from repro.takuma.data import JUMP_TRIALS, load, printed_jump
-    from repro.takuma.tables import printed_jump_points, routing_points
+    from repro.takuma.paper.tables import printed_jump_points, routing_points
 
     rows = load("takuma2020_jumps.csv").set_index("trial")
     for trial in JUMP_TRIALS:

@@ -10,7 +10,7 @@ Two kinds of bound appear: *numerical* ones (:data:`MAX_COORDINATE`,
 :data:`MAX_SCALAR`, :data:`MAX_ANGLE`, :data:`MAX_VALUE`, :data:`MAX_ENTRY`),
 which only keep products of accepted numbers from overflowing, and *physical*
 ones (:data:`MAX_JOINT_ANGLE`, :data:`MAX_STIFFNESS`, and the monopod's in
-:mod:`repro.takuma.model`), each with the reason for its value.
+:mod:`repro.takuma.leg.model`), each with the reason for its value.
 """
 
 from __future__ import annotations

@@ -15,7 +15,7 @@ import pandas as pd
 from repro.common.datafiles import DATA_DIR, Column, read_known, read_table
 from repro.common.errors import DataFileError, InvalidInputError
 from repro.common.validate import MAX_JOINT_ANGLE, as_path, describe
-from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MIN_TENSION, MonopodParameters
+from repro.takuma.leg.model import MAX_LENGTH, MAX_TENSION, MIN_TENSION, MonopodParameters
 
 #: The schema of every file of this paper in ``data/``, by file name.
 SCHEMAS: dict[str, dict[str, Column]] = {
@@ -77,7 +77,7 @@ def load(name: str) -> pd.DataFrame:
 
 
 #: Range of each kind of parameter in ``takuma2020_parameters.csv`` by unit, with the
-#: bounds of the library (:mod:`repro.takuma.model`): a length of the robot in
+#: bounds of the library (:mod:`repro.takuma.leg.model`): a length of the robot in
 #: (0, 1] m (so a length written in mm, 135 for 0.135, is refused), the tension in
 #: [1e-12, 50] N, a joint angle within ±2π rad (an angle in degrees is refused).
 PARAMETER_RANGES = {
@@ -184,7 +184,7 @@ JUMP_TRIALS = ("successful", "failed")
 class PrintedJump:
     """A jump of §3.4 as printed: its pulleys ``knee`` (P2) and ``hip`` (P1) in m, in the
     convention of Tables 2–3 (Σk at θ = (0, 0, π/2), each point carried with its link;
-    :func:`repro.takuma.tables.routing_points` turns them into P0…P3), the desired
+    :func:`repro.takuma.paper.tables.routing_points` turns them into P0…P3), the desired
     Fy (N; ``None`` where none is printed) and the knee's travel read off Fig. 7 (mm)."""
 
     trial: str

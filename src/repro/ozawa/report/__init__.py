@@ -1,0 +1,2 @@
+"""Ozawa et al. 2014's figures and the status of each of its claims.
+"""

@@ -1,0 +1,2 @@
+"""Takuma 2020's figures and the status of each of its claims.
+"""

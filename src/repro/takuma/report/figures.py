@@ -1,0 +1,709 @@
+"""Figures of the book.  Each function returns a matplotlib ``Figure``; the CLI
+(``python -m repro figures``) and the notebooks decide where it goes.
+
+Drawings are in Σk (the toe at the origin, the foot along +Xk): with the foot
+flat on the ground that is the world as the robot stands in it.
+"""
+
+from __future__ import annotations
+
+import matplotlib
+import numpy as np
+import pandas as pd
+from matplotlib.figure import Figure
+
+from repro.common.errors import InvalidInputError
+from repro.common.plotting import FORCE_COLOUR, LINK_COLOUR, TEXT_WIDTH_IN, WIRE_COLOUR, gif_frame, save_gif, subplots
+from repro.common.validate import as_array, as_bounded, as_count, as_finite, as_path, describe
+from repro.takuma.data import load, parameters_or_default
+from repro.takuma.leg.body import MAX_LINK_MASS, BodyParameters, heel_length, pulley_locals
+from repro.takuma.leg.design import Design, construct
+from repro.takuma.leg.model import MAX_LENGTH, MonopodParameters, foot_rotation, joint_positions, sigma0_to_sigma_k
+from repro.takuma.paper.tables import force_table, printed_routings, rounding_spread, table1
+from repro.takuma.sim.bullet import Monopod
+from repro.takuma.sim.scene import GRAVITY, Trajectory
+
+CIRCLE_COLOURS = ("#2980b9", "#27ae60", "#8e44ad")
+
+
+def _draw_leg(ax, params: MonopodParameters, theta) -> None:
+    top = sigma0_to_sigma_k(np.zeros(2), theta, params.lengths) * 1e3
+    joints = sigma0_to_sigma_k(joint_positions(theta, params.lengths), theta, params.lengths) * 1e3
+    chain = np.vstack((top, joints))
+    ax.plot(chain[:, 0], chain[:, 1], "-", color=LINK_COLOUR, lw=4, solid_capstyle="round", zorder=2)
+    ax.plot(joints[:3, 0], joints[:3, 1], "o", color="white", mec=LINK_COLOUR, mew=2, ms=7, zorder=3)
+    for name, point in zip(("J1", "J2", "J3"), joints[:3]):
+        ax.annotate(name, point, xytext=(6, -12), textcoords="offset points", fontsize=9, color=LINK_COLOUR)
+    ax.axhline(0.0, color="0.6", lw=1, zorder=0)
+
+
+def _line_through(ax, point, direction, span, **style) -> None:
+    ends = np.array([point - span * direction, point + span * direction])
+    ax.plot(ends[:, 0], ends[:, 1], **style)
+
+
+def draw_design(ax, design: Design, params: MonopodParameters, *, labels: bool = True) -> None:
+    """Draw a construction on ``ax`` in Σk (mm): leg, circles Ci, tangents t1–t3, wire and pulleys."""
+    theta, lengths = design.theta, params.lengths
+    _draw_leg(ax, params, theta)
+    to_k = lambda p: sigma0_to_sigma_k(p, theta, lengths) * 1e3  # noqa: E731
+    to_k_direction = foot_rotation(theta)  # a direction d in Σ0 is d @ R in Σk
+    angles = np.linspace(0, 2 * np.pi, 200)
+    for i, (joint, radius) in enumerate(zip(to_k(design.joints), design.radii * 1e3)):
+        ax.plot(joint[0] + radius * np.cos(angles), joint[1] + radius * np.sin(angles), color=CIRCLE_COLOURS[i], lw=1.2)
+        if labels:
+            ax.annotate(f"C{i + 1}", joint + radius * np.array([0.75, 0.75]), fontsize=9, color=CIRCLE_COLOURS[i])
+    for name, line in (("t1", design.t1), ("t2", design.t2), ("t3", design.t3)):
+        point, direction = to_k(line.point), line.direction @ to_k_direction
+        _line_through(ax, point, direction, 250.0, color="0.45", lw=0.8, ls="--", zorder=1)
+    wire = to_k(design.points)
+    ax.plot(wire[:, 0], wire[:, 1], "-", color=WIRE_COLOUR, lw=1.6, zorder=4)
+    ax.plot(wire[:, 0], wire[:, 1], "s", color=WIRE_COLOUR, ms=5, zorder=5)
+    if labels:
+        for i, point in enumerate(wire):
+            ax.annotate(f"P{i}", point, xytext=(-16, 4), textcoords="offset points", fontsize=9, color=WIRE_COLOUR)
+    ax.set_aspect("equal")
+    ax.set_xlim(-100.0, 75.0)
+    ax.set_ylim(-15.0, 310.0)
+    ax.set_xlabel("$X_k$ [mm]")
+    ax.set_ylabel("$Y_k$ [mm]")
+
+
+def figure_construction(params: MonopodParameters | None = None, fy: float = -7.0, statics: str = "paper") -> Figure:
+    """Fig. 3: the circles Ci and the tangent lines ti of one construction."""
+    params = parameters_or_default(params)
+    design = construct(params, (0.0, fy), statics=statics)
+    fig, ax = subplots(figsize=(5.6, 7.4))
+    draw_design(ax, design, params)
+    ax.set_title(f"Construction, $F_y$ = {fy:g} N, {statics} statics", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def figure_force_panels(params: MonopodParameters | None = None, statics: str = "paper") -> Figure:
+    """Fig. 6 a–c: the construction for the vertical forces of the paper's Fig. 6."""
+    params = parameters_or_default(params)
+    panels = load("takuma2020_fig6.csv")
+    fig, axes = subplots(1, len(panels), figsize=(TEXT_WIDTH_IN, 5.9), sharey=True, squeeze=False)
+    for ax, (_, panel) in zip(axes[0], panels.iterrows()):
+        # Fig. 6 shows every force, so the link margin is lifted here; the chapter reports the gaps.
+        draw_design(ax, construct(params, (0.0, panel["fy_n"]), statics=statics, margin=np.inf), params)
+        # The drawing needs no more width than the circles and the wire take.
+        ax.set_xlim(-85.0, 50.0)
+        ax.set_title(f"({panel['panel']}) $F_y$ = {panel['fy_n']:g} N", fontsize=10)
+    for ax in axes[0][1:]:
+        ax.set_ylabel("")
+    fig.suptitle(f"Circles $C_i$ and tangents $t_i$ ({statics} statics, T = {params.tension:g} N)", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def figure_p1_family(params: MonopodParameters | None = None, fy: float = -6.8, statics: str = "paper", count: int = 7) -> Figure:
+    """The family of designs for one force as P1 slides along t1 (step 6-1)."""
+    params = parameters_or_default(params)
+    reference = construct(params, (0.0, fy), statics=statics)
+    s0 = float((reference.points[1] - reference.points[0]) @ reference.t1.direction)
+    fig, ax = subplots(figsize=(5.6, 7.4))
+    draw_design(ax, reference, params)
+    theta, lengths = reference.theta, params.lengths
+    for s in np.linspace(0.5 * s0, 1.5 * s0, count):
+        try:
+            design = construct(params, (0.0, fy), statics=statics, p1_along_t1=s, margin=np.inf)
+        except ValueError:
+            continue  # a position with no admissible t2 leaves a gap in the family
+        wire = sigma0_to_sigma_k(design.points, theta, lengths) * 1e3
+        ax.plot(wire[:, 0], wire[:, 1], "-", color=WIRE_COLOUR, lw=0.7, alpha=0.5)
+        ax.plot(wire[1:3, 0], wire[1:3, 1], "o", color=WIRE_COLOUR, ms=3, alpha=0.7)
+    ax.set_title(f"P1 along $t_1$, $F_y$ = {fy:g} N ({statics})", fontsize=10)
+    fig.tight_layout()
+    return fig
+
+
+def figure_table1(params: MonopodParameters | None = None) -> Figure:
+    """Table 1: radii recomputed from Takuma Eq. (5) with the stated parameters against the printed ones."""
+    frame = table1(params)
+    fig, ax = subplots(figsize=(6.4, 4.2))
+    for i, colour in enumerate(CIRCLE_COLOURS, start=1):
+        ax.plot(frame["fy_n"], frame[f"c{i}_mm"], "-", color=colour, label=f"$C_{i}$ recomputed")
+        ax.plot(frame["fy_n"], frame[f"c{i}_paper_mm"], "o", color=colour, mfc="none", label=f"$C_{i}$ printed")
+    ax.set_xlabel("$F_y$ [N]")
+    ax.set_ylabel("radius [mm]")
+    ax.legend(fontsize=9, ncol=2)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    return fig
+
+
+# ---------------------------------------------------------------- the robot drawn
+
+#: Colour of the frames Σ0 and Σk in the drawings.
+FRAME_COLOUR = "#7f8c8d"
+#: Colour of the joint angles θ1–θ3 in the drawings.
+ANGLE_COLOUR = "#d35400"
+
+
+def _mm(points_0, theta, lengths) -> np.ndarray:
+    """Points given in Σ0 as Σk coordinates in mm."""
+    return sigma0_to_sigma_k(np.asarray(points_0, dtype=float), theta, lengths) * 1e3
+
+
+def _arrow(ax, start, vector, colour, label: str = "", *, lw: float = 1.6, offset=(4, 4), fontsize: float = 10) -> None:
+    start, vector = np.asarray(start, dtype=float), np.asarray(vector, dtype=float)
+    ax.annotate("", start + vector, start, arrowprops={"arrowstyle": "-|>", "color": colour, "lw": lw, "mutation_scale": 12})
+    if label:
+        ax.annotate(label, start + vector, xytext=offset, textcoords="offset points", color=colour, fontsize=fontsize)
+
+
+def _draw_frame(ax, origin, x_axis, name: str, length: float = 28.0, label_offset=(-22, -14)) -> None:
+    """The axes of a frame Σ (unit vectors ``x_axis`` and its +90° turn) at ``origin`` (mm)."""
+    x_axis = np.asarray(x_axis, dtype=float)
+    y_axis = np.array([-x_axis[1], x_axis[0]])
+    _arrow(ax, origin, length * x_axis, FRAME_COLOUR, f"$X_{name}$", lw=1.3, offset=(2, -12))
+    _arrow(ax, origin, length * y_axis, FRAME_COLOUR, f"$Y_{name}$", lw=1.3, offset=(-16, 2))
+    ax.annotate(f"$\\Sigma_{name}$", origin, xytext=label_offset, textcoords="offset points", color=FRAME_COLOUR, fontsize=11)
+
+
+def _draw_links(ax, params: MonopodParameters, theta, colour: str = LINK_COLOUR) -> np.ndarray:
+    """Trunk, thigh, shank and foot (the sole back to the heel anchor) at ``theta`` in Σk
+    (mm), with the joints; returns the chain top, J1, J2, J3, toe."""
+    lengths = params.lengths
+    chain = np.vstack((_mm(np.zeros((1, 2)), theta, lengths), _mm(joint_positions(theta, lengths), theta, lengths)))
+    ax.plot(chain[:4, 0], chain[:4, 1], "-", color=colour, lw=5, solid_capstyle="round", zorder=2)
+    heel = np.array([-heel_length(params) * 1e3, 0.0])
+    ax.plot([heel[0], 0.0], [0.0, 0.0], "-", color=colour, lw=5, solid_capstyle="round", zorder=2)
+    ax.plot(chain[1:4, 0], chain[1:4, 1], "o", color="white", mec=colour, mew=2, ms=8, zorder=6)
+    ax.axhline(0.0, color="0.55", lw=1, zorder=0)
+    ax.axhspan(-40, 0, color="0.93", zorder=0)
+    return chain
+
+
+def figure_monopod(params: MonopodParameters | None = None, fy: float = -6.8, statics: str = "paper") -> Figure:
+    """The monopod as the model describes it, the counterpart of Takuma Figs. 1–2.
+
+    (a) Links l1–l4 (trunk, thigh, shank, foot; the sole drawn back to the wire's heel
+    anchor P3), joints J1–J3, the frames Σ0 (top of the trunk, Y0 along it) and Σk
+    (toe, Xk along the foot), the relative angles θ1–θ3 (counter-clockwise positive,
+    each from the proximal link's extension to the distal link) at the jumping
+    posture, and the toe force F the construction is asked for (``fy`` N, drawn at
+    5 mm per N: the force the toe exerts on the ground).  (b) The wire P0–P3 of that
+    construction (``statics``, §2.3) and the moment-arm circles Ci of radius
+    ``|ρi|`` about Ji, each touching its wire segment where the arm ρi meets it
+    (Takuma Eq. (3), whose Ri they are, Fig. 2b).  Everything is computed from
+    :mod:`repro.takuma.leg.model` and :func:`repro.takuma.leg.design.construct`; axes in
+    mm in Σk.
+    """
+    params = parameters_or_default(params)
+    design = construct(params, (0.0, fy), statics=statics)
+    theta, lengths = design.theta, params.lengths
+    fig, axes = subplots(1, 2, figsize=(TEXT_WIDTH_IN, 7.4), sharey=True)
+    ax = axes[0]
+    chain = _draw_links(ax, params, theta)
+    names = ("$l_1$ trunk", "$l_2$ thigh", "$l_3$ shank")
+    for name, start, end in zip(names, chain[:3], chain[1:4]):
+        middle, along = (start + end) / 2, (end - start) / np.linalg.norm(end - start)
+        side = np.array([along[1], -along[0]])
+        ax.annotate(name, middle + 7 * side, fontsize=10, color=LINK_COLOUR, ha="left" if side[0] > 0 else "right", va="center")
+    ax.annotate("$l_4$ foot", (-0.5 * lengths[3] * 1e3, 0.0), xytext=(-12, -14), textcoords="offset points", fontsize=10,
+                color=LINK_COLOUR)  # fmt: skip
+    for index, (name, joint, offset) in enumerate(zip(("hip", "knee", "ankle"), chain[1:4], ((-58, -4), (8, -4), (-62, 8))), 1):
+        ax.annotate(f"$J_{index}$ {name}", joint, xytext=offset, textcoords="offset points", fontsize=10, color=LINK_COLOUR)
+    # θi turns the proximal link's extension beyond Ji into the distal link.
+    for index in range(1, 4):
+        proximal, joint = chain[index - 1], chain[index]
+        start = np.arctan2(*(joint - proximal)[::-1])
+        radius = 22.0
+        extension = joint + 1.5 * radius * (joint - proximal) / np.linalg.norm(joint - proximal)
+        ax.plot([joint[0], extension[0]], [joint[1], extension[1]], ":", color=ANGLE_COLOUR, lw=1.2)
+        sweep = np.linspace(start, start + theta[index - 1], 40)
+        arc = joint + radius * np.column_stack((np.cos(sweep), np.sin(sweep)))
+        ax.plot(arc[:, 0], arc[:, 1], "-", color=ANGLE_COLOUR, lw=1.4)
+        _arrow(ax, arc[-2], arc[-1] - arc[-2], ANGLE_COLOUR, lw=1.4)
+        middle = joint + (radius + 9) * np.array([np.cos(sweep[20]), np.sin(sweep[20])])
+        ax.annotate(f"$\\theta_{index}$", middle, ha="center", va="center", fontsize=11, color=ANGLE_COLOUR)
+    trunk_up = (chain[0] - chain[1]) / np.linalg.norm(chain[0] - chain[1])
+    _draw_frame(ax, chain[0], np.array([trunk_up[1], -trunk_up[0]]), "0")
+    _draw_frame(ax, np.zeros(2), np.array([1.0, 0.0]), "k", label_offset=(8, 8))
+    force = design.force * 5.0
+    _arrow(ax, np.zeros(2), force, FORCE_COLOUR, f"F ({design.force[1]:g} N)", offset=(5, -4))
+    ax.set_title("(a) links, joints, frames, angles", fontsize=10)
+    ax = axes[1]
+    chain = _draw_links(ax, params, theta, colour="0.7")
+    wire = _mm(design.points, theta, lengths)
+    ax.plot(wire[:, 0], wire[:, 1], "-", color=WIRE_COLOUR, lw=1.8, zorder=4, label="wire")
+    ax.plot(wire[1:3, 0], wire[1:3, 1], "o", color=WIRE_COLOUR, mfc="white", mew=2, ms=7, zorder=7,
+            label="pin pulleys $P_1$, $P_2$")  # fmt: skip
+    ax.plot(wire[[0, 3], 0], wire[[0, 3], 1], "s", color=WIRE_COLOUR, ms=6, zorder=7, label="wire ends $P_0$, $P_3$")
+    labels = ("$P_0$ actuator rod", "$P_1$ (thigh)", "$P_2$ (shank)", "$P_3$ heel anchor")
+    offsets = ((-118, 0), (-62, 6), (8, 4), (-30, -16))
+    for label, point, offset in zip(labels, wire, offsets):
+        ax.annotate(label, point, xytext=offset, textcoords="offset points", fontsize=10, color=WIRE_COLOUR)
+    _arrow(ax, wire[0], 14 * (wire[0] - wire[1]) / np.linalg.norm(wire[0] - wire[1]), WIRE_COLOUR, "T", offset=(3, -3))
+    angles = np.linspace(0, 2 * np.pi, 200)
+    for index, (joint, arm, colour) in enumerate(zip(chain[1:4], design.arms * 1e3, CIRCLE_COLOURS), start=1):
+        radius = abs(arm)
+        ax.plot(joint[0] + radius * np.cos(angles), joint[1] + radius * np.sin(angles), color=colour, lw=1.3,
+                label=f"$C_{index}$: |$\\rho_{index}$| = {radius:.1f} mm")  # fmt: skip
+        a, b = wire[index - 1], wire[index]
+        along = (b - a) / np.linalg.norm(b - a)
+        foot = a + ((joint - a) @ along) * along
+        ax.plot([joint[0], foot[0]], [joint[1], foot[1]], "-", color=colour, lw=1.3)
+        ax.annotate(f"$\\rho_{index}$", foot, xytext=(-16 if index == 1 else 6, -12), textcoords="offset points", fontsize=10,
+                    color=colour)  # fmt: skip
+    fig.legend(*ax.get_legend_handles_labels(), fontsize=9, loc="lower center", ncol=3, frameon=False)
+    ax.set_title(f"(b) wire and moment arms ({statics} statics)", fontsize=10)
+    for ax in axes:
+        ax.set_aspect("equal")
+        ax.set_xlim(-110, 90)
+        ax.set_ylim(-38, 330)
+        ax.set_xlabel("$X_k$ [mm]")
+    axes[0].set_ylabel("$Y_k$ [mm]")
+    fig.suptitle(f"The monopod at the jumping posture, construction for $F_y$ = {fy:g} N, T = {design.tension:g} N",
+                 fontsize=10)  # fmt: skip
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    return fig
+
+
+# ---------------------------------------------------------------- jumps
+
+ROUTING_COLOURS = {"paper, designed": "#c0392b", "paper, not designed": "#7f8c8d", "wire statics design": "#2980b9"}
+
+#: Drawing scale of the ground reaction (mm of arrow per newton).
+FORCE_SCALE_MM_PER_N = 10.0
+
+
+def _until_apex(trajectory):
+    """Index of the last stick-figure frame up to (and a little after) the apex."""
+    com_z = np.asarray(trajectory.com)[:, 1]
+    apex_time = trajectory.time[int(np.argmax(com_z))]
+    times = np.asarray(trajectory.frame_times)
+    return int(np.searchsorted(times, apex_time)) + 1
+
+
+def trajectories_with_contacts(params: MonopodParameters | None = None) -> dict:
+    """The jumps of :func:`repro.takuma.studies.trajectories` with the ground's contact
+    force recorded at every step (``ground_force``, the probe
+    :meth:`repro.takuma.sim.bullet.Monopod.ground_force`), for the reaction arrows of
+    :func:`figure_jump_frames` and :func:`jump_gif`.  The probe only reads the
+    contacts: the runs are bit for bit those of ``trajectories`` (tested)."""
+    from repro.takuma.studies import jump_designs
+
+    params = parameters_or_default(params)
+    runs = {}
+    for name, points in jump_designs(params).items():
+        with Monopod(params, points) as robot:
+            runs[name] = robot.run(probe=robot.ground_force)
+    return runs
+
+
+def _check_trajectory(trajectory, name: str = "trajectory") -> None:
+    if not isinstance(trajectory, Trajectory):
+        raise InvalidInputError(f"{name} must be a Trajectory, got {describe(trajectory)}")
+
+
+def _total_mass(total_mass) -> float:
+    """``total_mass`` (kg), or the mass of :class:`~repro.takuma.leg.body.BodyParameters` when None."""
+    if total_mass is None:
+        return float(BodyParameters().masses.sum())
+    # four links of at most MAX_LINK_MASS each
+    return as_bounded(total_mass, "total_mass", 0.0, 4 * MAX_LINK_MASS, " kg", low_open=True)
+
+
+def ground_reaction(trajectory, total_mass: float | None = None) -> np.ndarray:
+    """The ground's reaction on the robot (N, world x and z) averaged over each
+    stick-figure frame's interval (from the frame to the next; the last frame: the
+    step before it), one row per frame.
+
+    When the run recorded the contact forces (``ground_force`` at every step, as
+    :func:`trajectories_with_contacts` does) they are averaged; the reading at step k
+    is the contact force of the step from k − 1 to k.  Otherwise the reaction is
+    rebuilt from Newton's second law for the centre of mass, F = M (Δv / Δt) + M g ẑ,
+    the wire's forces being internal (they sum to zero,
+    :func:`repro.takuma.sim.bullet.pulley_forces`), with g the simulation's
+    ``GRAVITY`` (the default of :class:`repro.takuma.sim.scene.Settings`) and ``total_mass`` (default: the mass of
+    :class:`repro.takuma.leg.body.BodyParameters`).  On the paper's routings that rebuild
+    differs from the contacts by up to 0.58 N before the apex (more at a landing); the
+    recorded ``com_velocity`` is not quite the derivative of the recorded ``com``
+    either (up to 0.035 m/s), and the book has not traced why, so the contacts are
+    preferred.
+    """
+    _check_trajectory(trajectory)
+    mass = _total_mass(total_mass)
+    time = np.asarray(trajectory.time, dtype=float)
+    velocity = np.asarray(trajectory.com_velocity, dtype=float)
+    if len(time) < 2 or velocity.shape != (len(time), 2):
+        raise InvalidInputError("the trajectory needs at least two recorded steps with a velocity (x, z) each")
+    start = np.searchsorted(time, np.asarray(trajectory.frame_times, dtype=float))
+    stop = np.append(start[1:], len(time) - 1)
+    last = stop <= start  # the last frame: the step before it
+    start, stop = np.where(last, stop - 1, start), np.where(last, stop, stop)
+    contacts = np.asarray(trajectory.ground_force, dtype=float)
+    if contacts.shape == (len(time), 2):
+        return np.array([contacts[a + 1 : b + 1].mean(axis=0) for a, b in zip(start, stop)])
+    span = (time[stop] - time[start])[:, None]
+    gravity = np.array([0.0, GRAVITY])
+    return mass * ((velocity[stop] - velocity[start]) / span + gravity)
+
+
+def _pulleys_world(frame, locals_, lengths) -> np.ndarray:
+    """P0…P3 (world x, z) of one stick-figure frame: each link's angle is recovered from
+    its two recorded ends (a link of length l reaches (l sin φ, −l cos φ) from its
+    proximal joint), then the pulley's body-frame coordinates are turned by it."""
+    chain = np.asarray(frame, dtype=float)
+    points = []
+    for link, local in enumerate(locals_):
+        step = chain[link + 1] - chain[link]
+        phi = np.arctan2(step[0], -step[1])
+        c, s = np.cos(phi), np.sin(phi)
+        points.append(chain[link] + np.array([c * local[0] - s * local[1], s * local[0] + c * local[1]]))
+    return np.array(points)
+
+
+def _draw_robot(ax, frame, heel: float, *, pulleys=None, force=None, colour=LINK_COLOUR, lw: float = 3.0, alpha=1.0) -> None:
+    """One recorded frame in mm: links, the sole back to the heel, and optionally the wire
+    through its pulleys and the ground reaction (an arrow at the toe)."""
+    chain = np.asarray(frame, dtype=float) * 1e3
+    foot = (chain[4] - chain[3]) / np.linalg.norm(chain[4] - chain[3])
+    heel_point = chain[4] - heel * 1e3 * foot
+    ax.plot(chain[:4, 0], chain[:4, 1], "-", color=colour, lw=lw, solid_capstyle="round", alpha=alpha, zorder=3)
+    ax.plot([heel_point[0], chain[4, 0]], [heel_point[1], chain[4, 1]], "-", color=colour, lw=lw, alpha=alpha, zorder=3)
+    ax.plot(chain[1:4, 0], chain[1:4, 1], "o", color="white", mec=colour, mew=1.2, ms=4, alpha=alpha, zorder=4)
+    if pulleys is not None:
+        wire = np.asarray(pulleys) * 1e3
+        ax.plot(wire[:, 0], wire[:, 1], "-", color=WIRE_COLOUR, lw=1.2, alpha=alpha, zorder=5)
+        ax.plot(wire[1:3, 0], wire[1:3, 1], "o", color=WIRE_COLOUR, mfc="white", mew=1.3, ms=5, alpha=alpha, zorder=6)
+        ax.plot(wire[[0, 3], 0], wire[[0, 3], 1], "s", color=WIRE_COLOUR, ms=3.5, alpha=alpha, zorder=6)
+    if force is not None:
+        vector = np.asarray(force) * FORCE_SCALE_MM_PER_N
+        if np.hypot(*vector) > 1.0:  # shorter than a millimetre: nothing to draw
+            ax.annotate("", chain[4] + vector, chain[4], zorder=7,
+                        arrowprops={"arrowstyle": "-|>", "color": FORCE_COLOUR, "lw": 1.6, "alpha": alpha})  # fmt: skip
+
+
+def _routing_locals(trajectories: dict, routings, params):
+    """Body-frame coordinates of P0…P3 for each named trajectory (None: no wire drawn)."""
+    if routings is None:
+        from repro.takuma.studies import jump_designs  # the jumps' routings, when the caller passes none
+
+        designs = jump_designs(params)
+        routings = {name: designs[name] for name in trajectories if name in designs}
+    posture = params.jump_posture
+    return {name: pulley_locals(params, routings[name], posture) if name in routings else None for name in trajectories}
+
+
+def _jump_limits(trajectory, last: int, heel: float, locals_, lengths) -> tuple[tuple[float, float], tuple[float, float]]:
+    """x and z limits (mm) that hold every frame up to ``last``: its links, its heel and,
+    when ``locals_`` is given, its wire, with a margin of 15 mm."""
+    points = []
+    for frame in trajectory.frames[:last]:
+        chain = np.asarray(frame, dtype=float)
+        foot = (chain[4] - chain[3]) / np.linalg.norm(chain[4] - chain[3])
+        points += [chain, (chain[4] - heel * foot)[None, :]]
+        if locals_ is not None:
+            points.append(_pulleys_world(frame, locals_, lengths))
+    points = np.vstack(points) * 1e3
+    low, high = points.min(axis=0) - 15.0, points.max(axis=0) + 15.0
+    return (float(low[0]), float(high[0])), (-15.0, float(high[1]))
+
+
+def figure_jump_frames(trajectories: dict, routings: dict | None = None, params: MonopodParameters | None = None,
+                       total_mass: float | None = None) -> Figure:  # fmt: skip
+    """Each jump from firing to the apex, drawn from the recorded frames (mm, world x
+    and z, the toe at x = 0 at firing).
+
+    Every 10 ms frame is a thin stick figure, coloured by time; the robot at firing
+    and at the apex is drawn whole, with the wire through its pulleys (P0…P3 of
+    ``routings``, name → P0…P3 in Σ0 at the jumping posture; default
+    :func:`repro.takuma.studies.jump_designs` for the names it knows), and the
+    ground's reaction (:func:`ground_reaction`) is an arrow at the toe in every frame
+    in which it is not negligible, at :data:`FORCE_SCALE_MM_PER_N`.  The dashed line
+    is the path of the centre of mass.
+    """
+    params = parameters_or_default(params)
+    if not isinstance(trajectories, dict) or not trajectories:
+        raise InvalidInputError(f"trajectories must be a non-empty dict of Trajectory, got {describe(trajectories)}")
+    for name, trajectory in trajectories.items():
+        _check_trajectory(trajectory, f"trajectories[{name!r}]")
+    if routings is not None and not isinstance(routings, dict):
+        raise InvalidInputError(f"routings must be a dict (name → P0…P3) or None, got {describe(routings)}")
+    _total_mass(total_mass)
+    locals_ = _routing_locals(trajectories, routings, params)
+    heel = heel_length(params)
+    fig, axes = subplots(1, len(trajectories), figsize=(TEXT_WIDTH_IN, 5.6), sharey=True, squeeze=False)
+    colormap = matplotlib.colormaps["viridis"]
+    limits = [_jump_limits(t, _until_apex(t), heel, locals_[name], params.lengths) for name, t in trajectories.items()]
+    top = max(z[1] for _, z in limits)
+    # One width for every panel, so that the panels are the same size at one scale.
+    span = max(x[1] - x[0] for x, _ in limits)
+    for ax, (name, trajectory), (xlim, _) in zip(axes[0], trajectories.items(), limits):
+        last = _until_apex(trajectory)
+        forces = ground_reaction(trajectory, total_mass)
+        times = np.asarray(trajectory.frame_times)[:last]
+        shades = colormap(times / max(times[-1], 1e-12))
+        for index in range(last):
+            _draw_robot(ax, trajectory.frames[index], heel, colour=shades[index], lw=0.9, alpha=0.7)
+            vector = forces[index] * FORCE_SCALE_MM_PER_N
+            toe = np.asarray(trajectory.frames[index][4]) * 1e3
+            if np.hypot(*vector) > 1.0:
+                ax.annotate("", toe + vector, toe, arrowprops={"arrowstyle": "-|>", "color": FORCE_COLOUR, "lw": 1.2})
+        for index in (0, last - 1):
+            pulleys = None if locals_[name] is None else _pulleys_world(trajectory.frames[index], locals_[name], params.lengths)
+            _draw_robot(ax, trajectory.frames[index], heel, pulleys=pulleys, force=forces[index], lw=2.4)
+        com = np.asarray(trajectory.com) * 1e3
+        apex = int(np.argmax(com[:, 1]))
+        ax.plot(com[: apex + 1, 0], com[: apex + 1, 1], "--", color="k", lw=1.3)
+        ax.axhline(0.0, color="0.5", lw=1, zorder=0)
+        ax.axhspan(-40, 0, color="0.93", zorder=0)
+        ax.set_aspect("equal")
+        middle = (xlim[0] + xlim[1]) / 2
+        ax.set_xlim(middle - span / 2, middle + span / 2)
+        ax.set_ylim(-15.0, top)
+        ax.set_title(f"{name}\napex at {times[-1] * 1e3:.0f} ms", fontsize=10)
+        ax.set_xlabel("x [mm]")
+    axes[0][0].set_ylabel("z [mm]")
+    fig.text(
+        0.5, 0.01,
+        "Thin: every 10 ms from firing (dark) to the apex (light).  Bold: the robot at firing and at the apex\n"
+        f"with the wire (red) through its pulleys.  Green: the ground's reaction at the toe, {FORCE_SCALE_MM_PER_N:g} mm per N.\n"
+        "Dashed: the centre of mass.",
+        ha="center", va="bottom", fontsize=9,
+    )  # fmt: skip
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
+    return fig
+
+
+def jump_gif(trajectory, path, title: str = "", routing=None, params: MonopodParameters | None = None,
+             total_mass: float | None = None) -> None:  # fmt: skip
+    """Write an animation of one jump (firing to apex and a little after) as a GIF,
+    500 px wide: the robot with the wire through its pulleys (``routing``: P0…P3 in
+    Σ0 at the jumping posture; without it the wire is not drawn), the ground's
+    reaction at the toe (:func:`ground_reaction`, :data:`FORCE_SCALE_MM_PER_N`), the
+    path of the centre of mass so far, and the time and wire tension."""
+    params = parameters_or_default(params)
+    _check_trajectory(trajectory)
+    path = as_path(path, "path")
+    if not isinstance(title, str):
+        raise InvalidInputError(f"title must be a string, got {describe(title)}")
+    _total_mass(total_mass)
+    locals_ = None if routing is None else pulley_locals(params, routing, params.jump_posture)
+    heel = heel_length(params)
+    images = []
+    com = np.asarray(trajectory.com) * 1e3
+    last = min(len(trajectory.frames), _until_apex(trajectory) + 8)
+    (x0, x1), (z0, z1) = _jump_limits(trajectory, last, heel, locals_, params.lengths)
+    forces = ground_reaction(trajectory, total_mass)
+    for index in range(last):
+        fig, ax = subplots(figsize=(5.0, 5.4), dpi=100)
+        pulleys = None if locals_ is None else _pulleys_world(trajectory.frames[index], locals_, params.lengths)
+        _draw_robot(ax, trajectory.frames[index], heel, pulleys=pulleys, force=forces[index], lw=3.0)
+        upto = int(np.searchsorted(trajectory.time, trajectory.frame_times[index])) + 1
+        ax.plot(com[:upto, 0], com[:upto, 1], "--", color="0.3", lw=1, label="centre of mass")
+        ax.axhline(0.0, color="0.5", lw=1, zorder=0)
+        ax.axhspan(-40, 0, color="0.93", zorder=0)
+        ax.set_xlim(x0, x1)
+        ax.set_ylim(z0, z1)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [mm]")
+        ax.set_ylabel("z [mm]")
+        tension = trajectory.tension[min(upto - 1, len(trajectory.tension) - 1)]
+        force = forces[index]
+        ax.set_title(
+            f"{title}   t = {trajectory.frame_times[index] * 1e3:.0f} ms, T = {tension:.1f} N\n"
+            f"ground reaction ({force[0]:+.1f}, {force[1]:+.1f}) N, arrow {FORCE_SCALE_MM_PER_N:g} mm per N",
+            fontsize=9,
+        )
+        fig.tight_layout()
+        images.append(gif_frame(fig))
+    save_gif(images, path, 80)
+
+
+def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None, *, pulley: str = "knee") -> Figure:
+    """Push direction and apex height over the position of one pulley (``pulley``, the
+    knee's or the hip's, as :func:`repro.takuma.studies.outcome_map` made the
+    frame), with the lines on which each statics says the geometric condition holds;
+    ``knees`` marks the constructed knee pulleys (knee map only), ``printed_knee`` the
+    printed position of the pulley that moves."""
+    if not isinstance(pulley, str) or pulley not in ("knee", "hip"):
+        raise InvalidInputError(f"pulley must be 'knee' or 'hip', got {describe(pulley)}")
+    k = "k" if pulley == "knee" else "h"
+    x_name, y_name = f"x{k}_m", f"y{k}_m"
+    _check_frame(frame, {x_name, y_name, "push_angle_deg", "apex_rise_m"})
+    if knees is not None and not isinstance(knees, dict):
+        raise InvalidInputError(f"knees must be a dict of knee pulleys (x, y) or None, got {describe(knees)}")
+    if printed_knee is not None:
+        as_array(printed_knee, (2,), "printed_knee", MAX_LENGTH, " m")
+    xs = np.unique(frame[x_name])
+    ys = np.unique(frame[y_name])
+
+    def grid(column):
+        return frame.pivot(index=y_name, columns=x_name, values=column).reindex(index=ys, columns=xs).to_numpy()
+
+    fig, axes = subplots(1, 2, figsize=(TEXT_WIDTH_IN, 4.9), sharey=True)
+    panels = (
+        ("push_angle_deg", "push direction from vertical [deg]", "coolwarm", (-40, 40), 1.0),
+        ("apex_rise_m", "apex rise [mm]", "viridis", None, 1e3),
+    )
+    for ax, (column, label, cmap, limits, unit) in zip(axes, panels):
+        values = grid(column).astype(float) * unit
+        mesh = ax.pcolormesh(
+            xs * 1e3,
+            ys * 1e3,
+            values,
+            cmap=cmap,
+            shading="nearest",
+            vmin=None if limits is None else limits[0],
+            vmax=None if limits is None else limits[1],
+        )
+        fig.colorbar(mesh, ax=ax, label=label, shrink=0.72)
+        for model, style in (("paper", "-"), ("wire", "--")):
+            ax.contour(xs * 1e3, ys * 1e3, grid(f"{model}_moment_nm"), levels=[0.0], colors="k", linestyles=style, linewidths=1.2)
+            ax.contour(xs * 1e3, ys * 1e3, grid(f"{model}_fx_n"), levels=[0.0], colors="w", linestyles=style, linewidths=1.2)
+        if knees and pulley == "knee":
+            for model, marker in (("paper", "o"), ("wire", "s")):
+                ax.plot(*(knees[model] * 1e3), marker, mfc="none", mec="k", ms=9, mew=1.5, label=f"construction, {model}")
+        if printed_knee is not None:
+            ax.plot(*(np.asarray(printed_knee) * 1e3), "x", color="k", ms=9, mew=2, label="printed, designed")
+        ax.set_xlabel(f"{pulley} pulley $x_{k}$ [mm]")
+        ax.set_aspect("equal")
+    axes[0].set_ylabel(f"{pulley} pulley $y_{k}$ [mm]")
+    fig.legend(*axes[0].get_legend_handles_labels(), fontsize=9, loc="lower center", ncol=3, frameon=False)
+    fig.suptitle(
+        f"{'Hip' if pulley == 'knee' else 'Knee'} pulley as designed.  Black: contact moment M = 0; white: $F_x$ = 0\n"
+        "(solid: paper statics, dashed: wire statics)",
+        fontsize=9,
+    )
+    fig.tight_layout(rect=(0, 0.07, 1, 1))
+    return fig
+
+
+#: Axis titles of the robustness study's parameters (:data:`repro.takuma.studies.ROBUSTNESS`).
+PARAMETER_TITLES = {
+    "mass_scale": "link masses × factor",
+    "friction": "ground friction coefficient",
+    "tension": "wire tension [N]",
+    "rise_time": "pressure rise time [s]",
+    "free_speed": "rod free speed [m/s]",
+}
+
+
+#: The most panels side by side in a figure of the text column.
+MAX_COLUMNS = 8
+
+
+def _check_frame(frame, columns: set) -> None:
+    """Refuse a ``frame`` that is not a DataFrame holding ``columns``."""
+    if not isinstance(frame, pd.DataFrame) or not columns <= set(frame.columns):
+        raise InvalidInputError(f"frame must be a DataFrame with the columns {sorted(columns)}, got {describe(frame)}")
+
+
+def figure_robustness(frame, columns: int = 3) -> Figure:
+    """Push direction of each routing under one-at-a-time parameter changes, one panel
+    per parameter; the grey band is ±5° of vertical."""
+    _check_frame(frame, {"parameter", "routing", "value", "push_angle_deg"})
+    columns = as_count(columns, "columns", 1, MAX_COLUMNS)
+    parameters = list(dict.fromkeys(frame["parameter"]))
+    grid_rows = -(-(len(parameters) + 1) // columns)  # one cell more for the legend
+    fig, axes = subplots(grid_rows, columns, figsize=(TEXT_WIDTH_IN, 2.7 * grid_rows), sharey=True, squeeze=False)
+    flat = axes.ravel()
+    for ax, parameter in zip(flat, parameters):
+        part = frame[frame["parameter"] == parameter]
+        for name, group in part.groupby("routing", sort=False):
+            labels = [("∞" if np.isinf(v) else f"{v:g}") for v in group["value"]]
+            ax.plot(labels, group["push_angle_deg"], "-o", color=ROUTING_COLOURS.get(name, "k"), label=name, ms=5)
+        ax.axhspan(-5, 5, color="0.9", zorder=0)
+        ax.set_xlabel(PARAMETER_TITLES.get(parameter, parameter), fontsize=10)
+        ax.grid(axis="y", alpha=0.3)
+    for ax in axes[:, 0]:
+        ax.set_ylabel("push from vertical [deg]")
+    for ax in flat[len(parameters) :]:
+        ax.axis("off")
+    flat[len(parameters)].legend(*flat[0].get_legend_handles_labels(), loc="center", fontsize=9, frameon=False,
+                                 title="routing", title_fontsize=9)  # fmt: skip
+    fig.tight_layout()
+    return fig
+
+
+MOUNT_COLOURS = {"welded": "#2c3e50", "resting": "#e67e22"}
+
+
+def figure_force_trace(traces: dict, desired: dict, *, reading_sign: float = -1.0) -> Figure:
+    """Fig. 8 simulated: the horizontal force on the virtual force plate over time.
+
+    ``traces`` maps a panel title to ``{mount: (times, forces)}``, each pair as
+    :func:`repro.takuma.sim.bullet.force_trace` returns it (the force the toe exerts,
+    Fx and Fy in Σk); ``desired`` maps the same titles to the desired Fx as Table 3
+    prints it (N).  Each panel plots ``reading_sign`` × Fx at the sampled times
+    beside the desired value (dashed).  The default −1 is Table 3's reading of the
+    book (chapter *Experiments*): the printed Fx is the ground's reaction on the
+    toe along +Xk, minus the toe's push.
+    """
+    if not isinstance(traces, dict) or not traces or not isinstance(desired, dict) or not set(traces) <= set(desired):
+        raise InvalidInputError(f"traces and desired must be dicts, desired holding every title of traces, got "
+                                f"{describe(traces)} and {describe(desired)}")
+    reading_sign = as_finite(reading_sign, "reading_sign")
+    fig, axes = subplots(1, len(traces), figsize=(TEXT_WIDTH_IN, 4.0), sharey=True, squeeze=False)
+    for ax, (title, mounts) in zip(axes[0], traces.items()):
+        for mount, (times, forces) in mounts.items():
+            reading = reading_sign * np.asarray(forces)[:, 0]
+            ax.plot(times, reading, "-o", ms=3, lw=1, color=MOUNT_COLOURS.get(mount, "k"), label=f"simulated, {mount}")
+        ax.axhline(desired[title], color=WIRE_COLOUR, ls="--", lw=1.2, label="desired (Table 3)")
+        ax.axhline(0.0, color="0.7", lw=0.8, zorder=0)
+        ax.set_title(title.replace(": ", ":\n", 1), fontsize=9)
+        ax.set_xlabel("time from supplying the air [s]")
+    axes[0][0].set_ylabel("$F_x$, Table 3's reading [N]" if reading_sign < 0 else "$F_x$ the toe exerts [N]")
+    axes[0][0].legend(fontsize=9)
+    fig.tight_layout()
+    return fig
+
+
+#: Colour, marker and name of each statics in :func:`figure_predicted_measured`.
+STATICS_STYLES = {
+    "paper": ("#c0392b", "o", "Takuma Eq. (2) as the paper uses it"),
+    "wire": ("#2980b9", "s", "the wire's statics"),
+}
+
+
+def figure_predicted_measured(params: MonopodParameters | None = None, *, reading_sign: float = -1.0) -> Figure:
+    """Tables 2–3 as a picture: for every printed routing, the toe force that its printed
+    pulley positions produce under each statics (:func:`repro.takuma.paper.tables.force_table`)
+    beside the force the paper measured and the one it designed for.
+
+    The error bars span the smallest to the largest force over the 16 corners of the
+    ±:data:`repro.takuma.paper.tables.POSITION_ROUNDING` box that the printed whole
+    centimetres stand for (:func:`repro.takuma.paper.tables.rounding_spread`); the marker
+    is the force at the printed position.  Fy is the toe's push (negative: down).
+    Fx is shown as ``reading_sign`` × the toe's push along +Xk: the default −1 is
+    Table 3's reading found in the chapter *Experiments* (the printed Fx is the
+    ground's reaction on the toe).  Table 2 prints no measured Fx (its desired Fx is
+    zero, and §3.3 reports that the foot did not slide).
+    """
+    params = parameters_or_default(params)
+    reading_sign = as_finite(reading_sign, "reading_sign")
+    table = force_table(params)
+    routings = printed_routings()
+    labels = [f"{t.replace('Table ', 'T')}-{r}" for t, r in zip(table["table"], table["row"])]
+    positions = np.arange(len(table))
+    fig, axes = subplots(2, 1, figsize=(TEXT_WIDTH_IN, 7.0), sharex=True)
+    for statics, shift in (("paper", -0.12), ("wire", 0.12)):
+        colour, marker, name = STATICS_STYLES[statics]
+        spreads = [rounding_spread(params, row["knee"], row["hip"], statics) for _, row in routings.iterrows()]
+        low, high = np.array([s[0] for s in spreads]), np.array([s[1] for s in spreads])
+        for ax, component, sign in ((axes[0], 1, 1.0), (axes[1], 0, reading_sign)):
+            value = sign * table[f"{statics}_{'fy' if component else 'fx'}_n"].to_numpy()
+            ends = np.sort(sign * np.column_stack((low[:, component], high[:, component])), axis=1)
+            ax.errorbar(positions + shift, value, yerr=[value - ends[:, 0], ends[:, 1] - value], fmt=marker, color=colour,
+                        ms=6, capsize=3, lw=1.2, label=f"predicted, {name}")  # fmt: skip
+    # The printed Fx is already in Table 3's reading, −1 × the toe's push.
+    for ax, column, printed_sign in ((axes[0], "fy", 1.0), (axes[1], "fx", -reading_sign)):
+        measured, desired = (printed_sign * table[f"{kind}_{column}_n"] for kind in ("measured", "desired"))
+        ax.plot(positions, measured, "x", color="k", ms=9, mew=2, label="measured (printed)")
+        ax.plot(positions, desired, "_", color="k", ms=18, mew=1.5, label="desired (printed)")
+        ax.axhline(0.0, color="0.75", lw=0.8, zorder=0)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0].set_ylabel("$F_y$, the toe's push [N]")
+    axes[1].set_ylabel("$F_x$, Table 3's reading [N]" if reading_sign < 0 else "$F_x$, the toe's push [N]")
+    axes[1].set_xticks(positions, labels)
+    axes[1].set_xlabel("routing (T2-1: Table 2, row 1; T3-1: Table 3, row 1; …)")
+    fig.legend(*axes[0].get_legend_handles_labels(), fontsize=9, loc="lower center", ncol=2, frameon=False)
+    axes[0].set_title("Printed routings: predicted (bars: the ±5 mm rounding of the positions) and measured force", fontsize=10)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
+    return fig
