@@ -101,6 +101,7 @@ _STATUS = "tests/test_status.py::"
 _CLI_FUZZ = "tests/test_robustness_cli.py::test_every_command_line_keeps_the_promise"
 _CORRUPTED_FILES = _DATA + "test_a_corrupted_file_loads_correctly_or_is_refused_naming_it"
 _WRONG_OBJECTS = _MUJOCO_MONOPOD + "test_an_object_argument_of_the_wrong_type_is_refused_naming_it_in_either_engine"
+_INVENTORY = "tests/test_inventory.py::test_the_loader_refuses_a_bad_row_naming_file_line_and_column"
 
 #: Fed bad input by a test of its own (not a registry): full name → "file::test".
 FUZZED_ELSEWHERE = {
@@ -118,6 +119,7 @@ FUZZED_ELSEWHERE = {
     "repro.common.datafiles.read_regular_file": _DATAFILES + "test_only_a_regular_file_of_bounded_size_is_read",
     "repro.common.datafiles.read_table": _CORRUPTED_FILES,
     "repro.common.datafiles.read_known": _CORRUPTED_FILES,
+    "repro.common.datafiles.read_inventory": _INVENTORY,
     "repro.common.geometry.tangent_directions": _ROBUSTNESS + "test_tangent_directions",
     "repro.common.memo.disk_cached": _MEMO + "test_a_failing_study_stores_nothing_and_a_wrong_call_gets_its_own_error",
     "repro.common.plotting.save": _ROBUSTNESS + "test_the_reported_library_failures_raise_invalid_input_naming_the_argument",
@@ -130,6 +132,7 @@ FUZZED_ELSEWHERE = {
     "repro.ozawa.data.ozawa_printed_examples": _CORRUPTED_FILES,
     "repro.ozawa.data.ozawa_finger_radii": _CORRUPTED_FILES,
     "repro.ozawa.data.ozawa_printed_fingers": _CORRUPTED_FILES,
+    "repro.ozawa.data.inventory": _INVENTORY,
     "repro.ozawa.finger_mujoco.mjcf": _FINGER_MUJOCO + "test_bad_input_is_refused",
     "repro.ozawa.finger_mujoco.MujocoFinger": _FINGER_MUJOCO + "test_bad_input_is_refused",
     "repro.ozawa.finger_mujoco.bend": _FINGERS + "test_the_mujoco_finger_refuses_a_bad_command_before_stepping",
@@ -138,6 +141,7 @@ FUZZED_ELSEWHERE = {
     "repro.takuma.chain.Chain": _CHAIN + "test_chain_input_is_checked",
     "repro.takuma.data.read": _ROBUSTNESS + "test_corrupted_data_file",
     "repro.takuma.data.takuma_parameters": _CORRUPTED_FILES,
+    "repro.takuma.data.inventory": _INVENTORY,
     "repro.takuma.design.construct": _ROBUSTNESS + "test_construct",
     "repro.takuma.experiments.jump_task": _EXPERIMENTS + "test_jump_task_runs_or_refuses_any_entry",
     "repro.takuma.experiments.timestep_convergence": _EXPERIMENTS + "test_public_functions_name_a_bad_argument",

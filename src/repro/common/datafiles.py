@@ -22,8 +22,8 @@ from pathlib import Path
 
 import pandas as pd
 
-from repro.common.errors import DataFileError
-from repro.common.validate import as_path
+from repro.common.errors import DataFileError, InvalidInputError
+from repro.common.validate import as_path, describe
 
 #: The repository's top folder: the package is installed in editable mode from
 #: ``src/repro``, and ``data/``, ``figures/`` and ``.cache/`` sit beside ``src/``.
@@ -316,3 +316,53 @@ def read_known(path: Path | str, schemas: dict[str, dict[str, Column]]) -> pd.Da
     if path.name not in schemas:
         raise DataFileError(f"{path}: no schema is known for this file")
     return read_table(path, schemas[path.name])
+
+
+#: The kinds of item a row of an inventory (``data/*_inventory.csv``) may be.
+INVENTORY_KINDS = ("figure", "table", "equation", "definition", "proposition", "example", "claim")
+
+#: The columns of an inventory: the item (a stable ``id``, its ``kind``, its ``place`` in the
+#: paper, a short ``statement`` quoting it) and either the ``entry``, the exact item of the
+#: status entry that covers it (:mod:`repro.takuma.status`, :mod:`repro.ozawa.status`,
+#: :mod:`repro.status`), or the ``reason`` it has none.  The schema of both papers' files.
+INVENTORY_SCHEMA = {
+    "id": Column(str),
+    "kind": Column(str),
+    "place": Column(str),
+    "statement": Column(str),
+    "entry": Column(str, optional=True),
+    "reason": Column(str, optional=True),
+}
+
+#: An inventory id: a letter, then letters, digits, dots and hyphens (``T-eq2``, ``O-prop2.1``).
+INVENTORY_ID = re.compile(r"[A-Za-z][A-Za-z0-9.-]*")
+
+
+def read_inventory(path: Path | str, prefix: str) -> pd.DataFrame:
+    """Read the inventory of one paper (:data:`INVENTORY_SCHEMA`) and check its rows: each id
+    is unique, written as :data:`INVENTORY_ID` and starts with ``prefix`` (``"T-"``, ``"O-"``),
+    each kind is one of :data:`INVENTORY_KINDS`, and each row gives an ``entry`` or a
+    ``reason`` (or both).  A row that breaks one raises
+    :class:`~repro.common.errors.DataFileError` naming the file, the line and the column.
+    An empty ``entry`` or ``reason`` is returned as ``""``."""
+    if not isinstance(prefix, str) or not prefix:
+        raise InvalidInputError(f"prefix must be a non-empty text, got {describe(prefix)}")
+    frame = read_table(path, INVENTORY_SCHEMA)
+    path = as_path(path, "path")
+    for column in ("entry", "reason"):
+        frame[column] = ["" if isinstance(value, float) else value for value in frame[column]]
+    first: dict[str, int] = {}
+    for line, row in zip(frame.attrs["lines"], frame.itertuples(index=False)):
+        where = f"{path}, line {line}"
+        if not INVENTORY_ID.fullmatch(row.id) or not row.id.startswith(prefix):
+            raise DataFileError(f"{where}, column 'id': {_short(row.id)} is not an id starting with {prefix!r} "
+                                "(letters, digits, dots and hyphens)")  # fmt: skip
+        if row.id in first:
+            raise DataFileError(f"{where}, column 'id': {row.id!r} repeats the id of line {first[row.id]}")
+        first[row.id] = line
+        if row.kind not in INVENTORY_KINDS:
+            raise DataFileError(f"{where}, column 'kind': {_short(row.kind)} is not one of {', '.join(INVENTORY_KINDS)}")
+        if not row.entry and not row.reason:
+            raise DataFileError(f"{where}: {row.id} has neither an 'entry' nor a 'reason': name the status entry that "
+                                "covers the item, or say why none does")  # fmt: skip
+    return frame

@@ -1,6 +1,6 @@
 """Ozawa et al. 2014's numbers from ``data/``: the schemas of its files, Tables I–III
 as printed, the matrices of Examples 4.1, 5.1 and 5.2, the index finger's pulley
-radii and the printed §VI matrices.
+radii, the printed §VI matrices and the inventory of the paper's items (:func:`inventory`).
 """
 
 from __future__ import annotations
@@ -10,7 +10,16 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from repro.common.datafiles import DATA_DIR, SYMBOLIC_TEXT, Column, Numbers, json_cell, read_known
+from repro.common.datafiles import (
+    DATA_DIR,
+    INVENTORY_SCHEMA,
+    SYMBOLIC_TEXT,
+    Column,
+    Numbers,
+    json_cell,
+    read_inventory,
+    read_known,
+)
 from repro.common.errors import DataFileError, InvalidInputError
 from repro.common.validate import describe
 
@@ -71,6 +80,7 @@ SCHEMAS: dict[str, dict[str, Column]] = {
         "finger": Column(str),
         "reference": Column(int, 1, 100),
     },
+    "ozawa2014_inventory.csv": INVENTORY_SCHEMA,
 }
 
 
@@ -84,6 +94,14 @@ def load(name: str) -> pd.DataFrame:
     if not isinstance(name, str):
         raise InvalidInputError(f"name must be the name of a data file, got {describe(name)}")
     return read(DATA_DIR / name)
+
+
+def inventory(path: Path | str | None = None) -> pd.DataFrame:
+    """Every item of Ozawa et al. 2014 (figures, tables, equations, definitions, propositions,
+    examples, claims) with the status entry that covers it or the reason it has none:
+    ``data/ozawa2014_inventory.csv`` (or ``path``), checked by
+    :func:`repro.common.datafiles.read_inventory` (ids ``O-…``)."""
+    return read_inventory(DATA_DIR / "ozawa2014_inventory.csv" if path is None else path, "O-")
 
 
 def ozawa_printed_tables() -> pd.DataFrame:

@@ -1,6 +1,6 @@
-"""Takuma 2020's numbers from ``data/``: the schemas of its files and the monopod's
+"""Takuma 2020's numbers from ``data/``: the schemas of its files, the monopod's
 parameters (:func:`takuma_parameters`, the single source of every length, angle,
-anchor and the tension).
+anchor and the tension) and the inventory of the paper's items (:func:`inventory`).
 """
 
 from __future__ import annotations
@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from repro.common.datafiles import DATA_DIR, Column, read_known, read_table
+from repro.common.datafiles import DATA_DIR, INVENTORY_SCHEMA, Column, read_inventory, read_known, read_table
 from repro.common.errors import DataFileError, InvalidInputError
 from repro.common.validate import MAX_JOINT_ANGLE, as_path, describe
 from repro.takuma.model import MAX_LENGTH, MAX_TENSION, MIN_TENSION, MonopodParameters
@@ -61,6 +61,7 @@ SCHEMAS: dict[str, dict[str, Column]] = {
         "yh_m": Column(float, -1, 1),
         "knee_path_mm": Column(float, 0.1, 1000),  # read off Fig. 7 to 0.1 mm: a value in m is refused
     },
+    "takuma2020_inventory.csv": INVENTORY_SCHEMA,
 }
 
 
@@ -74,6 +75,13 @@ def load(name: str) -> pd.DataFrame:
     if not isinstance(name, str):
         raise InvalidInputError(f"name must be the name of a data file, got {describe(name)}")
     return read(DATA_DIR / name)
+
+
+def inventory(path: Path | str | None = None) -> pd.DataFrame:
+    """Every item of Takuma 2020 (figures, tables, equations, definitions, claims) with the
+    status entry that covers it or the reason it has none: ``data/takuma2020_inventory.csv``
+    (or ``path``), checked by :func:`repro.common.datafiles.read_inventory` (ids ``T-…``)."""
+    return read_inventory(DATA_DIR / "takuma2020_inventory.csv" if path is None else path, "T-")
 
 
 #: Range of each kind of parameter in ``takuma2020_parameters.csv`` by unit, with the
