@@ -97,6 +97,7 @@ _CHAIN = "tests/takuma/leg/test_chain.py::"
 _EXPERIMENTS = "tests/takuma/test_studies.py::"
 _MUJOCO_MONOPOD = "tests/takuma/sim/test_mujoco.py::"
 _ROBOTFILE = "tests/takuma/leg/test_robotfile.py::"
+_INVENTORY = "tests/test_inventory.py::test_the_loader_refuses_a_bad_row_naming_file_line_and_column"
 _SIMULATION = "tests/takuma/sim/test_bullet.py::"
 _STATUS = "tests/test_status.py::"
 _CLI_FUZZ = "tests/test_robustness_cli.py::test_every_command_line_keeps_the_promise"
@@ -131,6 +132,9 @@ FUZZED_ELSEWHERE = {
     "repro.ozawa.data.ozawa_printed_examples": _CORRUPTED_FILES,
     "repro.ozawa.data.ozawa_finger_radii": _CORRUPTED_FILES,
     "repro.ozawa.data.ozawa_printed_fingers": _CORRUPTED_FILES,
+    "repro.ozawa.data.inventory": _INVENTORY,
+    "repro.takuma.data.inventory": _INVENTORY,
+    "repro.common.datafiles.read_inventory": _INVENTORY,
     "repro.ozawa.fingers.mujoco.mjcf": _FINGER_MUJOCO + "test_bad_input_is_refused",
     "repro.ozawa.fingers.mujoco.MujocoFinger": _FINGER_MUJOCO + "test_bad_input_is_refused",
     "repro.ozawa.fingers.mujoco.bend": _FINGERS + "test_the_mujoco_finger_refuses_a_bad_command_before_stepping",

@@ -11,6 +11,7 @@ from repro.common import status as common_status
 from repro.common.memo import DISABLE_VARIABLE
 from repro.ozawa.report import status as ozawa_status
 from repro.takuma.report import status as takuma_status
+from tests import test_inventory as inventory
 
 BOOK = Path(__file__).resolve().parents[1] / "book"
 
@@ -73,3 +74,21 @@ def test_every_link_points_to_a_chapter_and_label_that_exist(table):
         if anchor:
             text = "".join("".join(c["source"]) for c in json.loads(notebook.read_text())["cells"])
             assert f"({anchor.lstrip('#')})=" in text, link
+
+
+# ------------------------------------------------------------- the papers' inventories (data/*_inventory.csv)
+
+
+@pytest.mark.parametrize("paper", sorted(inventory.PAPERS))
+def test_every_entry_an_inventory_row_names_is_one_the_status_modules_produce(paper, table):
+    name = inventory.PAPERS[paper][3]
+    items = set(table.item[table.paper.isin([name, inventory.BOTH])])
+    unknown = sorted(set(inventory.load(paper).entry) - {""} - items)
+    assert not unknown, f"entries named in the {paper} inventory that no status module produces: {unknown}"
+
+
+def test_every_status_entry_is_named_by_an_inventory_row(table):
+    named = {inventory.PAPERS[paper][3]: set(inventory.load(paper).entry) for paper in inventory.PAPERS}
+    named[inventory.BOTH] = set().union(*named.values())
+    unnamed = sorted(f"{r.paper}: {r.item}" for r in table.itertuples() if r.item not in named.get(r.paper, set()))
+    assert not unnamed, f"status entries no inventory row names: {unnamed}"

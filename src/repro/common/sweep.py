@@ -55,8 +55,10 @@ PACKAGE_DIR = Path(__file__).resolve().parents[1]
 
 def fingerprinted_files(package_dir: Path = PACKAGE_DIR, data_dir: Path = DATA_DIR) -> list[Path]:
     """Every file a cached result may depend on: the package's modules, in every
-    subpackage, and the data files that tasks read their parameters from."""
-    return sorted(package_dir.rglob("*.py")) + sorted(data_dir.glob("*.csv"))
+    subpackage, and the data files that tasks read their parameters from (not the
+    papers' inventories, which only the status checks read, and never from a cache)."""
+    data = [path for path in sorted(data_dir.glob("*.csv")) if not path.name.endswith("_inventory.csv")]
+    return sorted(package_dir.rglob("*.py")) + data
 
 
 def source_fingerprint(package_dir: Path = PACKAGE_DIR, data_dir: Path = DATA_DIR) -> str:
