@@ -11,6 +11,7 @@ from PIL import Image
 import repro.figures
 import repro.ozawa.report.figures
 import repro.takuma.report.figures
+import repro.takuma.report.limitations
 from repro.common.plotting import TEXT_WIDTH_IN, gif_frame, save_gif, small_texts, subplots, thousands
 from repro.figures import FIGURES
 from repro.ozawa.report.figures import coincident_groups, figure_atlas, figure_example_mechanisms, figure_routing
@@ -66,7 +67,7 @@ def test_registered_figures_are_readable(name):
 
 def test_the_registry_holds_every_figure_function():
     registry = inspect.getsource(repro.figures)
-    for module in (repro.takuma.report.figures, repro.ozawa.report.figures):
+    for module in (repro.takuma.report.figures, repro.takuma.report.limitations, repro.ozawa.report.figures):
         for name, function in inspect.getmembers(module, inspect.isfunction):
             if name.startswith("figure_") and function.__module__ == module.__name__:
                 assert name in registry or name in CHAPTER_ONLY, f"{module.__name__}.{name} is in no registry entry"

@@ -94,6 +94,7 @@ _MEMO = "tests/common/test_memo.py::"
 _FINGER_MUJOCO = "tests/ozawa/fingers/test_mujoco.py::"
 _ROUTING = "tests/ozawa/tdm/test_routing.py::"
 _CHAIN = "tests/takuma/leg/test_chain.py::"
+_PULLEYS = "tests/takuma/leg/test_pulleys.py::"
 _EXPERIMENTS = "tests/takuma/test_studies.py::"
 _MUJOCO_MONOPOD = "tests/takuma/sim/test_mujoco.py::"
 _ROBOTFILE = "tests/takuma/leg/test_robotfile.py::"
@@ -174,6 +175,12 @@ FUZZED_ELSEWHERE = {
     "repro.takuma.leg.statics.forward_force": _ROBUSTNESS + "test_forward_force",
     "repro.takuma.leg.statics.required_moment_arms": _ROBUSTNESS + "test_required_moment_arms",
     "repro.takuma.paper.tables.printed_force": _ROBUSTNESS + "test_printed_force",
+    **{f"repro.takuma.leg.pulleys.{name}": _PULLEYS + "test_bad_input_is_refused_naming_it"
+       for name in ("check_sliding", "check_friction", "default_sides", "wire_path", "capstan_tensions",
+                    "path_moment_arms", "pulley_torques", "pulley_force")},
+    "repro.takuma.studies.limitations_fit": _EXPERIMENTS + "test_the_limitations_fit_names_a_bad_argument",
+    "repro.takuma.report.limitations.figure_limitations": "tests/takuma/report/test_limitations.py::"
+    "test_bad_fits_are_refused_naming_them",
 }
 
 _EXCEPTION = "an exception class: the library raises it, no user value is passed to it"
@@ -236,6 +243,7 @@ NO_BOUNDARY = {
     "repro.takuma.leg.chain.ChainWrench": _RECORD + ": what chain.forward_force computes",
     "repro.takuma.leg.chain.ChainDesign": _RECORD + ": what chain.design computes",
     "repro.takuma.leg.design.Design": _RECORD + ": what construct computes",
+    "repro.takuma.leg.pulleys.WirePath": _RECORD + ": what wire_path computes (path_moment_arms refuses anything else)",
     "repro.takuma.leg.robotfile.Robot": _RECORD + ": what robot_from_dict builds from a checked file",
     "repro.takuma.sim.rig.Reading": _RECORD + ": what rig_reading reads",
     "repro.takuma.leg.statics.ToeWrench": _RECORD + ": what forward_force computes",

@@ -18,6 +18,7 @@ from repro.ozawa.report.figures import (
 )
 from repro.ozawa.tdm.atlas import atlas
 from repro.takuma.data import printed_jump
+from repro.takuma.leg.pulleys import SLIDINGS
 from repro.takuma.report.figures import (
     figure_construction,
     figure_force_panels,
@@ -31,7 +32,8 @@ from repro.takuma.report.figures import (
     jump_gif,
     trajectories_with_contacts,
 )
-from repro.takuma.studies import design_knees, jump_designs, outcome_map, robustness
+from repro.takuma.report.limitations import figure_limitations
+from repro.takuma.studies import design_knees, jump_designs, limitations_fit, outcome_map, robustness
 
 #: Every figure of ``python -m repro figures``: file name → function.
 FIGURES = {
@@ -45,6 +47,7 @@ FIGURES = {
     "monopod.png": figure_monopod,
     "tables23_predicted_measured.png": figure_predicted_measured,
     "ozawa_figs2_4_mechanisms.png": figure_example_mechanisms,
+    "tables23_limitations.png": lambda: figure_limitations([limitations_fit(sliding=sliding) for sliding in SLIDINGS]),
 }
 
 

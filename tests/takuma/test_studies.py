@@ -155,3 +155,46 @@ def test_the_robustness_study_is_bounded_in_jumps_before_any_runs(monkeypatch):
     with pytest.raises(InvalidInputError, match="jumps"):
         experiments.robustness(None, {"tension": [10.0] * 10**7})
     assert experiments.MAX_ROBUSTNESS_JUMPS >= routings * sum(len(values) for values in experiments.ROBUSTNESS.values())
+
+
+# ------------------------------------------------------------ the conclusion's limitations
+
+from repro.takuma.paper.tables import force_table  # noqa: E402
+
+
+def test_the_limitations_fit_starts_from_the_existing_statics_and_improves_on_its_grid(params):
+    fit = experiments.limitations_fit(params, "wire", "pull", radius_count=3, friction_count=3)
+    forces = force_table(params)
+    assert fit["rows"].pins_fy_n.to_numpy() == pytest.approx(forces.wire_fy_n.to_numpy(), abs=1e-12)
+    assert fit["rms_fy_n_pins"] == pytest.approx(float(np.sqrt(np.mean((forces.wire_fy_n - forces.measured_fy_n) ** 2))))
+    pins = fit["grid"].set_index(["radius_m", "friction"]).loc[(0.0, 0.0)]
+    assert pins.rms_n == pytest.approx(fit["rms_n_pins"])
+    assert fit["rms_n"] <= fit["grid"].rms_n.min() + 1e-12
+    assert experiments.LIMIT_RADIUS[0] <= fit["radius_m"] <= experiments.LIMIT_RADIUS[1]
+    assert experiments.LIMIT_FRICTION[0] <= fit["friction"] <= experiments.LIMIT_FRICTION[1]
+    # Deterministic: the same call gives the same numbers.
+    again = experiments.limitations_fit(params, "wire", "pull", radius_count=3, friction_count=3)
+    assert (again["radius_m"], again["friction"], again["rms_n"]) == (fit["radius_m"], fit["friction"], fit["rms_n"])
+
+
+def test_friction_while_pulling_only_widens_the_gap_of_the_wire_statics(params):
+    # The wire statics predicts less than was measured; friction when pulling lowers the
+    # tension towards the foot further, so the fit leaves it at zero.
+    fit = experiments.limitations_fit(params, "wire", "pull", radius_count=4, friction_count=3)
+    assert fit["friction"] == 0.0 and fit["at_edge"]["friction"]
+
+
+@pytest.mark.parametrize(
+    ("keywords", "message"),
+    [
+        ({"statics": "pins"}, "statics"),
+        ({"sliding": "slip"}, "sliding"),
+        ({"radius_count": 1}, "radius_count"),
+        ({"friction_count": 10**6}, "friction_count"),
+        ({"radius_count": 2.5}, "radius_count"),
+        ({"params": "paper"}, "params"),
+    ],
+)
+def test_the_limitations_fit_names_a_bad_argument(keywords, message):
+    with pytest.raises(InvalidInputError, match=message):
+        experiments.limitations_fit(**keywords)

@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 import pandas as pd
+from scipy.optimize import minimize
 
 from repro.common import sweep
 from repro.common.errors import InvalidInputError
@@ -20,6 +21,8 @@ from repro.takuma.data import parameters_or_default, printed_jump, takuma_parame
 from repro.takuma.leg.body import BodyParameters
 from repro.takuma.leg.design import construct
 from repro.takuma.leg.model import MonopodParameters
+from repro.takuma.leg.pulleys import check_sliding, pulley_force
+from repro.takuma.leg.statics import check_statics
 from repro.takuma.paper.tables import (
     design_near_printed,
     printed_jump_points,
@@ -336,3 +339,103 @@ def vertical_counts(frame: pd.DataFrame) -> pd.DataFrame:
     return frame.groupby("routing", sort=False).agg(
         variations=("vertical", "size"), lifted_off=("lifted_off", "sum"), vertical=("vertical", "sum")
     )
+
+
+# ---------------------------------------------------------------- the conclusion's limitations
+
+
+#: The plausible range of the pulley radius r (m) for :func:`limitations_fit`: from the
+#: paper's pins (r = 0, §2.2) to 15 mm, a 30 mm wide pulley, as wide as the 30 mm foot
+#: (l4, §2.4) and a third of the shank; a larger pulley would not fit between the joints.
+LIMIT_RADIUS = (0.0, 0.015)
+
+#: The plausible range of the wire–pulley coefficient of friction μ: from the paper's
+#: frictionless wire (§2.4) to 0.5, beyond the few tenths that dry polymer-on-wood
+#: contacts such as §2.4's nylon wire on wooden pulleys typically show.
+LIMIT_FRICTION = (0.0, 0.5)
+
+#: Most grid values per axis of :func:`limitations_fit` (200 × 200 × 8 forces take
+#: about 4 min here).
+MAX_LIMIT_COUNT = 200
+
+
+def _limitation_forces(params, routings, radius: float, friction: float, statics: str, sliding: str) -> np.ndarray:
+    """(Fx, Fy) of every printed routing (rows) over pulleys of ``radius`` with ``friction``."""
+    forces = []
+    for points in routings:
+        wrench = pulley_force(points, params.jump_posture, params.lengths, params.tension, radius, friction, statics,
+                              sliding=sliding)  # fmt: skip
+        forces.append((wrench.fx, wrench.fy))
+    return np.array(forces)
+
+
+def _limitation_residuals(forces: np.ndarray, measured: pd.DataFrame) -> np.ndarray:
+    """Predicted minus measured Fy of every row, then Fx of the rows that print one, in
+    Table 3's reading (the printed Fx is the ground's reaction, −1 × the toe's push)."""
+    printed_fx = measured["measured_fx_n"].notna().to_numpy()
+    fy = forces[:, 1] - measured["measured_fy_n"].to_numpy()
+    fx = forces[printed_fx, 0] + measured["measured_fx_n"].to_numpy()[printed_fx]
+    return np.r_[fy, fx]
+
+
+@disk_cached
+def limitations_fit(params=None, statics: str = "wire", sliding: str = "pull", radius_count: int = 31,
+                    friction_count: int = 26) -> dict:  # fmt: skip
+    """The pulley radius r and friction μ that bring the toe forces of Takuma Tables 2–3's
+    routings nearest to the measured ones: Takuma §5's two limitations tested as the gap's cause.
+
+    The forces are those of :func:`repro.takuma.leg.pulleys.pulley_force` (``statics``,
+    ``sliding``: the direction of the wire over the pulleys, ``pull`` when the actuator
+    pulls).  The objective is the RMS of predicted minus measured over the eight Fy and
+    the five Fx Table 3 prints (Table 3's reading of Fx).  It is evaluated on a
+    ``radius_count`` × ``friction_count`` grid over :data:`LIMIT_RADIUS` ×
+    :data:`LIMIT_FRICTION`, and its best grid point refined within the ranges
+    (L-BFGS-B).  Returns ``grid`` (a DataFrame: ``radius_m``, ``friction``, ``rms_n``,
+    ``rms_fy_n``), ``radius_m``, ``friction``, ``rms_n``, ``rms_fy_n`` at the best,
+    ``rms_n_pins`` and ``rms_fy_n_pins`` at r = μ = 0, ``at_edge`` (the best lies on
+    the boundary of a range: the measurements ask for more than the range allows), and
+    ``rows`` (a DataFrame: each routing's measured force and predicted ones at r = μ = 0
+    and at the best).
+    """
+    params = _parameters(params)
+    statics, sliding = check_statics(statics), check_sliding(sliding)
+    radius_count = as_count(radius_count, "radius_count", 2, MAX_LIMIT_COUNT)
+    friction_count = as_count(friction_count, "friction_count", 2, MAX_LIMIT_COUNT)
+    measured = printed_routings()
+    routings = [routing_points(params, row.knee, row.hip) for _, row in measured.iterrows()]
+
+    def scores(x) -> tuple[float, float]:
+        residuals = _limitation_residuals(_limitation_forces(params, routings, x[0], x[1], statics, sliding), measured)
+        return float(np.sqrt(np.mean(residuals**2))), float(np.sqrt(np.mean(residuals[: len(measured)] ** 2)))
+
+    grid = pd.DataFrame(
+        [{"radius_m": r, "friction": mu, **dict(zip(("rms_n", "rms_fy_n"), scores((r, mu))))}
+         for r in np.linspace(*LIMIT_RADIUS, radius_count) for mu in np.linspace(*LIMIT_FRICTION, friction_count)]
+    )  # fmt: skip
+    start = grid.loc[grid.rms_n.idxmin(), ["radius_m", "friction"]].to_numpy(dtype=float)
+    # Radius in mm inside the search, so that both variables are of order one.
+    refined = minimize(lambda x: scores((x[0] * 1e-3, x[1]))[0], start * (1e3, 1.0), method="L-BFGS-B",
+                       bounds=[(LIMIT_RADIUS[0] * 1e3, LIMIT_RADIUS[1] * 1e3), LIMIT_FRICTION])  # fmt: skip
+    best = (float(refined.x[0]) * 1e-3, float(refined.x[1]))
+    if scores(best)[0] > grid.rms_n.min():
+        best = tuple(map(float, start))
+    rms_n, rms_fy_n = scores(best)
+    pins, fitted = (_limitation_forces(params, routings, *x, statics, sliding) for x in ((0.0, 0.0), best))
+    rows = measured[["table", "row", "measured_fx_n", "measured_fy_n"]].assign(
+        pins_fx_n=pins[:, 0], pins_fy_n=pins[:, 1], fitted_fx_n=fitted[:, 0], fitted_fy_n=fitted[:, 1]
+    )
+    at_edge = {name: bool(min(abs(value - end) for end in ends) <= tolerance)
+               for name, value, ends, tolerance in (("radius", best[0], LIMIT_RADIUS, 1e-9),
+                                                    ("friction", best[1], LIMIT_FRICTION, 1e-6))}  # fmt: skip
+    return {
+        "statics": statics,
+        "sliding": sliding,
+        "grid": grid,
+        "radius_m": best[0],
+        "friction": best[1],
+        "rms_n": rms_n,
+        "rms_fy_n": rms_fy_n,
+        **dict(zip(("rms_n_pins", "rms_fy_n_pins"), scores((0.0, 0.0)))),
+        "at_edge": at_edge,
+        "rows": rows,
+    }
