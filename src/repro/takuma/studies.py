@@ -354,6 +354,10 @@ LIMIT_RADIUS = (0.0, 0.015)
 #: contacts such as §2.4's nylon wire on wooden pulleys typically show.
 LIMIT_FRICTION = (0.0, 0.5)
 
+#: The largest radius (m) the book still counts as one of Takuma §2.2's "extremely thin
+#: pin-shaped pulleys": a pin 6 mm across, a fifth of the 30 mm foot.
+THIN_PIN_RADIUS = 0.003
+
 #: Most grid values per axis of :func:`limitations_fit` (200 × 200 × 8 forces take
 #: about 4 min here).
 MAX_LIMIT_COUNT = 200
