@@ -167,6 +167,10 @@ def test_the_limitations_fit_starts_from_the_existing_statics_and_improves_on_it
     forces = force_table(params)
     assert fit["rows"].pins_fy_n.to_numpy() == pytest.approx(forces.wire_fy_n.to_numpy(), abs=1e-12)
     assert fit["rms_fy_n_pins"] == pytest.approx(float(np.sqrt(np.mean((forces.wire_fy_n - forces.measured_fy_n) ** 2))))
+    # Fx in Table 3's reading: the printed Fx is the ground's reaction, −1 × the toe's push.
+    table3 = forces[forces.measured_fx_n.notna()]
+    residuals = np.r_[forces.wire_fy_n - forces.measured_fy_n, table3.wire_fx_n + table3.measured_fx_n]
+    assert fit["rms_n_pins"] == pytest.approx(float(np.sqrt(np.mean(residuals**2))))
     pins = fit["grid"].set_index(["radius_m", "friction"]).loc[(0.0, 0.0)]
     assert pins.rms_n == pytest.approx(fit["rms_n_pins"])
     assert fit["rms_n"] <= fit["grid"].rms_n.min() + 1e-12
