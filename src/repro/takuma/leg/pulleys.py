@@ -56,13 +56,14 @@ import numpy as np
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import cross
 from repro.common.validate import MAX_COORDINATE, as_array, as_bounded, as_points, as_posture, describe
+from repro.takuma.leg.design import DEFAULT_LINK_MARGIN
 from repro.takuma.leg.model import check_tension, joint_positions
 from repro.takuma.leg.statics import ToeWrench, check_statics, difference_matrix, toe_wrench
 
-#: Largest pulley radius accepted (m): the book's 50 mm margin of a pulley from its
-#: link (:mod:`repro.takuma.leg.model`); a pulley larger than that would not fit on the
-#: monopod's 30 mm foot or between its joints.
-MAX_RADIUS = 0.05
+#: Largest pulley radius accepted (m): the book's margin of a pulley from its link
+#: (:data:`repro.takuma.leg.design.DEFAULT_LINK_MARGIN`, 50 mm); a pulley larger than
+#: that would not fit on the monopod's 30 mm foot or between its joints.
+MAX_RADIUS = DEFAULT_LINK_MARGIN
 
 #: Largest coefficient of friction accepted.  Dry friction of polymers, wood and metals
 #: lies well below 1; 2 leaves room for a sticky or knotted wire (the capstan factor
