@@ -2,6 +2,7 @@
 of ``repro``, so a new module cannot be left out of it, and the pages it needs are
 in the table of contents (the book builds only the files listed there)."""
 
+import ast
 import re
 from pathlib import Path
 
@@ -12,11 +13,18 @@ BOOK = PACKAGE.parents[1] / "book"
 PAGES = ("api", "api_common", "api_takuma", "api_ozawa")
 
 
+def defines_code(path: Path) -> bool:
+    """Whether the module at ``path`` defines a function or a class."""
+    return any(isinstance(node, (ast.FunctionDef, ast.ClassDef)) for node in ast.parse(path.read_text()).body)
+
+
 def public_modules() -> set[str]:
     modules = set()
     for path in PACKAGE.rglob("*.py"):
         parts = path.relative_to(PACKAGE).with_suffix("").parts
-        if parts[-1] in ("__init__", "__main__") or any(part.startswith("_") for part in parts):
+        if parts[-1] == "__init__" and defines_code(path):
+            parts = parts[:-1]  # a package with code of its own is a module too (repro.cli: main)
+        if not parts or any(part.startswith("_") for part in parts):
             continue
         modules.add(".".join(("repro", *parts)))
     return modules

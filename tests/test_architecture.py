@@ -49,10 +49,26 @@ def test_the_rule_reader_sees_every_kind_of_import(tmp_path):
 
 def test_only_the_composing_modules_sit_at_the_top():
     top = sorted(path.name for path in PACKAGE.glob("*.py"))
-    assert top == ["__init__.py", "__main__.py", "bridge.py", "cli.py", "figures.py", "status.py"]
+    assert top == ["__init__.py", "__main__.py", "bridge.py", "figures.py", "status.py"]
     assert sorted(path.name for path in PACKAGE.iterdir() if path.is_dir() and path.name != "__pycache__") == [
-        "common", "ozawa", "takuma"
+        "cli", "common", "ozawa", "takuma"
     ]  # fmt: skip
+
+
+#: The command line's modules: each paper's commands use only that paper, and what
+#: they share uses neither paper nor either paper's commands.
+CLI_RULES = {
+    "cli/takuma.py": ("repro.ozawa", "repro.cli.ozawa"),
+    "cli/ozawa.py": ("repro.takuma", "repro.cli.takuma"),
+    "cli/shared.py": ("repro.takuma", "repro.ozawa", "repro.cli.takuma", "repro.cli.ozawa"),
+}
+
+
+@pytest.mark.parametrize("module", sorted(CLI_RULES))
+def test_each_paper_s_commands_use_only_that_paper(module):
+    imported = imported_modules(PACKAGE / module)
+    offending = sorted(m for m in imported for banned in CLI_RULES[module] if m == banned or m.startswith(banned + "."))
+    assert not offending, f"{module} imports {offending}"
 
 
 #: Modules that must not import others of the same paper: each simulation engine

@@ -5,8 +5,8 @@ import json
 import numpy as np
 import pytest
 
-from repro import cli
 from repro.cli import main
+from repro.cli.takuma import ENGINES
 
 
 def run(capsys, *argv):
@@ -356,7 +356,7 @@ def test_classify_states_its_joint_limit(capsys):
 def test_jump_in_mujoco_prints_the_same_keys(capsys):
     argv = ["jump", "--knee", "-0.01", "0.09", "--hip", "-0.03", "0.23", "--json"]
     keys = []
-    for engine in cli.ENGINES:
-        assert cli.main([*argv, "--engine", engine]) == 0
+    for engine in ENGINES:
+        assert main([*argv, "--engine", engine]) == 0
         keys.append(sorted(json.loads(capsys.readouterr().out)))
     assert keys[0] == keys[1]

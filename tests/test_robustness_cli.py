@@ -17,6 +17,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from repro import cli
+from repro.cli import ozawa as ozawa_cli
+from repro.cli.shared import NUMBER
 from repro.common.datafiles import REPOSITORY
 from repro.ozawa.tdm.atlas import atlas
 from repro.takuma.leg.model import MAX_LENGTH, MAX_TENSION, MIN_TENSION
@@ -65,8 +67,8 @@ def stand_ins(tmp_path_factory):
     patch.setattr(repro.takuma.report.figures, "jump_gif", fake_gif)
     patch.setattr(repro.figures, "FIGURES", {})
     patch.setattr(repro.figures, "computed_figures", fake_figures)
-    patch.setattr(cli, "atlas", lambda n: SMALL_ATLAS)
-    patch.setattr(cli, "_simulated_bends", lambda finger, index: [])
+    patch.setattr(ozawa_cli, "atlas", lambda n: SMALL_ATLAS)
+    patch.setattr(ozawa_cli, "_simulated_bends", lambda finger, index: [])
     folder = tmp_path_factory.mktemp("cli_fuzz")
     previous = os.getcwd()
     os.chdir(folder)
@@ -221,7 +223,7 @@ def test_the_jump_never_simulates_bad_input(stand_ins, capsys, tension):
     before = len(stand_ins["jump"])
     code, _ = check(capsys, ["jump", "--knee", "-0.01", "0.09", "--hip", "-0.03", "0.23", "--tension", tension, "--json"])
     simulated = len(stand_ins["jump"]) > before
-    valid = cli.NUMBER.fullmatch(tension) is not None and MIN_TENSION <= float(tension) <= MAX_TENSION
+    valid = NUMBER.fullmatch(tension) is not None and MIN_TENSION <= float(tension) <= MAX_TENSION
     assert simulated == valid == (code == 0), (tension, code)
 
 

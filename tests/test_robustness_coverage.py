@@ -106,14 +106,10 @@ _WRONG_OBJECTS = _MUJOCO_MONOPOD + "test_an_object_argument_of_the_wrong_type_is
 
 #: Fed bad input by a test of its own (not a registry): full name → "file::test".
 FUZZED_ELSEWHERE = {
+    # The argparse types of the options (TENSION, FORCE, ... of repro.cli.takuma: closures of
+    # repro.cli.shared._quantity, so not walked as that module's own) are fuzzed through main:
+    # every option gets junk, numbers in every notation and "--".
     "repro.cli.main": _CLI_FUZZ,
-    # The argparse types of the options (they raise argparse's error, which main turns
-    # into its one line): every option gets junk, numbers in every notation and "--".
-    "repro.cli.TENSION": _CLI_FUZZ,
-    "repro.cli.FORCE": _CLI_FUZZ,
-    "repro.cli.POSITION": _CLI_FUZZ,
-    "repro.cli.DISTANCE": _CLI_FUZZ,
-    "repro.cli.ANGLE": _CLI_FUZZ,
     "repro.common.cachefile.read_entry": _SWEEP + "test_a_damaged_entry_is_reported_once_and_recomputed",
     "repro.common.datafiles.strict_json": _DATA + "test_a_matrix_cell_is_read_exactly_when_it_is_a_matrix_in_range",
     "repro.common.datafiles.json_cell": _DATA + "test_a_matrix_cell_is_read_exactly_when_it_is_a_matrix_in_range",
@@ -178,6 +174,7 @@ FUZZED_ELSEWHERE = {
 
 _EXCEPTION = "an exception class: the library raises it, no user value is passed to it"
 _NO_ARGUMENTS = "takes no arguments"
+_SUBPARSERS = "takes the sub-parsers action that repro.cli.build_parser has just made; its options are fuzzed through main"
 _RECORD = "a record of results: a dataclass without checks of its own, filled by the library with what it computed"
 
 #: No boundary that a user's value crosses: full name → why (specific, and true of the code).
@@ -199,6 +196,9 @@ NO_BOUNDARY = {
     "repro.takuma.leg.chain.NoRoutingError": _EXCEPTION,
     # ---------------------------------------------------------------- no arguments
     "repro.cli.build_parser": _NO_ARGUMENTS,
+    "repro.cli.takuma.add_commands": _SUBPARSERS,
+    "repro.cli.takuma.add_jump_command": _SUBPARSERS,
+    "repro.cli.ozawa.add_commands": _SUBPARSERS,
     "repro.common.memo.disabled": _NO_ARGUMENTS + " (reads REPRO_NO_CACHE: every text is a valid answer, True unless '' or '0')",
     "repro.ozawa.report.figures.figure_decision_tree": _NO_ARGUMENTS,
     "repro.ozawa.fingers.studies.printed_comparison": _NO_ARGUMENTS,

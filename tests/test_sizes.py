@@ -18,7 +18,6 @@ MAX_FUNCTION_LINES = 60
 
 #: Modules over the limit: path → (lines now, what would split it).
 LONG_MODULES = {
-    "cli.py": (703, "one parser and one set of commands per paper"),
     "ozawa/paper/tables.py": (643, "the printed tables' audit apart from the text's statements"),
     "takuma/leg/chain.py": (914, "the chain record and kinematics apart from the N-joint construction and its drawings"),
     "takuma/report/figures.py": (709, "figures of the design, of the experiments and of the jumps"),
@@ -32,7 +31,6 @@ LONG_MODULES = {
 
 #: Functions over the limit: "path:name" → (lines now, why it is long or what would split it).
 LONG_FUNCTIONS = {
-    "cli.py:build_parser": (93, "every command's options; one parser per paper would split it"),
     "common/datafiles.py:read_table": (63, "one schema check a column kind"),
     "ozawa/fingers/mujoco.py:mjcf": (75, "the model as one MJCF text, body by body"),
     "ozawa/fingers/bullet.py:run": (74, "the step loop, kept in one piece for speed"),

@@ -152,7 +152,8 @@ def test_bad_tasks_are_named():
 
 def test_fingerprint_covers_every_subpackage_and_the_data():
     files = {p.relative_to(sweep.PACKAGE_DIR.parent).as_posix() for p in sweep.fingerprinted_files() if p.suffix == ".py"}
-    assert {"repro/takuma/sim/bullet.py", "repro/ozawa/fingers/bullet.py", "repro/common/sweep.py", "repro/cli.py"} <= files
+    expected = {"repro/takuma/sim/bullet.py", "repro/ozawa/fingers/bullet.py", "repro/common/sweep.py", "repro/cli/takuma.py"}
+    assert expected <= files
     assert any(name.endswith("takuma2020_parameters.csv") for name in (p.name for p in sweep.fingerprinted_files()))
 
 

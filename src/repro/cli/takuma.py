@@ -1,0 +1,346 @@
+"""The commands of Takuma 2020 (``table1``, ``monopod-file``, ``design``, ``force``,
+``jump``) and their options, with the bounds of the library stated in ``--help``."""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+
+import numpy as np
+
+from repro.cli.shared import _output_file, _print_json, _quantity, _writing
+from repro.common.datafiles import strict_json
+from repro.common.errors import ReproError
+from repro.common.geometry import distance_to_segment
+from repro.common.validate import MAX_JOINT_ANGLE, as_path
+from repro.takuma.data import takuma_parameters
+from repro.takuma.leg.chain import design as chain_design
+from repro.takuma.leg.chain import force_from_polar
+from repro.takuma.leg.chain import forward_force as chain_forward_force
+from repro.takuma.leg.design import check_on_links, construct
+from repro.takuma.leg.model import MAX_LENGTH, MAX_TENSION, MAX_TOE_FORCE, check_tension, joint_positions
+from repro.takuma.leg.model import MIN_TENSION as MIN_WIRE_TENSION
+from repro.takuma.leg.statics import STATICS, forward_force
+from repro.takuma.paper.tables import routing_points, table1, table_coordinates
+
+#: The option types of the monopod's physical inputs, with the bounds of the library
+#: (:mod:`repro.takuma.leg.model`): the same numbers refuse them here and there.
+#: The engines of ``jump --engine``: PyBullet (:mod:`repro.takuma.sim.bullet`, the
+#: book's) and MuJoCo (:mod:`repro.takuma.sim.mujoco`).
+ENGINES = ("pybullet", "mujoco")
+TENSION = _quantity(MIN_WIRE_TENSION, MAX_TENSION, "N")
+TENSION_HELP = (f"wire tension [N], in (0, {MAX_TENSION:g}] and at least {MIN_WIRE_TENSION:g}, the force plate's tare "
+                "(default: the paper's 10 N)")
+FORCE = _quantity(-MAX_TOE_FORCE, MAX_TOE_FORCE, "N")
+FORCE_RANGE = f"within ±{MAX_TOE_FORCE:g}"
+POSITION = _quantity(-MAX_LENGTH, MAX_LENGTH, "m")
+POSITION_HELP = f"pulley position [m] in the convention of Tables 2–3, each coordinate within ±{MAX_LENGTH:g}"
+DISTANCE = _quantity(0.0, MAX_LENGTH, "m", low_open=True)
+ANGLE = _quantity(-MAX_JOINT_ANGLE, MAX_JOINT_ANGLE, "rad")
+ANGLE_RANGE = f"within ±{MAX_JOINT_ANGLE:.4g}"
+ROBOT_HELP = "a robot description file (TOML, see the README); default: the paper's monopod"
+PULLEYS_HELP = (
+    "with --robot: P1…P(N-1) as a JSON list of [x, y] pairs [m] in Σk at the file's reference posture, "
+    "or the JSON printed by design --robot (its tension and statics then serve as defaults)"
+)
+
+
+def _jump(args) -> None:
+    gif = None if args.gif is None else _output_file(args.gif, "--gif", ".gif")
+    params, body, points, tension = _jump_inputs(args)
+    result, trajectory = _simulate(params, body, points, tension, args.engine)
+    if gif is not None:
+        from repro.takuma.report.figures import jump_gif  # matplotlib: see repro.cli._figures
+
+        with _writing(gif, "--gif"):
+            jump_gif(trajectory, gif, "jump", routing=points)
+    if args.json:
+        _print_json(result.as_dict())
+    else:
+        for key, value in result.as_dict().items():
+            print(f"{key:22s} {value if value is None or isinstance(value, bool) else f'{value:.4g}'}")
+
+
+def _jump_inputs(args):
+    """The monopod's parameters, body, routing points (Σ0 at the jumping posture) and tension
+    of a ``jump``: the paper's monopod with ``--knee``/``--hip``, or a robot file with ``--pulleys``."""
+    if args.robot is None:
+        _refuse_with_robot_only(args)
+        if args.knee is None or args.hip is None:
+            raise ReproError("jump needs --knee and --hip (or --robot FILE with --pulleys)")
+        params = takuma_parameters()
+        points = routing_points(params, args.knee, args.hip)
+        check_on_links(points, joint_positions(params.jump_posture, params.lengths)[:3])
+        return params, None, points, params.tension_or_own(args.tension)
+    from repro.takuma.leg.body import JOINT_LIMITS
+
+    robot, pulleys, tension, _ = _robot_routing(args, "jump")
+    chain = robot.chain
+    if chain.joints != 3:
+        raise ReproError(
+            f"jump simulates a chain of 3 joints (the monopod model of repro.takuma.sim.bullet); {robot.path} has {chain.joints}"
+        )
+    if chain.toe != (0.0, -chain.lengths[-1]) or chain.pn_k[0] >= 0:
+        raise ReproError(f"{robot.path}: jump needs the toe at the tip of the last link ([toe] left out) and the wire's end "
+                         "pn behind it on the sole (pn[0] < 0): the simulated foot is a sole from the toe to pn")  # fmt: skip
+    for k, (angle, (low, high)) in enumerate(zip(chain.posture, JOINT_LIMITS), start=1):
+        if not low <= angle <= high:
+            raise ReproError(f"{robot.path}: posture.design θ{k} = {angle:g} rad lies outside the simulated joint's "
+                             f"limits [{low:g}, {high:g}] rad (repro.takuma.leg.body.JOINT_LIMITS)")  # fmt: skip
+    points = chain.points_from_k(pulleys)
+    _check_reaches(robot, points)
+    return robot.monopod_parameters(), robot.body_parameters(), points, tension
+
+
+def _simulate(params, body, points, tension: float, engine: str = "pybullet"):
+    """One jump of the routing ``points`` in ``engine`` (PyBullet, the book's, or MuJoCo)."""
+    # Imported here, as in repro.cli._figures: neither engine is loaded until a jump asks for it.
+    if engine == "mujoco":
+        from repro.takuma.sim.mujoco import simulate_jump
+    else:
+        from repro.takuma.sim.bullet import simulate_jump
+    from repro.takuma.sim.scene import Actuator
+
+    extra = {} if body is None else {"body": body}  # None: the paper's monopod, as before robot files
+    return simulate_jump(params, points, actuator=Actuator(tension=tension), **extra)
+
+
+def _monopod_file(args) -> None:
+    from repro.takuma.paper.monopod import monopod_toml
+
+    out = _output_file(args.out, "--out", ".toml")
+    with _writing(out, "--out"):
+        out.write_text(monopod_toml(), encoding="utf-8")
+    print(out)
+
+
+def _table1(args) -> None:
+    frame = table1()
+    sys.stdout.write(frame.to_csv(index=False, float_format="%.6g", lineterminator="\n"))
+
+
+def _requested_force(args):
+    """(Fx, Fy) from ``--fx``/``--fy`` or from ``--magnitude``/``--xi`` (Takuma Eq. (4))."""
+    cartesian = args.fx is not None or args.fy is not None
+    polar = args.magnitude is not None or args.xi is not None
+    incomplete = None in ((args.fx, args.fy) if cartesian else (args.magnitude, args.xi))
+    if cartesian == polar or incomplete:
+        raise ReproError("design needs the toe force as --fx and --fy, or as --magnitude and --xi (one pair, not both)")
+    if cartesian:
+        return args.fx, args.fy
+    fx, fy = force_from_polar(args.magnitude, args.xi)
+    return float(fx), float(fy)
+
+
+def _design(args) -> None:
+    force = _requested_force(args)
+    if args.robot is not None:
+        _design_robot(args, force)
+        return
+    if args.free is not None:
+        raise ReproError("--free needs --robot FILE (the paper's monopod takes --p1-along-t1)")
+    params = takuma_parameters()
+    design = construct(
+        params,
+        force,
+        tension=args.tension,
+        statics=args.statics,
+        p1_along_t1=args.p1_along_t1,
+    )
+    knee, hip = table_coordinates(params, design.points)
+    p1_distance = float((design.points[1] - design.points[0]) @ design.t1.direction)
+    _print_json(
+        {
+            "statics": design.statics,
+            "fx": float(design.force[0]),
+            "fy": float(design.force[1]),
+            "tension": design.tension,
+            "knee": knee.tolist(),
+            "hip": hip.tolist(),
+            "radii_mm": (design.radii * 1e3).tolist(),
+            "moment_arms_mm": (design.arms * 1e3).tolist(),
+            "p1_along_t1": p1_distance,
+        }
+    )
+
+
+def _design_robot(args, force) -> None:
+    if args.p1_along_t1 is not None:
+        raise ReproError("with --robot the free distances are given as --free S1 … (N − 2 of them)")
+    robot = _load_robot(args.robot)
+    design = chain_design(robot.chain, force, statics=args.statics, tension=args.tension, free=args.free)
+    _print_json(
+        {
+            "robot": robot.name,
+            "statics": design.statics,
+            "fx": float(design.force[0]),
+            "fy": float(design.force[1]),
+            "tension": design.tension,
+            "pulleys": design.pulleys_k.tolist(),
+            "radii_mm": (design.radii * 1e3).tolist(),
+            "moment_arms_mm": (design.arms * 1e3).tolist(),
+            "free": design.free.tolist(),
+            "gaps_mm": (design.gaps() * 1e3).tolist(),
+        }
+    )
+
+
+def _force(args) -> None:
+    if args.robot is not None:
+        robot, pulleys, tension, statics = _robot_routing(args, "force")
+        wrench = chain_forward_force(robot.chain, robot.chain.points_from_k(pulleys), statics, tension)
+        moment, unbalanced = wrench.moment, wrench.unbalanced
+        cop = moment / wrench.fy if wrench.fy else (math.inf if moment else 0.0)
+        extra = {"unbalanced": unbalanced}
+    else:
+        _refuse_with_robot_only(args)
+        if args.knee is None or args.hip is None:
+            raise ReproError("force needs --knee and --hip (or --robot FILE with --pulleys)")
+        params = takuma_parameters()
+        tension = params.tension_or_own(args.tension)
+        statics = args.statics or "paper"
+        points = routing_points(params, args.knee, args.hip)
+        wrench = forward_force(points, params.jump_posture, params.lengths, tension, statics)
+        cop, extra = wrench.cop, {}
+    _print_json(
+        {
+            "statics": statics,
+            "tension": tension,
+            "fx": wrench.fx,
+            "fy": wrench.fy,
+            "residual": wrench.moment,
+            "cop_m": cop if np.isfinite(cop) else None,
+            **extra,
+        }
+    )
+
+
+def _load_robot(text: str):
+    from repro.takuma.leg.robotfile import load_robot
+
+    return load_robot(as_path(text, "--robot"))
+
+
+def _refuse_with_robot_only(args) -> None:
+    if getattr(args, "pulleys", None) is not None:
+        raise ReproError("--pulleys needs --robot FILE (the paper's monopod takes --knee and --hip)")
+
+
+def _robot_routing(args, command: str):
+    """The robot of ``--robot``, its pulleys from ``--pulleys`` (a JSON list of [x, y] in m, or
+    the JSON that ``design --robot`` prints, whose ``tension`` and ``statics`` then serve as
+    defaults), the tension and the statics."""
+    if args.knee is not None or args.hip is not None:
+        raise ReproError("with --robot the pulleys are given as --pulleys (--knee and --hip are the paper's monopod)")
+    if args.pulleys is None:
+        raise ReproError(f"{command} --robot needs --pulleys (a JSON list of [x, y] pairs, or the output of design)")
+    robot = _load_robot(args.robot)
+    shown = args.pulleys if len(args.pulleys) <= 60 else args.pulleys[:59] + "…"
+    try:
+        value = strict_json(args.pulleys)
+    except (json.JSONDecodeError, RecursionError, ValueError) as exc:
+        raise ReproError(f"--pulleys must be JSON: a list of [x, y] pairs or the output of design, got {shown!r}") from exc
+    defaults = {}
+    if isinstance(value, dict):
+        if "pulleys" not in value:
+            raise ReproError("--pulleys: a JSON object must be the output of design (with a key 'pulleys')")
+        defaults = {key: value[key] for key in ("tension", "statics") if key in value}
+        value = value["pulleys"]
+    n = robot.chain.joints
+    if (
+        not isinstance(value, list)
+        or len(value) != n - 1
+        or not all(
+            isinstance(p, list) and len(p) == 2 and all(type(v) in (int, float) for v in p) for p in value
+        )
+    ):
+        raise ReproError(f"--pulleys must hold {n - 1} [x, y] pairs of finite numbers (m) for {robot.path}, got {shown!r}")
+    value = [[float(v) for v in p] for p in value]
+    for i, p in enumerate(value, start=1):
+        if max(abs(p[0]), abs(p[1])) > MAX_LENGTH:
+            raise ReproError(f"--pulleys: P{i} {p} m has a coordinate beyond ±{MAX_LENGTH:g} m")
+    tension = args.tension if args.tension is not None else defaults.get("tension", robot.chain.tension)
+    if isinstance(tension, bool) or not isinstance(tension, (int, float)):
+        raise ReproError(f"--pulleys: the design's 'tension' must be a number, got {tension!r}")
+    tension = check_tension(tension)
+    statics = getattr(args, "statics", None) or defaults.get("statics", "paper")
+    if statics not in STATICS:
+        raise ReproError(f"--pulleys: the design's 'statics' must be one of {STATICS}, got {statics!r}")
+    return robot, value, tension, statics
+
+
+def _check_reaches(robot, points) -> None:
+    """Refuse pulleys farther from their links than the robot file's brackets reach."""
+    tips = robot.chain.link_ends()
+    for i, reach in enumerate(robot.chain.reaches, start=1):
+        gap = distance_to_segment(points[i], tips[i], tips[i + 1])
+        if gap > reach + 1e-12:
+            raise ReproError(f"P{i} sits {gap * 1e3:.1f} mm from the axis of the {robot.chain.names[i]}, more than its "
+                             f"bracket's reach of {reach * 1e3:.1f} mm ({robot.path})")  # fmt: skip
+
+
+def add_commands(commands) -> None:
+    """Add ``table1``, ``monopod-file``, ``design`` and ``force`` to the sub-parsers
+    ``commands`` of :func:`repro.cli.build_parser` (``jump`` is :func:`add_jump_command`)."""
+    commands.add_parser("table1", help="Table 1 recomputed, as CSV").set_defaults(run=_table1)
+
+    monopod = commands.add_parser("monopod-file", help="write the paper's monopod as a robot description file (TOML)")
+    monopod.add_argument("--out", required=True, metavar="PATH", help="the .toml file to write, in an existing folder")
+    monopod.set_defaults(run=_monopod_file)
+
+    _add_design_command(commands)
+
+    force = commands.add_parser("force", help="toe force of a routing (JSON)")
+    force.add_argument("--knee", type=POSITION, nargs=2, default=None, metavar=("XK", "YK"), help=POSITION_HELP)
+    force.add_argument("--hip", type=POSITION, nargs=2, default=None, metavar=("XH", "YH"), help=POSITION_HELP)
+    force.add_argument("--robot", default=None, metavar="FILE", help=ROBOT_HELP)
+    force.add_argument("--pulleys", default=None, metavar="JSON", help=PULLEYS_HELP)
+    force.add_argument("--tension", type=TENSION, default=None, help=TENSION_HELP)
+    force.add_argument("--statics", choices=STATICS, default=None, help="paper (default) or wire")
+    force.set_defaults(run=_force)
+
+
+def _add_design_command(commands) -> None:
+    design = commands.add_parser("design", help="pulley positions for a desired toe force (JSON)")
+    design.add_argument("--fx", type=FORCE, default=None, help=f"toe force along Xk [N], {FORCE_RANGE}")
+    design.add_argument("--fy", type=FORCE, default=None, help=f"toe force along Yk [N], negative pushes down, {FORCE_RANGE}")
+    design.add_argument(
+        "--magnitude",
+        type=FORCE,
+        default=None,
+        metavar="F",
+        help=f"instead of --fx/--fy: F of Takuma Eq. (4) [N], {FORCE_RANGE}; (Fx, Fy) = -F (cos xi, sin xi)",
+    )
+    design.add_argument("--xi", type=ANGLE, default=None, help=f"with --magnitude: the direction xi [rad], {ANGLE_RANGE}")
+    design.add_argument("--robot", default=None, metavar="FILE", help=ROBOT_HELP)
+    design.add_argument(
+        "--free",
+        type=DISTANCE,
+        nargs="+",
+        default=None,
+        metavar="S",
+        help=f"with --robot: the N - 2 free distances [m], each in (0, {MAX_LENGTH:g}] (default: the rule "
+        "of repro.takuma.leg.chain.default_free)",
+    )
+    design.add_argument("--tension", type=TENSION, default=None, help=TENSION_HELP)
+    design.add_argument("--statics", choices=STATICS, default="paper")
+    p1_help = f"distance of P1 from P0 along t1 [m], in (0, {MAX_LENGTH:g}] (default: the pulleys nearest their links)"
+    design.add_argument("--p1-along-t1", type=DISTANCE, default=None, help=p1_help)
+    design.set_defaults(run=_design)
+
+
+def add_jump_command(commands) -> None:
+    """Add ``jump`` to the sub-parsers ``commands`` of :func:`repro.cli.build_parser`."""
+    jump = commands.add_parser("jump", help="simulate a jump of a routing in PyBullet or MuJoCo")
+    jump.add_argument("--knee", type=POSITION, nargs=2, default=None, metavar=("XK", "YK"),
+                      help=f"{POSITION_HELP}; each pulley within 50 mm of its link")  # fmt: skip
+    jump.add_argument("--hip", type=POSITION, nargs=2, default=None, metavar=("XH", "YH"), help=POSITION_HELP)
+    jump.add_argument("--robot", default=None, metavar="FILE", help=f"{ROBOT_HELP}; 3 joints (the simulated monopod)")
+    jump.add_argument("--pulleys", default=None, metavar="JSON", help=PULLEYS_HELP)
+    jump.add_argument("--tension", type=TENSION, default=None, help=TENSION_HELP)
+    jump.add_argument("--engine", choices=ENGINES, default="pybullet",
+                      help="pybullet (the book's engine, 1 ms step) or mujoco (its own tendon, 0.25 ms step)")  # fmt: skip
+    jump.add_argument("--json", action="store_true", help="print the metrics as JSON")
+    jump.add_argument("--gif", default=None, metavar="PATH", help="also write an animation (a .gif in an existing folder)")
+    jump.set_defaults(run=_jump)
