@@ -77,6 +77,7 @@ ENGINE_RULES = {
     "takuma/sim/scene.py": ("repro.takuma.sim.bullet", "repro.takuma.sim.mujoco", "pybullet", "mujoco", "repro.common.bullet"),
     "takuma/sim/mujoco.py": ("repro.takuma.sim.bullet", "pybullet", "repro.common.bullet"),
     "takuma/sim/bullet.py": ("repro.takuma.sim.mujoco", "mujoco"),
+    "takuma/sim/worlds.py": ("repro.takuma.sim.mujoco", "mujoco"),
     "ozawa/fingers/scene.py": (
         "repro.ozawa.fingers.bullet",
         "repro.ozawa.fingers.mujoco",

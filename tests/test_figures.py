@@ -14,7 +14,7 @@ import repro.takuma.report.figures
 from repro.common.plotting import TEXT_WIDTH_IN, gif_frame, save_gif, small_texts, subplots, thousands
 from repro.figures import FIGURES
 from repro.ozawa.report.figures import coincident_groups, figure_atlas, figure_example_mechanisms, figure_routing
-from repro.takuma.report.figures import _pulleys_world, _until_apex, figure_jump_frames, ground_reaction, jump_gif
+from repro.takuma.report.jump_figures import _pulleys_world, _until_apex, figure_jump_frames, ground_reaction, jump_gif
 from repro.takuma.sim.scene import GRAVITY, Trajectory
 
 #: Figure functions that only a chapter calls, with data the chapter computes (a
@@ -215,7 +215,7 @@ def test_gifs_are_the_same_bytes_twice(tmp_path):
 
 
 def test_the_runs_with_contacts_are_the_chapter_runs():
-    from repro.takuma.report.figures import trajectories_with_contacts
+    from repro.takuma.report.jump_figures import trajectories_with_contacts
     from repro.takuma.studies import trajectories
 
     plain, probed = trajectories(), trajectories_with_contacts()

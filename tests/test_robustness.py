@@ -43,10 +43,11 @@ from repro.takuma.leg import chain, design, model, statics
 from repro.takuma.leg.body import BodyParameters
 from repro.takuma.leg.robotfile import load_robot
 from repro.takuma.paper import monopod, tables
+from repro.takuma.paper import routings as takuma_routings
 from repro.takuma.report import figures as takuma_figures
+from repro.takuma.report import jump_figures
 from repro.takuma.report import status as takuma_status
-from repro.takuma.sim import rig as setups
-from repro.takuma.sim import scene
+from repro.takuma.sim import knee_travel, scene
 from repro.takuma.sim.scene import Actuator
 from tests.conftest import ROBUSTNESS_COUNTS
 
@@ -400,7 +401,7 @@ def before_drawing(function):
 
     def call(*args):
         with contextlib.ExitStack() as stack:
-            for module in (takuma_figures, ozawa_figures, routing, chain):
+            for module in (takuma_figures, jump_figures, ozawa_figures, routing, chain):
                 stack.enter_context(mock.patch.object(module, "subplots", _drawing))
             try:
                 return function(*args)
@@ -535,15 +536,17 @@ PUBLIC.update({
     "tables.force_table": (tables.force_table, [params_or_wrong, st.one_of(st.sampled_from(sorted(tables.READINGS)), texts)]),
     "tables.reading_scores": (tables.reading_scores, [params_or_wrong]),
     "tables.table1_hypotheses": (tables.table1_hypotheses, [params_or_wrong]),
-    "tables.rounding_table": (tables.rounding_table, [params_or_wrong]),
+    "takuma.paper.routings.rounding_table": (takuma_routings.rounding_table, [params_or_wrong]),
     "tables.design_near_printed": (lambda f, k, h, s: tables.design_near_printed(PARAMS, f, k, h, s),
                                    [near((0.0, -6.8), 400), near((-0.01, 0.09)), near((-0.03, 0.23)), statics_names]),
     "tables.xi_hypotheses": (tables.xi_hypotheses, [st.one_of(st.none(), st.just(takuma_data.load("takuma2020_table3.csv")),
                                                               frames)]),
     "tables.eq2_vs_wire_sample": (tables.eq2_vs_wire_sample, [params_or_wrong, integer(-1, 5), integer(-1, 5)]),
-    "tables.construction_gaps": (tables.construction_gaps, [params_or_wrong, statics_names, integer(-2, 2)]),
-    "tables.construction_gap_search": (tables.construction_gap_search, [params_or_wrong, statics_names, integer(-2, 2),
-                                                                        integer(-1, 70), st.one_of(st.none(), frames)]),
+    "takuma.paper.routings.construction_gaps": (takuma_routings.construction_gaps,
+                                                [params_or_wrong, statics_names, integer(-2, 2)]),
+    "takuma.paper.routings.construction_gap_search": (takuma_routings.construction_gap_search,
+                                                      [params_or_wrong, statics_names, integer(-2, 2), integer(-1, 70),
+                                                       st.one_of(st.none(), frames)]),
     "takuma.report.figures.figure_construction": (before_drawing(takuma_figures.figure_construction),
                                            [params_or_wrong, near(-7.0, 1e3), statics_names]),
     "takuma.report.figures.figure_force_panels": (
@@ -626,7 +629,7 @@ PUBLIC.update({
     "fingers.contact_posture": (lambda c, q0, f: fingers.contact_posture(INDEX, c, q0, f),
                                 [near(INDEX.command_for([0.0, 0.5, 0.5, 0.5]), 10), near([0.0, 0.5, 0.5, 0.5], 10),
                                  near(0.2, 1e3)]),
-    "setups.knee_routings": (setups.knee_routings, [params_or_wrong]),
+    "knee_travel.knee_routings": (knee_travel.knee_routings, [params_or_wrong]),
     "monopod.monopod_toml": (monopod.monopod_toml, [params_or_wrong, st.one_of(st.none(), st.just(BodyParameters()),
                                                                                    bad_scalar)]),
     "scene.check_monopod_objects": (
@@ -646,14 +649,15 @@ PUBLIC.update({
                                        near(0.035, 0.5), st.one_of(st.none(), integer(-1, 12))]),
     **{f"experiments.{name}": (getattr(experiments, name), [params_or_wrong])
        for name in ("jump_designs", "design_knees", "jump_table", "trajectories", "force_plate_table")},
-    "takuma.report.figures.trajectories_with_contacts": (takuma_figures.trajectories_with_contacts, [params_or_wrong]),
-    "takuma.report.figures.ground_reaction": (takuma_figures.ground_reaction, [st.one_of(st.just(JUMP_RUN), refused_trajectory),
-                                                                        st.one_of(st.none(), near(0.2, 10.0))]),
-    "takuma.report.figures.jump_gif": (before_drawing(takuma_figures.jump_gif),
+    "takuma.report.jump_figures.trajectories_with_contacts": (jump_figures.trajectories_with_contacts, [params_or_wrong]),
+    "takuma.report.jump_figures.ground_reaction": (jump_figures.ground_reaction,
+                                                   [st.one_of(st.just(JUMP_RUN), refused_trajectory),
+                                                    st.one_of(st.none(), near(0.2, 10.0))]),
+    "takuma.report.jump_figures.jump_gif": (before_drawing(jump_figures.jump_gif),
                                 [st.one_of(st.just(JUMP_RUN), refused_trajectory), st.one_of(st.just("j.gif"), refused_path),
                                  st.one_of(st.just(""), refused_text), st.one_of(st.none(), refused_points),
                                  st.one_of(st.none(), wrong_params), st.one_of(st.none(), refused_mass)]),
-    "takuma.report.figures.figure_jump_frames": (before_drawing(takuma_figures.figure_jump_frames),
+    "takuma.report.jump_figures.figure_jump_frames": (before_drawing(jump_figures.figure_jump_frames),
                                           [st.one_of(st.just({"a": JUMP_RUN}), refused_runs, st.just({"a": None})),
                                            st.one_of(st.none(), st.sampled_from(["x", [1.0]])),
                                            st.one_of(st.none(), wrong_params), st.one_of(st.none(), refused_mass)]),
@@ -685,8 +689,9 @@ CHEAP = {
     "atlas.atlas": lambda n: not (isinstance(n, int) and 2 <= n <= 3),
     "atlas.brute_force": lambda joints, tendons: not (isinstance(joints, int) and isinstance(tendons, int)
                                                        and 3 < joints * tendons <= 8),
-    **{name: wrong_params_only for name in ("tables.reading_scores", "tables.table1_hypotheses", "tables.rounding_table",
-                                            "tables.construction_gaps", "tables.construction_gap_search",
+    **{name: wrong_params_only for name in ("tables.reading_scores", "tables.table1_hypotheses",
+                                            "takuma.paper.routings.rounding_table", "takuma.paper.routings.construction_gaps",
+                                            "takuma.paper.routings.construction_gap_search",
                                             "takuma.report.status.construction_residual")},
     **{name: wrong_params_only for name in PUBLIC if name.startswith("takuma.report.status.") and name.endswith("entries")},
     **{name: wrong_params_only for name in PUBLIC if name.startswith("takuma.report.status.") and name.endswith("_entry")},
@@ -695,10 +700,10 @@ CHEAP = {
     "ozawa.paper.tables.regenerated_tables": lambda use: use not in ("printed", "reconstructed"),
     **{f"experiments.{name}": wrong_params_only
        for name in ("jump_designs", "design_knees", "jump_table", "trajectories", "force_plate_table")},
-    "takuma.report.figures.trajectories_with_contacts": wrong_params_only,
+    "takuma.report.jump_figures.trajectories_with_contacts": wrong_params_only,
     # A figure's all-valid call draws (tests/test_figures.py does): only calls with a refused argument.
-    "takuma.report.figures.jump_gif": refused_or_default(JUMP_RUN, "j.gif", "", None, None, None),
-    "takuma.report.figures.figure_jump_frames": lambda runs, routings, params, mass: not (
+    "takuma.report.jump_figures.jump_gif": refused_or_default(JUMP_RUN, "j.gif", "", None, None, None),
+    "takuma.report.jump_figures.figure_jump_frames": lambda runs, routings, params, mass: not (
         runs is not None and isinstance(runs, dict) and runs.get("a") is JUMP_RUN and routings is None and params is None
         and mass is None),
     "ozawa.report.figures.grasp_gif": refused_or_default(GRASP_RUNS, finger_scene.GRASP_CYLINDER, "g.gif", 0.01, 0.45, 0.01),

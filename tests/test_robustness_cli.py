@@ -64,7 +64,7 @@ def stand_ins(tmp_path_factory):
     patch = pytest.MonkeyPatch()
     patch.setattr(simulation, "simulate_jump", fake_jump)
     patch.setattr(mujoco_monopod, "simulate_jump", fake_jump)
-    patch.setattr(repro.takuma.report.figures, "jump_gif", fake_gif)
+    patch.setattr(repro.takuma.report.jump_figures, "jump_gif", fake_gif)
     patch.setattr(repro.figures, "FIGURES", {})
     patch.setattr(repro.figures, "computed_figures", fake_figures)
     patch.setattr(ozawa_cli, "atlas", lambda n: SMALL_ATLAS)

@@ -60,13 +60,16 @@ REGISTRY_MODULES = {
     "scene": "repro.takuma.sim.scene",
     "routing": "repro.ozawa.tdm.routing",
     "setups": "repro.takuma.sim.rig",
+    "knee_travel": "repro.takuma.sim.knee_travel",
     "simulation": "repro.takuma.sim.bullet",
     "statics": "repro.takuma.leg.statics",
     "status": "repro.status",
     "sweep": "repro.common.sweep",
     "tables": "repro.takuma.paper.tables",
+    "takuma.paper.routings": "repro.takuma.paper.routings",
     "takuma.data": "repro.takuma.data",
     "takuma.report.figures": "repro.takuma.report.figures",
+    "takuma.report.jump_figures": "repro.takuma.report.jump_figures",
     "takuma.report.status": "repro.takuma.report.status",
     "validate": "repro.common.validate",
 }
@@ -196,6 +199,7 @@ NO_BOUNDARY = {
     "repro.takuma.leg.chain.NoRoutingError": _EXCEPTION,
     # ---------------------------------------------------------------- no arguments
     "repro.cli.build_parser": _NO_ARGUMENTS,
+    "repro.takuma.sim.worlds.take_world": _NO_ARGUMENTS,
     "repro.cli.takuma.add_commands": _SUBPARSERS,
     "repro.cli.takuma.add_jump_command": _SUBPARSERS,
     "repro.cli.ozawa.add_commands": _SUBPARSERS,
@@ -212,9 +216,9 @@ NO_BOUNDARY = {
     "repro.ozawa.report.status.finger_simulation_entry": _NO_ARGUMENTS,
     "repro.ozawa.report.status.table5_entry": _NO_ARGUMENTS,
     "repro.ozawa.report.status.ozawa_entries": _NO_ARGUMENTS,
-    "repro.ozawa.paper.tables.statement_checks": _NO_ARGUMENTS,
+    "repro.ozawa.paper.statements.statement_checks": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstructed_matrices": _NO_ARGUMENTS,
-    "repro.ozawa.paper.tables.statements_with_reconstructions": _NO_ARGUMENTS,
+    "repro.ozawa.paper.statements.statements_with_reconstructions": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstruction_rows": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstruction_csv": _NO_ARGUMENTS,
     "repro.status.bridge_entry": _NO_ARGUMENTS,
@@ -283,8 +287,8 @@ NO_BOUNDARY = {
     "ozawa_entries passes it",
     "repro.ozawa.report.status.classification_entry": "its frame, when given, is repro.ozawa.paper.tables.audit()'s, as "
     "ozawa_entries passes it",
-    "repro.ozawa.report.status.statement_entries": "its frame, when given, is repro.ozawa.paper.tables.statement_checks()'s, as "
-    "ozawa_entries passes it",
+    "repro.ozawa.report.status.statement_entries": "its frame, when given, is "
+    "repro.ozawa.paper.statements.statement_checks()'s, as ozawa_entries passes it",
     "repro.ozawa.paper.tables.problems": "takes a Candidate and a row of ozawa_printed_tables() (checked on load); called by "
     "check_row, reconstruct and regenerated_tables",
     "repro.ozawa.paper.tables.check_row": "takes a row of ozawa_printed_tables() (checked on load); called by audit",
@@ -317,6 +321,7 @@ NO_BOUNDARY = {
     "repro.takuma.sim.mujoco, with their world class and arguments",
     "repro.takuma.sim.scene.plate_reading": "called only by force_plate of both engines, with the two runs of "
     "plate_runs and their Settings",
+    "repro.takuma.sim.worlds.return_world": "called only by Monopod.close with the client that take_world gave it",
     "repro.takuma.report.status.rms": "called only by the entries of this module on arrays the library computed",
 }
 

@@ -36,6 +36,7 @@ from repro.takuma.leg import model, statics
 from repro.takuma.leg.body import BodyParameters
 from repro.takuma.paper import tables
 from repro.takuma.sim import bullet as takuma_simulation
+from repro.takuma.sim import knee_travel
 from repro.takuma.sim import rig as setups
 from tests.conftest import ROBUSTNESS_COUNTS
 from tests.test_robustness import bad_scalar, finite_result, integer, near
@@ -90,7 +91,7 @@ def task_values(task: dict):
 
 PLATE_TASK = {"knee": [-0.01, 0.09], "hip": [-0.03, 0.23], "trunk": "clamped", "foot": "welded", "params": PARAMS.as_dict()}
 KNEE_TASK = {"points": POINTS.tolist(), "params": PARAMS.as_dict(), "reach_mm": 33.5, "friction": 1.0}
-KNEE_VALUES = st.sampled_from(sorted(setups.KNEE_BASELINE))
+KNEE_VALUES = st.sampled_from(sorted(knee_travel.KNEE_BASELINE))
 KNEE_MAPPING = st.one_of(
     st.dictionaries(KNEE_VALUES, st.lists(st.one_of(st.floats(-1e5, 1e5), st.just(math.inf), bad_scalar), max_size=3),
                     max_size=3),
@@ -222,16 +223,16 @@ PUBLIC = {
                            [st.one_of(st.lists(st.sampled_from(setups.SETUPS), max_size=3), bad_scalar)], FAST),
     "setups.setup_scores": (setups.setup_scores, [st.tuples(near([-1.0, -3.0], 1e3), near([-2.0, -2.0], 1e3)).map(
         safe_frame(score_table))], FAST),
-    "setups.knee_reach": (
-        lambda time, knee, d: setups.knee_reach(FakeTrajectory(time, knee), d),
+    "knee_travel.knee_reach": (
+        lambda time, knee, d: knee_travel.knee_reach(FakeTrajectory(time, knee), d),
         [near([0.0, 0.1, 0.2]), near([[0.0, 0.0], [0.0, 0.01], [0.02, 0.02]], 0.1), near(15.0, 2e3)], FAST),
-    "setups.knee_jump": (lambda r, v: setups.knee_jump(PARAMS, POINTS, reach_mm=r, **v),
+    "knee_travel.knee_jump": (lambda r, v: knee_travel.knee_jump(PARAMS, POINTS, reach_mm=r, **v),
                          [st.one_of(st.none(), near(33.5, 2e3)),
                           st.dictionaries(KNEE_VALUES, st.one_of(st.floats(-1e5, 1e5), st.just(math.inf), bad_scalar),
                                           max_size=3)], FAST),
-    "setups.knee_task": (setups.knee_task, [task_values(KNEE_TASK)], FAST),
-    "setups.knee_variations": (lambda v: setups.knee_variations(PARAMS, v), [KNEE_MAPPING], FAST),
-    "setups.knee_sweep": (lambda g: setups.knee_sweep(PARAMS, g), [KNEE_MAPPING], FAST),
+    "knee_travel.knee_task": (knee_travel.knee_task, [task_values(KNEE_TASK)], FAST),
+    "knee_travel.knee_variations": (lambda v: knee_travel.knee_variations(PARAMS, v), [KNEE_MAPPING], FAST),
+    "knee_travel.knee_sweep": (lambda g: knee_travel.knee_sweep(PARAMS, g), [KNEE_MAPPING], FAST),
     # ---------------------------------------------------------- finger_studies' checks, which every study's arguments go through
     "finger_studies.check_finger": (studies.check_finger, [fingers_and_junk(GRIPPER, INDEX)], WALK),
     "finger_studies.check_angle_deg": (lambda v: studies.check_angle_deg(v, "alpha_deg"), [near(30.0, 1e4)], WALK),
@@ -252,8 +253,8 @@ PUBLIC = {
         lambda p, points, b, s: takuma_simulation.jump_metrics(p, points, body=b, settings=s),
         [st.one_of(st.just(PARAMS), bad_scalar, st.just(PARAMS.as_dict())), near(POINTS, 0.1),
          st.one_of(st.none(), st.just(BodyParameters()), bad_scalar), st.one_of(st.none(), bad_scalar)], WALK),
-    "setups.knee_matches": (setups.knee_matches, [st.one_of(st.tuples(near([30.0, 40.0], 1e3)).map(safe_frame(match_frame)),
-                                                            bad_scalar)], FAST),
+    "knee_travel.knee_matches": (knee_travel.knee_matches,
+                                 [st.one_of(st.tuples(near([30.0, 40.0], 1e3)).map(safe_frame(match_frame)), bad_scalar)], FAST),
 }  # fmt: skip
 
 
@@ -340,19 +341,19 @@ def test_every_public_function_refuses_bad_input_before_simulating(name):
         (lambda: setups.setup_table(PARAMS, [setups.SETUPS[0]] * 2), "distinct"),
         (lambda: setups.setup_scores(score_table([-1.0, -2.0], [0.0, -2.0])), "paper_fy_n has a zero"),
         (lambda: setups.setup_scores(score_table([-1.0, np.nan], [-2.0, -2.0])), "column fy"),
-        (lambda: setups.knee_reach(FakeTrajectory([], []), 15.0), "knee"),
-        (lambda: setups.knee_reach(FakeTrajectory([0.0], [(0.0, 0.0), (0.0, 1.0)]), 15.0), "trajectory.time"),
-        (lambda: setups.knee_reach(FakeTrajectory([0.0], [(0.0, 0.0)]), 1e4), "distance_mm"),
-        (lambda: setups.knee_jump(PARAMS, POINTS, trunk_mass_g=-80.0), "trunk_mass_g"),
-        (lambda: setups.knee_jump(PARAMS, POINTS, friction=100.0), "friction"),
-        (lambda: setups.knee_jump(PARAMS, POINTS, free_speed_m_s=-math.inf), "free_speed_m_s"),
-        (lambda: setups.knee_jump(PARAMS, POINTS, hip_delay_ms=1e6), "hip_delay_ms"),
-        (lambda: setups.knee_jump(PARAMS, POINTS, reach_mm=0.0), "reach_mm"),
-        (lambda: setups.knee_task({"points": [[0.0, 0.0]] * 3}), "wire points"),
-        (lambda: setups.knee_variations(PARAMS, {"friction": ["high"]}), "friction"),
-        (lambda: setups.knee_sweep(PARAMS, {k: [1.0] * 10 for k in ("friction", "leg_mass_scale", "trunk_mass_g",
+        (lambda: knee_travel.knee_reach(FakeTrajectory([], []), 15.0), "knee"),
+        (lambda: knee_travel.knee_reach(FakeTrajectory([0.0], [(0.0, 0.0), (0.0, 1.0)]), 15.0), "trajectory.time"),
+        (lambda: knee_travel.knee_reach(FakeTrajectory([0.0], [(0.0, 0.0)]), 1e4), "distance_mm"),
+        (lambda: knee_travel.knee_jump(PARAMS, POINTS, trunk_mass_g=-80.0), "trunk_mass_g"),
+        (lambda: knee_travel.knee_jump(PARAMS, POINTS, friction=100.0), "friction"),
+        (lambda: knee_travel.knee_jump(PARAMS, POINTS, free_speed_m_s=-math.inf), "free_speed_m_s"),
+        (lambda: knee_travel.knee_jump(PARAMS, POINTS, hip_delay_ms=1e6), "hip_delay_ms"),
+        (lambda: knee_travel.knee_jump(PARAMS, POINTS, reach_mm=0.0), "reach_mm"),
+        (lambda: knee_travel.knee_task({"points": [[0.0, 0.0]] * 3}), "wire points"),
+        (lambda: knee_travel.knee_variations(PARAMS, {"friction": ["high"]}), "friction"),
+        (lambda: knee_travel.knee_sweep(PARAMS, {k: [1.0] * 10 for k in ("friction", "leg_mass_scale", "trunk_mass_g",
                                                                    "settle_time_s")}), "more than"),  # fmt: skip
-        (lambda: setups.knee_matches("frame"), "DataFrame"),
+        (lambda: knee_travel.knee_matches("frame"), "DataFrame"),
     ],
 )
 def test_named_failures_raise_invalid_input_before_any_simulation(call, message):
@@ -378,9 +379,9 @@ def test_valid_inputs_reach_the_simulation():
         lambda: setups.rig_reading(PARAMS, POINTS, setups.SETUPS[0]),
         lambda: setups.plate_task({**PLATE_TASK, "tension": model.MIN_TENSION}),
         lambda: setups.setup_table(PARAMS),
-        lambda: setups.knee_jump(PARAMS, POINTS, reach_mm=33.5, free_speed_m_s=math.inf, rise_time_ms=20.0),
-        lambda: setups.knee_task(KNEE_TASK),
-        lambda: setups.knee_sweep(PARAMS, {"friction": (0.5, 1.0, 1.5), "free_speed_m_s": (math.inf, 2.0, 1.0),
+        lambda: knee_travel.knee_jump(PARAMS, POINTS, reach_mm=33.5, free_speed_m_s=math.inf, rise_time_ms=20.0),
+        lambda: knee_travel.knee_task(KNEE_TASK),
+        lambda: knee_travel.knee_sweep(PARAMS, {"friction": (0.5, 1.0, 1.5), "free_speed_m_s": (math.inf, 2.0, 1.0),
                                            "rise_time_ms": (0.0, 10.0, 20.0), "knee_delay_ms": (0.0, 20.0, 40.0),
                                            "leg_mass_scale": (0.5, 1.0, 2.0)}),  # fmt: skip
     ]

@@ -18,15 +18,7 @@ MAX_FUNCTION_LINES = 60
 
 #: Modules over the limit: path → (lines now, what would split it).
 LONG_MODULES = {
-    "ozawa/paper/tables.py": (643, "the printed tables' audit apart from the text's statements"),
     "takuma/leg/chain.py": (914, "the chain record and kinematics apart from the N-joint construction and its drawings"),
-    "takuma/report/figures.py": (709, "figures of the design, of the experiments and of the jumps"),
-    "takuma/sim/rig.py": (798, "the rig apart from the knee-reach and set-up studies"),
-    "takuma/paper/tables.py": (
-        611,
-        "Table 1 and its hypotheses apart from Tables 2–3, their rounding and the construction search",
-    ),
-    "takuma/sim/bullet.py": (622, "the pool of PyBullet worlds and the force plate apart from the monopod world"),
 }
 
 #: Functions over the limit: "path:name" → (lines now, why it is long or what would split it).
@@ -35,14 +27,14 @@ LONG_FUNCTIONS = {
     "ozawa/fingers/mujoco.py:mjcf": (75, "the model as one MJCF text, body by body"),
     "ozawa/fingers/bullet.py:run": (74, "the step loop, kept in one piece for speed"),
     "ozawa/tdm/routing.py:draw_routing": (73, "links, pulleys, tendons and sheaths drawn in turn"),
-    "ozawa/paper/tables.py:statement_checks": (88, "one check a statement of the text; a table of checks would split it"),
+    "ozawa/paper/statements.py:statement_checks": (88, "one check a statement of the text; a table of checks would split it"),
     "takuma/report/figures.py:figure_monopod": (84, "the robot, its frames and its labels drawn in turn"),
-    "takuma/report/figures.py:figure_jump_frames": (64, "one panel a routing, its argument checks first"),
+    "takuma/report/jump_figures.py:figure_jump_frames": (64, "one panel a routing, its argument checks first"),
     "takuma/sim/mujoco.py:mjcf": (66, "the model as one MJCF text, body by body"),
     "takuma/leg/robotfile.py:robot_from_dict": (70, "one check a section of the file"),
     "takuma/sim/bullet.py:_steps": (115, "the step loop of both wire models, kept in one piece for speed"),
     "takuma/paper/tables.py:table1_hypotheses": (67, "one hypothesis a block"),
-    "takuma/paper/tables.py:construction_gap_search": (88, "the search and its table in one function"),
+    "takuma/paper/routings.py:construction_gap_search": (88, "the search and its table in one function"),
 }
 
 

@@ -21,16 +21,14 @@ from repro.takuma.data import printed_jump
 from repro.takuma.report.figures import (
     figure_construction,
     figure_force_panels,
-    figure_jump_frames,
     figure_monopod,
     figure_outcome_map,
     figure_p1_family,
     figure_predicted_measured,
     figure_robustness,
     figure_table1,
-    jump_gif,
-    trajectories_with_contacts,
 )
+from repro.takuma.report.jump_figures import figure_jump_frames, jump_gif, trajectories_with_contacts
 from repro.takuma.studies import design_knees, jump_designs, outcome_map, robustness
 
 #: Every figure of ``python -m repro figures``: file name → function.

@@ -51,7 +51,7 @@ def _jump(args) -> None:
     params, body, points, tension = _jump_inputs(args)
     result, trajectory = _simulate(params, body, points, tension, args.engine)
     if gif is not None:
-        from repro.takuma.report.figures import jump_gif  # matplotlib: see repro.cli._figures
+        from repro.takuma.report.jump_figures import jump_gif  # matplotlib: see repro.cli._figures
 
         with _writing(gif, "--gif"):
             jump_gif(trajectory, gif, "jump", routing=points)

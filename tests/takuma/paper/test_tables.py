@@ -6,10 +6,10 @@ from repro.takuma.data import load
 from repro.takuma.leg.design import construct
 from repro.takuma.leg.statics import forward_force
 from repro.takuma.paper import tables
+from repro.takuma.paper.routings import construction_gap_search, construction_gaps
 from repro.takuma.paper.tables import (
     READINGS,
     c3_tension_interval,
-    construction_gaps,
     force_table,
     printed_force,
     reading_scores,
@@ -98,7 +98,7 @@ def test_the_rounding_search_finds_a_construction_that_the_rounding_hides(params
     knee, hip = tables.table_coordinates(params, design.points)
     row = {"table": "Table 3", "row": 1, "desired_fx_n": 0.3, "desired_fy_n": -5.5,
            "knee": np.round(knee, 2), "hip": np.round(hip, 2)}  # fmt: skip
-    found = tables.construction_gap_search(params, routings=pd.DataFrame([row])).iloc[0]
+    found = construction_gap_search(params, routings=pd.DataFrame([row])).iloc[0]
     assert found.within_rounding and found.smallest_hip_gap_mm <= 5.0
     assert found.smallest_knee_gap_mm <= found.nearest_knee_gap_mm
 
@@ -109,5 +109,5 @@ def test_the_rounding_search_does_not_excuse_a_knee_pulley_far_off(params):
     knee, hip = tables.table_coordinates(params, design.points)
     row = {"table": "Table 3", "row": 1, "desired_fx_n": 0.3, "desired_fy_n": -5.5,
            "knee": np.round(knee, 2) + [0.02, 0.0], "hip": np.round(hip, 2)}  # fmt: skip
-    found = tables.construction_gap_search(params, routings=pd.DataFrame([row])).iloc[0]
+    found = construction_gap_search(params, routings=pd.DataFrame([row])).iloc[0]
     assert not found.within_rounding and found.smallest_knee_gap_mm > 10.0

@@ -112,10 +112,10 @@ def test_no_tension_no_jump(params):
 
 def _fresh_jump(params, points, **kwargs):
     """A jump in a newly connected world, settled from scratch (no saved state)."""
-    import repro.takuma.sim.bullet as jump
+    import repro.takuma.sim.worlds as worlds
 
-    while jump._IDLE_WORLDS:
-        pybullet.disconnect(jump._IDLE_WORLDS.pop())
+    while worlds._IDLE_WORLDS:
+        pybullet.disconnect(worlds._IDLE_WORLDS.pop())
     with Monopod(params, points, **kwargs) as robot:
         trajectory = robot.run()
         return metrics(trajectory, robot.total_mass), trajectory
@@ -132,6 +132,7 @@ def test_a_jump_from_a_saved_settled_state_is_the_fresh_worlds_jump(params, monk
     parameters changed in a world before it went back to the pool (a contactERP of 0
     moves the plate's reading by tens of newtons)."""
     import repro.takuma.sim.bullet as jump
+    import repro.takuma.sim.worlds as worlds
     from repro.takuma.sim.bullet import force_plate, jump_metrics
 
     for robot, state in list(jump._SETTLED.values()):
@@ -157,7 +158,7 @@ def test_a_jump_from_a_saved_settled_state_is_the_fresh_worlds_jump(params, monk
     for (points, kwargs), settled in zip(cases, expected_settles):
         fresh_metrics, fresh = _fresh_jump(params, points, **kwargs)
         force_plate(params, other, settings=Settings(duration=0.05), average_over=0.05)  # other worlds in between
-        for client in jump._IDLE_WORLDS:  # and what a user may do to a world before closing it
+        for client in worlds._IDLE_WORLDS:  # and what a user may do to a world before closing it
             pybullet.setPhysicsEngineParameter(contactERP=0.0, globalCFM=0.01, physicsClientId=client)
         settles.clear()
         result, trajectory = simulate_jump(params, points, **kwargs)

@@ -17,7 +17,8 @@ from repro.ozawa.fingers.experiments import (
     robustness_table,
 )
 from repro.ozawa.fingers.studies import printed_comparison
-from repro.ozawa.paper.tables import audit, label_class, statement_checks, statements_with_reconstructions
+from repro.ozawa.paper.statements import statement_checks, statements_with_reconstructions
+from repro.ozawa.paper.tables import audit, label_class
 from repro.ozawa.tdm.atlas import brute_force, count
 from repro.ozawa.tdm.mechanism import classify_ranks
 
@@ -196,10 +197,10 @@ STATEMENT_GROUPS = {
 
 
 def statement_entries(checks: pd.DataFrame | None = None) -> list[Entry]:
-    """The text's computable statements (:func:`repro.ozawa.paper.tables.statement_checks`): one
+    """The text's computable statements (:func:`repro.ozawa.paper.statements.statement_checks`): one
     row for the statements of each group that hold, one row for each that fails.  A
     failing statement that compares with a damaged printed row and holds with its
-    reconstruction (:func:`repro.ozawa.paper.tables.statements_with_reconstructions`) is
+    reconstruction (:func:`repro.ozawa.paper.statements.statements_with_reconstructions`) is
     'inconsistent as extracted'; another failing one is the paper's own inconsistency."""
     checks = statement_checks() if checks is None else checks
     rechecked = statements_with_reconstructions()

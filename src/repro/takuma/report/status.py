@@ -11,14 +11,13 @@ from repro.takuma.data import load, parameters_or_default
 from repro.takuma.leg.design import construct
 from repro.takuma.leg.model import joint_positions
 from repro.takuma.leg.statics import eq2_torques_as_printed, forward_force, paper_torques, toe_wrench, wire_torques
+from repro.takuma.paper.routings import construction_gap_search, rounding_table
 from repro.takuma.paper.symbolic import eq4_at_vertical_minus_eq5
 from repro.takuma.paper.tables import (
     POSITION_ROUNDING,
     c3_tension_interval,
-    construction_gap_search,
     force_table,
     printed_routings,
-    rounding_table,
     routing_points,
     table1,
     table1_hypotheses,
@@ -150,7 +149,7 @@ def construction_entry(params=None) -> Entry:
 
 def pulley_positions_entry(params=None) -> Entry:
     """Tables 2–3's pulleys against the construction for their desired forces, with P1 and
-    Table 3's Fy searched over their rounding (:func:`repro.takuma.paper.tables.construction_gap_search`):
+    Table 3's Fy searched over their rounding (:func:`repro.takuma.paper.routings.construction_gap_search`):
     a pulley is off when no construction within that rounding puts it inside the ±5 mm box
     its printed position stands for."""
     search = construction_gap_search(parameters_or_default(params))

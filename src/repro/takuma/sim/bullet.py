@@ -43,6 +43,7 @@ from repro.takuma.sim.scene import (
     plate_settings,
     run_plate,
 )
+from repro.takuma.sim.worlds import return_world, take_world
 
 # Link indices in the URDF with the planar base: slider_x 0, slider_z 1, then:
 TRUNK_LINK, THIGH_LINK, SHANK_LINK, FOOT_LINK = 2, 3, 4, 5
@@ -83,40 +84,6 @@ def _segment_forces(points, tension: float) -> tuple[list, float]:
     return forces, n1 + n2 + n3
 
 
-#: Idle PyBullet clients of this process, reused by the next :class:`Monopod`:
-#: connecting costs about 30 ms here, more than a jump of a sweep, and
-#: ``resetSimulation`` under 1 ms.  A world taken from here is reset first, which
-#: removes every body, constraint and saved state and restores every engine
-#: parameter (such as ``contactERP``, which :func:`repro.common.bullet.configure`
-#: does not set and a user may have changed): the tests check that a run in a reused
-#: world is bit for bit the run in a fresh one, whatever was done to it before.
-_IDLE_WORLDS: list[int] = []
-_MAX_IDLE_WORLDS = 2
-
-
-def _take_world() -> tuple[int, int]:
-    """A world holding nothing but the ground: an idle one, reset, or a new one; the
-    client and the ground's body."""
-    client = None
-    while _IDLE_WORLDS and client is None:
-        client = _IDLE_WORLDS.pop()
-        try:
-            pybullet.resetSimulation(physicsClientId=client)
-        except pybullet.error:
-            client = None  # its connection is gone: try the next, or connect
-    if client is None:
-        client = pybullet.connect(pybullet.DIRECT)
-    plane = pybullet.createCollisionShape(pybullet.GEOM_PLANE, physicsClientId=client)
-    return client, pybullet.createMultiBody(0, plane, physicsClientId=client)
-
-
-def _return_world(client: int) -> None:
-    if len(_IDLE_WORLDS) < _MAX_IDLE_WORLDS:
-        _IDLE_WORLDS.append(client)
-    else:
-        pybullet.disconnect(client)
-
-
 def _arguments(params, routing_points, body, actuator, settings, clamped) -> dict:
     """:class:`Monopod`'s arguments, checked, with their defaults, and the pulleys in
     their links' frames (``locals``)."""
@@ -154,7 +121,7 @@ class Monopod(World):
         for name, value in _arguments(params, routing_points, body, actuator, settings, clamped).items():
             setattr(self, name, value)
         theta = np.asarray(params.jump_posture, dtype=float)
-        self.client, self.ground = _take_world()
+        self.client, self.ground = take_world()
         self.robot = None
         self.weld = None
         try:
@@ -167,7 +134,7 @@ class Monopod(World):
         """Give the world back to this process's pool of idle worlds, which resets it
         (bodies, constraints, saved states and engine parameters) before it serves again."""
         if self.client is not None:
-            _return_world(self.client)
+            return_world(self.client)
             self.client = None
 
     # ------------------------------------------------------------ set-up
