@@ -1,5 +1,6 @@
 """Takuma 2020's tables recomputed: the conventions of its pulley positions, Table 1
-and its audit, and the forces that Tables 2–3's routings produce.
+and its audit, and the forces that Tables 2–3's routings produce (how far those
+routings lie from the construction is :mod:`repro.takuma.paper.routings`).
 
 Nothing here types in a number of the paper: the printed values are read from
 ``data/`` and only compared against.

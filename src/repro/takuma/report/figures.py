@@ -262,7 +262,7 @@ def figure_monopod(params: MonopodParameters | None = None, fy: float = -6.8, st
 
 # ---------------------------------------------------------------- jumps
 
-#: Colour of each routing in the jump figures (here and in :mod:`repro.takuma.report.jump_figures`).
+#: Colour of each routing in :func:`figure_robustness`.
 ROUTING_COLOURS = {"paper, designed": "#c0392b", "paper, not designed": "#7f8c8d", "wire statics design": "#2980b9"}
 
 
