@@ -60,13 +60,16 @@ REGISTRY_MODULES = {
     "scene": "repro.takuma.sim.scene",
     "routing": "repro.ozawa.tdm.routing",
     "setups": "repro.takuma.sim.rig",
+    "knee_travel": "repro.takuma.sim.knee_travel",
     "simulation": "repro.takuma.sim.bullet",
     "statics": "repro.takuma.leg.statics",
     "status": "repro.status",
     "sweep": "repro.common.sweep",
     "tables": "repro.takuma.paper.tables",
+    "takuma.paper.routings": "repro.takuma.paper.routings",
     "takuma.data": "repro.takuma.data",
     "takuma.report.figures": "repro.takuma.report.figures",
+    "takuma.report.jump_figures": "repro.takuma.report.jump_figures",
     "takuma.report.status": "repro.takuma.report.status",
     "validate": "repro.common.validate",
 }
@@ -107,14 +110,10 @@ _WRONG_OBJECTS = _MUJOCO_MONOPOD + "test_an_object_argument_of_the_wrong_type_is
 
 #: Fed bad input by a test of its own (not a registry): full name → "file::test".
 FUZZED_ELSEWHERE = {
+    # The argparse types of the options (TENSION, FORCE, ... of repro.cli.takuma: closures of
+    # repro.cli.shared._quantity, so not walked as that module's own) are fuzzed through main:
+    # every option gets junk, numbers in every notation and "--".
     "repro.cli.main": _CLI_FUZZ,
-    # The argparse types of the options (they raise argparse's error, which main turns
-    # into its one line): every option gets junk, numbers in every notation and "--".
-    "repro.cli.TENSION": _CLI_FUZZ,
-    "repro.cli.FORCE": _CLI_FUZZ,
-    "repro.cli.POSITION": _CLI_FUZZ,
-    "repro.cli.DISTANCE": _CLI_FUZZ,
-    "repro.cli.ANGLE": _CLI_FUZZ,
     "repro.common.cachefile.read_entry": _SWEEP + "test_a_damaged_entry_is_reported_once_and_recomputed",
     "repro.common.datafiles.strict_json": _DATA + "test_a_matrix_cell_is_read_exactly_when_it_is_a_matrix_in_range",
     "repro.common.datafiles.json_cell": _DATA + "test_a_matrix_cell_is_read_exactly_when_it_is_a_matrix_in_range",
@@ -185,6 +184,7 @@ FUZZED_ELSEWHERE = {
 
 _EXCEPTION = "an exception class: the library raises it, no user value is passed to it"
 _NO_ARGUMENTS = "takes no arguments"
+_SUBPARSERS = "takes the sub-parsers action that repro.cli.build_parser has just made; its options are fuzzed through main"
 _RECORD = "a record of results: a dataclass without checks of its own, filled by the library with what it computed"
 
 #: No boundary that a user's value crosses: full name → why (specific, and true of the code).
@@ -206,6 +206,10 @@ NO_BOUNDARY = {
     "repro.takuma.leg.chain.NoRoutingError": _EXCEPTION,
     # ---------------------------------------------------------------- no arguments
     "repro.cli.build_parser": _NO_ARGUMENTS,
+    "repro.takuma.sim.worlds.take_world": _NO_ARGUMENTS,
+    "repro.cli.takuma.add_commands": _SUBPARSERS,
+    "repro.cli.takuma.add_jump_command": _SUBPARSERS,
+    "repro.cli.ozawa.add_commands": _SUBPARSERS,
     "repro.common.memo.disabled": _NO_ARGUMENTS + " (reads REPRO_NO_CACHE: every text is a valid answer, True unless '' or '0')",
     "repro.ozawa.report.figures.figure_decision_tree": _NO_ARGUMENTS,
     "repro.ozawa.fingers.studies.printed_comparison": _NO_ARGUMENTS,
@@ -219,9 +223,9 @@ NO_BOUNDARY = {
     "repro.ozawa.report.status.finger_simulation_entry": _NO_ARGUMENTS,
     "repro.ozawa.report.status.table5_entry": _NO_ARGUMENTS,
     "repro.ozawa.report.status.ozawa_entries": _NO_ARGUMENTS,
-    "repro.ozawa.paper.tables.statement_checks": _NO_ARGUMENTS,
+    "repro.ozawa.paper.statements.statement_checks": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstructed_matrices": _NO_ARGUMENTS,
-    "repro.ozawa.paper.tables.statements_with_reconstructions": _NO_ARGUMENTS,
+    "repro.ozawa.paper.statements.statements_with_reconstructions": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstruction_rows": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstruction_csv": _NO_ARGUMENTS,
     "repro.status.bridge_entry": _NO_ARGUMENTS,
@@ -291,8 +295,8 @@ NO_BOUNDARY = {
     "ozawa_entries passes it",
     "repro.ozawa.report.status.classification_entry": "its frame, when given, is repro.ozawa.paper.tables.audit()'s, as "
     "ozawa_entries passes it",
-    "repro.ozawa.report.status.statement_entries": "its frame, when given, is repro.ozawa.paper.tables.statement_checks()'s, as "
-    "ozawa_entries passes it",
+    "repro.ozawa.report.status.statement_entries": "its frame, when given, is "
+    "repro.ozawa.paper.statements.statement_checks()'s, as ozawa_entries passes it",
     "repro.ozawa.paper.tables.problems": "takes a Candidate and a row of ozawa_printed_tables() (checked on load); called by "
     "check_row, reconstruct and regenerated_tables",
     "repro.ozawa.paper.tables.check_row": "takes a row of ozawa_printed_tables() (checked on load); called by audit",
@@ -325,6 +329,7 @@ NO_BOUNDARY = {
     "repro.takuma.sim.mujoco, with their world class and arguments",
     "repro.takuma.sim.scene.plate_reading": "called only by force_plate of both engines, with the two runs of "
     "plate_runs and their Settings",
+    "repro.takuma.sim.worlds.return_world": "called only by Monopod.close with the client that take_world gave it",
     "repro.takuma.report.status.rms": "called only by the entries of this module on arrays the library computed",
 }
 

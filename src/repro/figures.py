@@ -22,16 +22,14 @@ from repro.takuma.leg.pulleys import SLIDINGS
 from repro.takuma.report.figures import (
     figure_construction,
     figure_force_panels,
-    figure_jump_frames,
     figure_monopod,
     figure_outcome_map,
     figure_p1_family,
     figure_predicted_measured,
     figure_robustness,
     figure_table1,
-    jump_gif,
-    trajectories_with_contacts,
 )
+from repro.takuma.report.jump_figures import figure_jump_frames, jump_gif, trajectories_with_contacts
 from repro.takuma.report.limitations import figure_limitations
 from repro.takuma.studies import design_knees, jump_designs, limitations_fit, outcome_map, robustness
 
