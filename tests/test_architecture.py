@@ -61,6 +61,14 @@ ENGINE_RULES = {
     "takuma/sim/scene.py": ("repro.takuma.sim.bullet", "repro.takuma.sim.mujoco", "pybullet", "mujoco", "repro.common.bullet"),
     "takuma/sim/mujoco.py": ("repro.takuma.sim.bullet", "pybullet", "repro.common.bullet"),
     "takuma/sim/bullet.py": ("repro.takuma.sim.mujoco", "mujoco"),
+    # The comparison of the two engines imports both; the figures of it neither.
+    "takuma/report/engines.py": (
+        "repro.takuma.sim.bullet",
+        "repro.takuma.sim.mujoco",
+        "pybullet",
+        "mujoco",
+        "repro.common.bullet",
+    ),
     "ozawa/fingers/scene.py": (
         "repro.ozawa.fingers.bullet",
         "repro.ozawa.fingers.mujoco",
@@ -87,8 +95,10 @@ def test_neither_engine_builds_on_the_other(module):
 #: simulations build the printed routings; the studies run them; the report draws
 #: and judges.  Ozawa: the printed numbers, then the theory of tendon-driven
 #: mechanisms, the fingers built with it, the paper's tables, the report.
+#: A floor may hold several parts (a tuple): Takuma's studies and the comparison of
+#: its two engines stand on one floor.
 FLOORS = {
-    "takuma": ("leg", "data", "paper", "sim", "studies", "report"),
+    "takuma": ("leg", "data", "paper", "sim", ("studies", "engines"), "report"),
     "ozawa": ("data", "tdm", "fingers", "paper", "report"),
 }
 
@@ -96,13 +106,21 @@ FLOORS = {
 def floor_of(paper: str, module: str) -> int:
     """The floor of ``repro.<paper>.<part>[...]`` (``module`` dotted, or a path below the paper)."""
     part = module.replace("/", ".").removesuffix(".py").split(".")[0]
-    return FLOORS[paper].index(part)
+    for floor, parts in enumerate(FLOORS[paper]):
+        if part == parts or isinstance(parts, tuple) and part in parts:
+            return floor
+    raise ValueError(f"{part} stands on no floor of {paper}")
+
+
+def parts_of(paper: str) -> set[str]:
+    """Every part of ``paper``'s floors."""
+    return {part for parts in FLOORS[paper] for part in ((parts,) if isinstance(parts, str) else parts)}
 
 
 def test_every_module_of_a_paper_stands_on_a_floor():
-    for paper, floors in FLOORS.items():
+    for paper in FLOORS:
         parts = {path.relative_to(PACKAGE / paper).parts[0].removesuffix(".py") for path in (PACKAGE / paper).rglob("*.py")}
-        assert parts - {"__init__"} == set(floors), paper
+        assert parts - {"__init__"} == parts_of(paper), paper
 
 
 @pytest.mark.parametrize("paper", sorted(FLOORS))
@@ -124,3 +142,10 @@ def test_the_floor_rule_sees_an_import_from_above(tmp_path):
     source.write_text("def f():\n    from repro.takuma.sim.bullet import Monopod\n")
     modules = imported_modules(source)
     assert any(floor_of("takuma", m.removeprefix("repro.takuma.")) > floor_of("takuma", "leg/model.py") for m in modules)
+
+
+def test_parts_of_one_floor_share_it_and_an_unknown_part_has_none():
+    assert floor_of("takuma", "engines.py") == floor_of("takuma", "studies.py") == floor_of("takuma", "sim/mujoco.py") + 1
+    assert floor_of("takuma", "report.figures") == floor_of("takuma", "engines") + 1
+    with pytest.raises(ValueError):
+        floor_of("takuma", "nowhere.py")

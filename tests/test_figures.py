@@ -10,6 +10,7 @@ from PIL import Image
 
 import repro.figures
 import repro.ozawa.report.figures
+import repro.takuma.report.engines
 import repro.takuma.report.figures
 from repro.common.plotting import TEXT_WIDTH_IN, gif_frame, save_gif, small_texts, subplots, thousands
 from repro.figures import FIGURES
@@ -66,7 +67,7 @@ def test_registered_figures_are_readable(name):
 
 def test_the_registry_holds_every_figure_function():
     registry = inspect.getsource(repro.figures)
-    for module in (repro.takuma.report.figures, repro.ozawa.report.figures):
+    for module in (repro.takuma.report.figures, repro.takuma.report.engines, repro.ozawa.report.figures):
         for name, function in inspect.getmembers(module, inspect.isfunction):
             if name.startswith("figure_") and function.__module__ == module.__name__:
                 assert name in registry or name in CHAPTER_ONLY, f"{module.__name__}.{name} is in no registry entry"

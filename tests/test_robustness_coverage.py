@@ -96,6 +96,7 @@ _ROUTING = "tests/ozawa/tdm/test_routing.py::"
 _CHAIN = "tests/takuma/leg/test_chain.py::"
 _EXPERIMENTS = "tests/takuma/test_studies.py::"
 _MUJOCO_MONOPOD = "tests/takuma/sim/test_mujoco.py::"
+_ENGINES = "tests/takuma/test_engines.py::test_public_functions_name_a_bad_argument"
 _ROBOTFILE = "tests/takuma/leg/test_robotfile.py::"
 _INVENTORY = "tests/test_inventory.py::test_the_loader_refuses_a_bad_row_naming_file_line_and_column"
 _SIMULATION = "tests/takuma/sim/test_bullet.py::"
@@ -174,6 +175,27 @@ FUZZED_ELSEWHERE = {
     "repro.takuma.leg.statics.forward_force": _ROBUSTNESS + "test_forward_force",
     "repro.takuma.leg.statics.required_moment_arms": _ROBUSTNESS + "test_required_moment_arms",
     "repro.takuma.paper.tables.printed_force": _ROBUSTNESS + "test_printed_force",
+    "repro.takuma.engines.Tolerances": _ENGINES,
+    "repro.takuma.engines.sliding_ratio": _ENGINES,
+    "repro.takuma.engines.deepest_sinking": _ENGINES,
+    "repro.takuma.engines.bullet_frictions": _ENGINES,
+    "repro.takuma.engines.mujoco_frictions": _ENGINES,
+    "repro.takuma.engines.bullet_jump": _ENGINES,
+    "repro.takuma.engines.mujoco_jump": _ENGINES,
+    "repro.takuma.engines.jump_frame": _ENGINES,
+    "repro.takuma.engines.result_of": _ENGINES,
+    "repro.takuma.engines.verdicts": _ENGINES,
+    "repro.takuma.engines.largest_gaps": _ENGINES,
+    "repro.takuma.engines.largest_apex_gap": _ENGINES,
+    "repro.takuma.engines.sole_range": _ENGINES,
+    "repro.takuma.engines.caught_leg": _ENGINES,
+    "repro.takuma.engines.resting_mujoco": _ENGINES,
+    "repro.takuma.engines.reruns": _ENGINES,
+    "repro.takuma.engines.flat_landing": _ENGINES,
+    "repro.takuma.report.engines.figure_engine_jumps": "tests/takuma/report/test_engines.py::test_bad_input_is_refused",
+    "repro.ozawa.fingers.scene.first_touch": _FINGER_MUJOCO
+    + "test_the_touching_first_phalanx_is_read_from_either_engines_record",
+    "repro.ozawa.fingers.mujoco.grasp_frictions": _FINGER_MUJOCO + "test_bad_input_is_refused",
 }
 
 _EXCEPTION = "an exception class: the library raises it, no user value is passed to it"

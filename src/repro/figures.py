@@ -17,7 +17,9 @@ from repro.ozawa.report.figures import (
     grasp_gif,
 )
 from repro.ozawa.tdm.atlas import atlas
-from repro.takuma.data import printed_jump
+from repro.takuma.data import printed_jump, takuma_parameters
+from repro.takuma.engines import jump_frame
+from repro.takuma.report.engines import figure_engine_jumps
 from repro.takuma.report.figures import (
     figure_construction,
     figure_force_panels,
@@ -54,7 +56,7 @@ MAP_COUNT = 41
 
 def computed_figures(out) -> list:
     """Write the figures that need a simulation or a sweep (the jumps, their
-    animations, the map, the robustness study, the atlas) into ``out``; returns the paths."""
+    animations, the jumps in both engines, the map, the robustness study, the atlas) into ``out``; returns the paths."""
 
     written = []
     runs, routings = trajectories_with_contacts(), jump_designs()
@@ -64,6 +66,9 @@ def computed_figures(out) -> list:
         path = out / f"jump_{name.replace(', ', '_').replace(' ', '_')}.gif"
         jump_gif(trajectory, path, name, routing=routings[name])
         written.append(path)
+    params = takuma_parameters()
+    save(figure_engine_jumps(jump_frame(params, jump_designs(params))), out / "engines_jumps.png")
+    written.append(out / "engines_jumps.png")
     printed = printed_jump("successful")
     knee_map = outcome_map(count=MAP_COUNT, progress=False)
     save(figure_outcome_map(knee_map, design_knees(), printed.knee), out / "jump_outcome_map.png")

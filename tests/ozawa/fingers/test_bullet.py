@@ -153,3 +153,11 @@ def test_fingertip_grasp_fails_for_the_uf_tdm_alone_and_holds_for_the_cs_gripper
     assert 2 in alone["ever_touched"] and not alone["fingertip_grasp"]  # it touched the object, then slid off
     assert rows["b"]["fingertip_grasp"] and rows["c"]["fingertip_grasp"]
     assert rows["b"]["tip_force_n"] > 0.1
+
+
+def test_the_pair_friction_is_the_product_bullet_forms():
+    finger = fingers.gripper_designs()["a"]
+    with finger_simulation.FingerWorld(finger, cylinder=finger_scene.GRASP_CYLINDER) as world:
+        assert world.pair_frictions() == {finger_scene.Body().friction}
+    with finger_simulation.FingerWorld(finger) as world, pytest.raises(InvalidInputError, match="cylinder"):
+        world.pair_frictions()

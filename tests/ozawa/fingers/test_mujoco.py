@@ -4,8 +4,8 @@ import pytest
 
 from repro.common.errors import InvalidInputError
 from repro.ozawa.fingers.model import Finger, gripper_designs, index_finger
-from repro.ozawa.fingers.mujoco import WRAP_RANGE_DEG, MujocoFinger, bend, mjcf
-from repro.ozawa.fingers.scene import GRASP_CYLINDER, Body
+from repro.ozawa.fingers.mujoco import WRAP_RANGE_DEG, MujocoFinger, bend, grasp_frictions, mjcf
+from repro.ozawa.fingers.scene import GRASP_CYLINDER, Body, first_touch
 
 DESIGNS = gripper_designs()
 
@@ -73,15 +73,30 @@ def test_the_grasp_closes_on_the_cylinder():
 
 @pytest.mark.parametrize("friction", [0.3, 0.5])
 def test_the_phalanges_touch_the_cylinder_with_the_stated_friction(friction):
-    body = Body(friction=friction)
-    world = MujocoFinger(DESIGNS["a"], body=body, cylinder=GRASP_CYLINDER)
-    finger, data, seen = DESIGNS["a"], world.data, set()
-    end = finger.command_for(np.full(3, np.radians(90.0)))
-    for _ in range(400):
-        data.ctrl[:2] = world.straight[:2] - end
-        mujoco.mj_step(world.model, data)
-        seen.update(float(data.contact[i].friction[0]) for i in range(data.ncon))
-    assert seen == {friction}
+    assert grasp_frictions(DESIGNS["a"], GRASP_CYLINDER, body=Body(friction=friction)) == {friction}
+    # Without enough steps to reach the cylinder, no contact: no coefficient.
+    assert grasp_frictions(DESIGNS["a"], GRASP_CYLINDER, body=Body(friction=friction), steps=1) == set()
+
+
+def test_a_posture_set_is_the_one_the_tendons_see():
+    world = MujocoFinger(DESIGNS["a"])
+    q = np.radians([20.0, 30.0, 40.0])
+    world.set_posture(q)
+    assert world.data.qpos == pytest.approx(q, abs=0)
+    straight = MujocoFinger(DESIGNS["a"]).data.ten_length
+    assert not np.allclose(world.data.ten_length, straight)  # mj_forward ran: the lengths follow the posture
+    assert world.contact_frictions() == []  # no cylinder, no contact
+
+
+def test_the_touching_first_phalanx_is_read_from_either_engines_record():
+    assert first_touch([[], [], [0, 2], [0]]) == 1
+    assert first_touch([[], [2]]) == 3
+    with pytest.raises(InvalidInputError, match="no phalanx"):
+        first_touch([[], []])
+    with pytest.raises(InvalidInputError, match="contacts"):
+        first_touch("0")
+    with pytest.raises(InvalidInputError, match="phalanx"):
+        first_touch([[5]])
 
 
 def test_bad_input_is_refused():
@@ -95,3 +110,11 @@ def test_bad_input_is_refused():
         MujocoFinger(zero_row)
     with pytest.raises(InvalidInputError, match="duration"):
         MujocoFinger(DESIGNS["a"], body=Body()).run(lambda t: np.zeros(2), 0.0)
+    with pytest.raises(InvalidInputError, match="q"):
+        MujocoFinger(DESIGNS["a"]).set_posture([0.0, 0.1])
+    with pytest.raises(InvalidInputError, match="cylinder"):
+        grasp_frictions(DESIGNS["a"], None)
+    with pytest.raises(InvalidInputError, match="bend_deg"):
+        grasp_frictions(DESIGNS["a"], GRASP_CYLINDER, bend_deg=float("nan"))
+    with pytest.raises(InvalidInputError, match="steps"):
+        grasp_frictions(DESIGNS["a"], GRASP_CYLINDER, steps=0)

@@ -21,7 +21,7 @@ from repro.takuma.sim.mujoco import (
     plate_runs,
     simulate_jump,
 )
-from repro.takuma.sim.scene import Settings, Trajectory, metrics
+from repro.takuma.sim.scene import Actuator, Settings, Trajectory, metrics
 from repro.takuma.studies import VERTICAL_TOLERANCE_DEG, jump_designs
 
 PARAMS = takuma_parameters()
@@ -241,3 +241,44 @@ def test_an_object_argument_of_the_wrong_type_is_refused_naming_it_in_either_eng
     options = {} if argument == "params" else {argument: WRONG[argument]}
     with pytest.raises(InvalidInputError, match=f"^{argument} must be"):
         function(params, DESIGNS["paper, designed"], **options)
+
+
+def test_the_wire_read_through_the_robot_is_mujocos_tendon():
+    robot = MujocoMonopod(PARAMS, DESIGNS["paper, designed"])
+    q = np.array([0.1, 0.3, 0.2, *(np.asarray(PARAMS.jump_posture) + 0.1)])
+    robot.set_coordinates(q)
+    assert np.array_equal(robot.coordinates(), q)
+    length, jacobian = robot.wire()
+    assert length == robot.data.ten_length[0]
+    assert np.array_equal(jacobian, dense_tendon_jacobian(robot.model, robot.data))
+    assert robot.wire_columns() == [3, 4, 5]  # MuJoCo lists only the leg joints: the wire rides rigidly on the base
+    with pytest.raises(InvalidInputError, match="coordinates"):
+        robot.set_coordinates(q[:5])
+
+
+def test_contacts_are_read_with_the_friction_mujoco_combined():
+    weak = Actuator(tension=1e-3)  # the foot stays down
+    robot = MujocoMonopod(PARAMS, DESIGNS["paper, designed"], clamped=True, actuator=weak, settings=Settings(duration=0.05))
+    robot.run()
+    assert robot.contact_count() == 4  # the sole flat on its box's corners
+    assert robot.contact_frictions() == [BodyParameters().friction] * 4
+    assert robot.pyramid_forces().shape == (4 * 4,)  # condim 3: four pyramid edges a contact
+    assert robot.foot_x() == robot.data.xpos[robot.body_ids[3]][0]
+
+
+def test_options_are_set_by_name_and_a_rerun_leaves_them_and_the_state_as_found():
+    robot = MujocoMonopod(PARAMS, DESIGNS["paper, designed"], clamped=True, settings=Settings(duration=0.05))
+    robot.run()
+    options, q = robot.options(), robot.coordinates()
+    assert options["cone"] == "pyramidal" and options["timestep"] == 1e-3
+    first = robot.rerun_ground_force(0.01, iterations=20, cone="elliptic", timestep=5e-4)
+    assert robot.options() == options and np.array_equal(robot.coordinates(), q)
+    assert robot.rerun_ground_force(0.01, iterations=20, cone="elliptic", timestep=5e-4) == first
+    robot.set_options(cone="elliptic", noslip_iterations=5)
+    assert robot.model.opt.cone == mujoco.mjtCone.mjCONE_ELLIPTIC and robot.model.opt.noslip_iterations == 5
+    for bad, match in (({"gravity": 0.0}, "option"), ({"cone": "round"}, "cone"), ({"iterations": 1.5}, "iterations"),
+                       ({"timestep": 1.0}, "timestep"), ({"tolerance": -1.0}, "tolerance")):  # fmt: skip
+        with pytest.raises(InvalidInputError, match=match):
+            robot.set_options(**bad)
+    with pytest.raises(InvalidInputError, match="duration"):
+        robot.rerun_ground_force(0.0)

@@ -183,6 +183,16 @@ class FingerWorld(World):
             self._paths = [self._pin_path(row, pins) for row in rows]
             self._rest = [self._straight_length(path) for path in self._paths]
 
+    def pair_frictions(self) -> set[float]:
+        """The friction coefficients of the phalanx–cylinder pairs as Bullet combines them:
+        each link's coefficient times the cylinder's."""
+        if self.obstacle is None:
+            raise InvalidInputError("the world has no cylinder: there is no pair to read")
+        c = self.client
+        cylinder = pybullet.getDynamicsInfo(self.obstacle, -1, physicsClientId=c)[1]
+        links = {pybullet.getDynamicsInfo(self.robot, j, physicsClientId=c)[1] for j in self.joints}
+        return {mu * cylinder for mu in links}
+
     def _pin_path(self, row, distance: float) -> list[tuple[int, float, float]]:
         """(link, x, y) in the link's frame of every pin a tendon passes, base (−1) to tip."""
         crossed = np.flatnonzero(np.abs(row) > 0)

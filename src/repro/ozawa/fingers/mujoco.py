@@ -50,7 +50,7 @@ import mujoco
 import numpy as np
 
 from repro.common.errors import InvalidInputError
-from repro.common.validate import as_array, as_bounded, as_vector, describe
+from repro.common.validate import as_angles, as_array, as_bounded, as_count, as_vector, describe
 from repro.ozawa.fingers.model import MIN_TENSION, Finger
 from repro.ozawa.fingers.scene import HOLD_TIME, MAX_DURATION, MAX_STEPS, RAMP_TIME, Body, Cylinder, Settings, ramp
 from repro.ozawa.fingers.studies import MAX_ANGLE_DEG, check_finger, check_min_tension
@@ -279,6 +279,19 @@ class MujocoFinger:
             mujoco.mj_step2(m, d)
         return run
 
+    def set_posture(self, q) -> None:
+        """Put the finger at joint angles ``q`` (rad), at rest, and compute what depends on
+        the posture (MuJoCo's ``mj_forward``): its tendons' lengths and Jacobian."""
+        self.data.qpos[:] = as_angles(q, self.model.nq, "q")
+        self.data.qvel[:] = 0.0
+        mujoco.mj_forward(self.model, self.data)
+
+    def contact_frictions(self) -> list[float]:
+        """The sliding friction MuJoCo combined for each contact at the present state (the
+        pair's coefficient it uses, one entry a contact)."""
+        d = self.data
+        return [float(d.contact[i].friction[0]) for i in range(d.ncon)]
+
     def touching(self) -> list[int]:
         """Phalanges (0, 1, 2) in contact with the obstacle at the present state."""
         d = self.data
@@ -311,3 +324,24 @@ def bend(finger: Finger, target_deg, *, cylinder: Cylinder | None = None, body: 
     end = finger.command_for(target, min_tension)
     world = MujocoFinger(finger, body=body, cylinder=cylinder, settings=settings)
     return world.run(ramp(start, end, RAMP_TIME), RAMP_TIME + HOLD_TIME)
+
+
+def grasp_frictions(finger: Finger, cylinder: Cylinder, *, body: Body | None = None, bend_deg: float = 90.0,
+                    steps: int = 400) -> set[float]:  # fmt: skip
+    """The friction coefficients MuJoCo uses between ``finger``'s phalanges (``body``) and
+    ``cylinder``: the servos pulled towards a bend of ``bend_deg`` (every joint) for
+    ``steps`` steps, until the phalanges touch, and the coefficient of every contact
+    met on the way."""
+    finger = check_finger(finger)
+    if not isinstance(cylinder, Cylinder):
+        raise InvalidInputError(f"cylinder must be a Cylinder, got {describe(cylinder)}")
+    target = np.full(finger.joints, np.radians(as_bounded(bend_deg, "bend_deg", -MAX_ANGLE_DEG, MAX_ANGLE_DEG, " deg")))
+    steps = as_count(steps, "steps", 1, MAX_STEPS)
+    world = MujocoFinger(finger, body=body, cylinder=cylinder)
+    count = len(finger.active)
+    used = set()
+    for _ in range(steps):
+        world.data.ctrl[:count] = world.straight[:count] - finger.command_for(target)
+        mujoco.mj_step(world.model, world.data)
+        used.update(world.contact_frictions())
+    return used

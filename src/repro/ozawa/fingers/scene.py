@@ -145,3 +145,15 @@ def ramp(start, end, duration: float):
 #: over RAMP_TIME, then holds for HOLD_TIME so that the finger comes to rest.
 RAMP_TIME = 0.5
 HOLD_TIME = 0.5
+
+
+def first_touch(contacts) -> int:
+    """The phalanx (1 proximal, 2 middle, 3 distal) that touched first in a run's
+    ``contacts`` (one list of touching phalanges 0, 1, 2 a record, as both engines'
+    runs keep them); the lowest-numbered if several touched at once."""
+    if not isinstance(contacts, (list, tuple)):
+        raise InvalidInputError(f"contacts must be a list of lists of phalanges, got {type(contacts).__name__}")
+    for touching in contacts:
+        if touching:
+            return as_count(touching[0], "phalanx", 0, len(PHALANGES) - 1) + 1
+    raise InvalidInputError("no phalanx touched in the run")

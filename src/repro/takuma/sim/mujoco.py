@@ -56,7 +56,7 @@ import numpy as np
 
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
-from repro.common.validate import as_bounded, as_points
+from repro.common.validate import as_bounded, as_count, as_points, as_vector
 from repro.takuma.leg.body import JOINT_LIMITS, BodyParameters, heel_length, link_coms, pulley_locals, trunk_com_distance
 from repro.takuma.leg.model import MonopodParameters, toe_position
 from repro.takuma.sim import scene
@@ -97,6 +97,12 @@ EQUALITY_SOLIMP = 'solimp="0.9999 0.9999 0.001"'
 BODIES = ("trunk", "thigh", "shank", "foot")
 
 #: Joint names: the planar base, then hip, knee and ankle.
+#: MuJoCo's friction cones by name (``mjModel.opt.cone``).
+CONES = {"pyramidal": mujoco.mjtCone.mjCONE_PYRAMIDAL, "elliptic": mujoco.mjtCone.mjCONE_ELLIPTIC}
+
+#: The solver options :meth:`MujocoMonopod.set_options` sets.
+OPTIONS = ("cone", "iterations", "tolerance", "noslip_iterations", "timestep")
+
 BASE_JOINTS = ("x", "z", "pitch")
 LEG_JOINTS = ("hip", "knee", "ankle")
 
@@ -287,6 +293,96 @@ class MujocoMonopod:
             world = contact.frame.reshape(3, 3).T @ local[:3]
             total += world if contact.geom1 == 0 else -world
         return float(total[0]), float(total[2])
+
+    def set_coordinates(self, coordinates) -> None:
+        """Put the robot at ``coordinates`` (x m, z m, pitch, hip, knee, ankle rad), at rest,
+        and compute what depends on the posture (MuJoCo's ``mj_forward``)."""
+        self.data.qpos[:] = as_vector(coordinates, 6, "coordinates")
+        self.data.qvel[:] = 0.0
+        mujoco.mj_forward(self.model, self.data)
+
+    def wire(self) -> tuple[float, np.ndarray]:
+        """MuJoCo's tendon at the present posture: its length (m) and its Jacobian ∂L/∂q over
+        the six coordinates (MuJoCo stores it sparse; the columns it does not list are zero)."""
+        m, d = self.model, self.data
+        jacobian = np.zeros(m.nv)
+        start, count = m.ten_J_rowadr[0], m.ten_J_rownnz[0]
+        jacobian[m.ten_J_colind[start : start + count]] = d.ten_J[start : start + count]
+        return float(d.ten_length[0]), jacobian
+
+    def wire_columns(self) -> list[int]:
+        """The coordinates (indices) whose column of the tendon Jacobian MuJoCo lists."""
+        m = self.model
+        start, count = m.ten_J_rowadr[0], m.ten_J_rownnz[0]
+        return [int(c) for c in m.ten_J_colind[start : start + count]]
+
+    def contact_frictions(self) -> list[float]:
+        """The sliding friction MuJoCo combined for each contact of the last step (the
+        pair's coefficient it uses, one entry a contact)."""
+        d = self.data
+        return [float(d.contact[i].friction[0]) for i in range(d.ncon)]
+
+    def contact_count(self) -> int:
+        """How many contacts MuJoCo lists at the last step (a flat sole: its box's four corners)."""
+        return int(self.data.ncon)
+
+    def pyramid_forces(self) -> np.ndarray:
+        """The forces (N) on the edges of the contacts' friction pyramids at the last step,
+        every edge of every contact: all alike when no friction force is left."""
+        d = self.data
+        return np.array(d.efc_force[d.efc_type == mujoco.mjtConstraint.mjCNSTR_CONTACT_PYRAMIDAL])
+
+    def coordinates(self) -> np.ndarray:
+        """The six coordinates (x m, z m, pitch, hip, knee, ankle rad) at the present state."""
+        return np.array(self.data.qpos)
+
+    def foot_x(self) -> float:
+        """World x (m) of the foot's frame at the present state."""
+        return float(self.data.xpos[self.body_ids[3]][0])
+
+    def set_options(self, **options) -> None:
+        """Set MuJoCo's solver options (:data:`OPTIONS`: ``cone`` ``"pyramidal"`` or
+        ``"elliptic"``, ``iterations``, ``tolerance``, ``noslip_iterations``, ``timestep``)
+        for the steps to come."""
+        for name, value in options.items():
+            if name not in OPTIONS:
+                raise InvalidInputError(f"option must be one of {', '.join(OPTIONS)}, got {name!r}")
+            if name == "cone":
+                if value not in CONES:
+                    raise InvalidInputError(f"cone must be one of {', '.join(CONES)}, got {value!r}")
+                value = CONES[value]
+            elif name in ("iterations", "noslip_iterations"):
+                value = as_count(value, name, 0, scene.MAX_SOLVER_ITERATIONS)
+            elif name == "timestep":
+                value = as_bounded(value, name, scene.MIN_TIMESTEP, scene.MAX_TIMESTEP, " s")
+            else:
+                value = as_bounded(value, name, 0.0, 1.0)
+            setattr(self.model.opt, name, value)
+
+    def options(self) -> dict:
+        """The present value of every option of :meth:`set_options` (``cone`` by its name)."""
+        values = {name: getattr(self.model.opt, name) for name in OPTIONS}
+        values["cone"] = next(name for name, code in CONES.items() if code == values["cone"])
+        return values
+
+    def rerun_ground_force(self, duration: float, **options) -> float:
+        """The magnitude (N) of the ground's force on the robot after ``duration`` s more
+        steps from the present state with ``options`` (as :meth:`set_options`) changed;
+        state and options are left as they were found, so that one end state can be
+        rerun under several settings."""
+        duration = as_bounded(duration, "duration", 0.0, scene.MAX_DURATION, " s", low_open=True)
+        model, data = self.model, self.data
+        saved, before = mujoco.MjData(model), self.options()
+        mujoco.mj_copyData(saved, model, data)
+        try:
+            self.set_options(**options)
+            for _ in range(int(round(duration / model.opt.timestep))):
+                mujoco.mj_step(model, data)
+            force = float(np.hypot(*self.ground_force()))
+        finally:
+            self.set_options(**before)
+            mujoco.mj_copyData(data, model, saved)
+        return force
 
     def run(self, *, record: bool = True, probe=None) -> Trajectory:
         """Settle with the boards, fire, and simulate ``duration``; returns the trajectory
