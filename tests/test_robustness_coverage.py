@@ -97,6 +97,9 @@ _CHAIN = "tests/takuma/leg/test_chain.py::"
 _EXPERIMENTS = "tests/takuma/test_studies.py::"
 _MUJOCO_MONOPOD = "tests/takuma/sim/test_mujoco.py::"
 _ENGINES = "tests/takuma/test_engines.py::test_public_functions_name_a_bad_argument"
+_DISPLAY = "tests/common/test_display.py::"
+_TEXTS = _DISPLAY + "test_the_texts_of_values_spans_vectors_and_components"
+_SCENE = "tests/takuma/sim/test_scene.py::"
 _ROBOTFILE = "tests/takuma/leg/test_robotfile.py::"
 _INVENTORY = "tests/test_inventory.py::test_the_loader_refuses_a_bad_row_naming_file_line_and_column"
 _SIMULATION = "tests/takuma/sim/test_bullet.py::"
@@ -196,6 +199,21 @@ FUZZED_ELSEWHERE = {
     "repro.ozawa.fingers.scene.first_touch": _FINGER_MUJOCO
     + "test_the_touching_first_phalanx_is_read_from_either_engines_record",
     "repro.ozawa.fingers.mujoco.grasp_frictions": _FINGER_MUJOCO + "test_bad_input_is_refused",
+    "repro.common.display.cell_text": _DISPLAY + "test_cell_text_writes_lists_as_tuples_and_never_a_negative_zero",
+    "repro.common.display.reader_table": _DISPLAY + "test_reader_table_words_the_headers_and_splits_on_the_key",
+    "repro.common.display.values_text": _TEXTS,
+    "repro.common.display.span": _TEXTS,
+    "repro.common.display.vector_text": _TEXTS,
+    "repro.common.display.computed_printed": _TEXTS,
+    "repro.common.display.components": _TEXTS,
+    "repro.ozawa.fingers.studies.case_value": "tests/ozawa/fingers/test_studies.py::"
+    + "test_one_case_of_a_design_is_read_by_the_start_of_its_name",
+    "repro.ozawa.tdm.routing.routing_frame": _ROUTING + "test_the_routing_table_lists_every_tendon_with_its_pulleys",
+    "repro.takuma.data.printed_decimals": "tests/takuma/test_data.py::test_the_printed_precision_of_a_column_follows_its_header",
+    "repro.takuma.sim.scene.push_side": _SCENE + "test_the_signs_of_push_and_spin_in_words",
+    "repro.takuma.sim.scene.spin_sense": _SCENE + "test_the_signs_of_push_and_spin_in_words",
+    "repro.takuma.sim.scene.sole_turn_deg": _SCENE + "test_the_sole_turn_is_heel_up_from_the_first_frame",
+    "repro.takuma.studies.variation_text": _EXPERIMENTS + "test_every_variation_of_the_robustness_study_has_words",
 }
 
 _EXCEPTION = "an exception class: the library raises it, no user value is passed to it"

@@ -1,11 +1,14 @@
 """Modules and functions a reader can hold: at most :data:`MAX_MODULE_LINES` lines a
-module and :data:`MAX_FUNCTION_LINES` a function of ``src/repro``.  The ones over
+module and :data:`MAX_FUNCTION_LINES` a function of ``src/repro``, and chapters that
+are thin: at most :data:`MAX_NOTEBOOK_FUNCTIONS` function definitions in all the
+book's code cells, since a chapter's logic belongs in the tested library.  The ones over
 today are listed with their size now (argument checks at every public boundary
 included), as a ceiling: each may shrink, none may grow,
 and an entry no longer needed must be struck (the test says so), so the list only
 gets shorter."""
 
 import ast
+import json
 from pathlib import Path
 
 import pytest
@@ -13,8 +16,13 @@ import pytest
 import repro
 
 PACKAGE = Path(repro.__file__).resolve().parent
+BOOK = PACKAGE.parents[1] / "book"
 MAX_MODULE_LINES = 600
 MAX_FUNCTION_LINES = 60
+#: Function definitions (``def``, ``async def``, at any depth) in the code cells of all
+#: the chapters together: a notebook sets up, calls and formats; what it computes is a
+#: documented, tested function of ``repro``.
+MAX_NOTEBOOK_FUNCTIONS = 10
 
 #: Modules over the limit: path → (lines now, what would split it).
 LONG_MODULES = {
@@ -81,3 +89,40 @@ def test_no_function_grows_past_its_ceiling():
 @pytest.mark.parametrize("ceilings", [LONG_MODULES, LONG_FUNCTIONS])
 def test_every_exception_gives_a_reason(ceilings):
     assert all(isinstance(lines, int) and reason for lines, reason in ceilings.values())
+
+
+def notebook_functions(path: Path) -> list[str]:
+    """The names of the functions defined in the code cells of the notebook at ``path``
+    (nested ones and methods too), in order; IPython's ``%`` and ``!`` lines are left out."""
+    names = []
+    for cell in json.loads(path.read_text())["cells"]:
+        if cell["cell_type"] != "code":
+            continue
+        source = "".join(cell["source"])
+        code = "\n".join("" if line.lstrip().startswith(("%", "!")) else line for line in source.splitlines())
+        tree = ast.parse(code)
+        names += [node.name for node in ast.walk(tree) if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef))]
+    return names
+
+
+def test_the_chapters_define_few_functions():
+    chapters = sorted(BOOK.glob("*.ipynb"))
+    assert chapters
+    defined = {path.name: names for path in chapters if (names := notebook_functions(path))}
+    count = sum(map(len, defined.values()))
+    assert count <= MAX_NOTEBOOK_FUNCTIONS, f"{count} functions in the chapters, at most {MAX_NOTEBOOK_FUNCTIONS}: {defined}"
+
+
+def test_the_count_sees_every_definition_of_a_code_cell_and_nothing_else(tmp_path):
+    cells = [
+        {"cell_type": "markdown", "metadata": {}, "source": ["def not_code():\n", "    pass"]},
+        {"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None,
+         "source": ["%matplotlib inline\n", "!echo def shell\n", "def one():\n", "    def inner():\n", "        pass\n",
+                    "    return inner\n", "square = lambda x: x * x\n"]},
+        {"cell_type": "code", "metadata": {}, "outputs": [], "execution_count": None,
+         "source": ["class Box:\n", "    def method(self):\n", "        pass\n", "async def later():\n", "    pass"]},
+        {"cell_type": "raw", "metadata": {}, "source": ["def raw(): pass"]},
+    ]  # fmt: skip
+    path = tmp_path / "chapter.ipynb"
+    path.write_text(json.dumps({"cells": cells, "metadata": {}, "nbformat": 4, "nbformat_minor": 5}))
+    assert sorted(notebook_functions(path)) == ["inner", "later", "method", "one"]

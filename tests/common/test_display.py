@@ -1,5 +1,7 @@
 """The book's tables and matrices: no index, fixed ids, no negative zero, bad input refused."""
 
+import math
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -135,3 +137,48 @@ def test_prose_helpers_word_what_a_sentence_glues():
     assert power_of_ten(4e-4) == "4·10⁻⁴" and power_of_ten(1e-9) == "10⁻⁹" and power_of_ten(0) == "0"
     with pytest.raises(InvalidInputError, match="at least one"):
         listing([])
+
+
+def test_cell_text_writes_lists_as_tuples_and_never_a_negative_zero():
+    assert display.cell_text([0.12345, -0.0001]) == "(0.123, 0)"
+    assert display.cell_text([[1, 2], [3.25]], 1) == "(1, 2); (3.2)"
+    assert display.cell_text(np.array([1.0, 2.0])) == "(1, 2)"
+    assert [display.cell_text(v) for v in (True, np.False_, None, float("nan"), [], "text", 7)] == [
+        "yes", "no", "–", "–", "–", "text", "7"
+    ]  # fmt: skip
+    assert display.cell_text(-0.0004, 3) == "0"
+    with pytest.raises(InvalidInputError, match="decimals"):
+        display.cell_text(1.0, -1)
+
+
+def test_reader_table_words_the_headers_and_splits_on_the_key():
+    frame = pd.DataFrame({"routing": ["a", "b"], "force_n": [1.23456, -0.0001], "count": [1, 2]}).set_index("routing")
+    numbers = display.reader_table(frame, "demo", {"count": "how many"}, key="routing", decimals=2, max_columns=2)
+    assert "routing" in numbers.html and "force [N]" in numbers.html and "how many" in numbers.html
+    assert "1.23" in numbers.html and "-0.00" not in numbers.html and "demo-2" in numbers.html  # split, the index a column
+    one = display.reader_table(frame, "demo", decimals=lambda header: 1 if "[N]" in header else 0)
+    assert "1.2<" in one.html and "demo-1" not in one.html
+    text = display.reader_table([{"design": "a", "q": [0.5, 0.25], "ok": True}], "t", key=("design",), text_cells=True)
+    assert "(0.5, 0.25)" in text.html and "yes" in text.html
+    with pytest.raises(InvalidInputError, match="key"):
+        display.reader_table(frame, "demo", key="design")
+    with pytest.raises(InvalidInputError, match="names"):
+        display.reader_table(frame, "demo", ["count"])
+    with pytest.raises(InvalidInputError, match="decimals"):
+        display.reader_table(frame, "demo", decimals=1.5)
+
+
+def test_the_texts_of_values_spans_vectors_and_components():
+    assert display.values_text([0.5, 1, math.inf]) == "0.5, 1, ∞"
+    assert display.span(pd.Series([2.0, np.nan, 1.25])) == "1.2 to 2.0"
+    assert display.span([np.nan]) == "–" and display.span([3.0], "{:.0f}") == "3 to 3"
+    assert display.vector_text([1.0, 1.0, 2.0]) == "(1, 1, 2)" and display.vector_text("none") == "none"
+    assert display.computed_printed((1, 2), [1.0, 2.0]) == "(1, 2)" and display.computed_printed(3, 4) == "3 / 4"
+    assert display.components((-0.001, 2.5)) == "0.00, 2.50"
+    for call, match in ((lambda: display.values_text([]), "values"), (lambda: display.values_text(["a"]), "values"),
+                        (lambda: display.values_text([math.nan]), "NaN"), (lambda: display.span([1.0], 3), "fmt"),
+                        (lambda: display.components([math.inf]), "values"), (lambda: display.components([1.0], -1), "decimals"),
+                        (lambda: display.vector_text([[1, 2], [3]]), "vector"),
+                        (lambda: display.computed_printed(["a"], 1), "vector")):  # fmt: skip
+        with pytest.raises(InvalidInputError, match=match):
+            call()

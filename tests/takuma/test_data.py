@@ -48,3 +48,14 @@ def test_the_printed_jumps_are_read_once_for_every_caller():
     assert printed_jump("successful").desired_fy_n == rows.loc["successful", "desired_fy_n"]
     with pytest.raises(InvalidInputError, match="trial"):
         printed_jump("lucky")
+
+
+def test_the_printed_precision_of_a_column_follows_its_header():
+    from repro.common.display import header
+    from repro.takuma.data import printed_decimals
+
+    assert printed_decimals(header("knee_x_m")) == 2 and printed_decimals("ξ [rad]") == 2
+    assert printed_decimals("measured Fx [N]") == 2
+    assert printed_decimals("measured Fy [N]") == 1 and printed_decimals("No.") == 1
+    with pytest.raises(InvalidInputError, match="header"):
+        printed_decimals(None)

@@ -155,3 +155,17 @@ def test_the_robustness_study_is_bounded_in_jumps_before_any_runs(monkeypatch):
     with pytest.raises(InvalidInputError, match="jumps"):
         experiments.robustness(None, {"tension": [10.0] * 10**7})
     assert experiments.MAX_ROBUSTNESS_JUMPS >= routings * sum(len(values) for values in experiments.ROBUSTNESS.values())
+
+
+def test_every_variation_of_the_robustness_study_has_words():
+    from repro.common.errors import InvalidInputError
+
+    assert set(experiments.VARIATION_TEXTS) == set(experiments.ROBUSTNESS)
+    assert experiments.variation_text("tension", 8.0) == "tension 8 N"
+    assert experiments.variation_text("rise_time", 0.005) == "a rise time of 5 ms"  # the value in SI, the text in ms
+    assert experiments.variation_text("free_speed", float("inf")) == "the cylinder's force vanishing at inf m/s"
+    bad = (("speed", 1.0, "parameter"), ("friction", "high", "value"), ("friction", float("nan"), "value"),
+           ("mass_scale", True, "value"))
+    for parameter, value, match in bad:
+        with pytest.raises(InvalidInputError, match=match):
+            experiments.variation_text(parameter, value)

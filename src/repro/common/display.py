@@ -330,3 +330,130 @@ def power_of_ten(value: float) -> str:
     mantissa, exponent = f"{value:.0e}".split("e")
     power = str(int(exponent)).translate(_SUPERSCRIPTS)
     return f"10{power}" if mantissa == "1" else f"{mantissa}·10{power}"
+
+
+def cell_text(value, decimals: int = 3) -> str:
+    """A table cell as text: ``True`` as *yes*, a list as ``(a, b, c)``, nested lists as
+    ``(a, b); (c, d)``, a float rounded to ``decimals`` places and written short
+    (``:g``, never a negative zero), a missing value (``None``, NaN, an empty list) as an
+    en dash, anything else by ``str``.
+
+    >>> cell_text([0.12345, -0.0001]), cell_text([[1, 2], [3]]), cell_text(True), cell_text(None)
+    ('(0.123, 0)', '(1, 2); (3)', 'yes', '–')
+    """
+    decimals = as_count(decimals, "decimals", 0, MAX_DECIMALS)
+    if isinstance(value, (bool, np.bool_)):
+        return "yes" if value else "no"
+    if value is None or (not isinstance(value, (list, tuple, np.ndarray)) and value != value):  # None, or NaN
+        return "–"
+    if isinstance(value, (list, tuple, np.ndarray)):
+        items = list(value)
+        if not items:
+            return "–"
+        if any(isinstance(v, (list, tuple, np.ndarray)) for v in items):
+            return "; ".join(cell_text(v, decimals) for v in items)
+        return "(" + ", ".join(cell_text(v, decimals) for v in items) + ")"
+    if isinstance(value, (float, np.floating)):
+        text = f"{round(float(value), decimals):g}"
+        return "0" if text == "-0" else text
+    return str(value)
+
+
+def reader_table(frame, uuid: str, names: Mapping[str, str] | None = None, *, key=None, decimals=3, max_columns: int = 8,
+                 text_cells: bool = False) -> Table:  # fmt: skip
+    """``frame`` (a DataFrame, or what makes one) as a table for the reader: a named
+    index (or a MultiIndex) as columns, headers in words with units (``names`` first,
+    then :func:`header`), no index; every cell as text by :func:`cell_text` when
+    ``text_cells``, otherwise every float column to ``decimals`` places (a count, or a
+    function of the worded header giving one).  With ``key`` (a column name or a list
+    of them, before renaming) the table is split as :func:`split_table` splits it, at
+    most ``max_columns`` columns a part; without, it is one :func:`table`.
+
+    >>> import pandas as pd
+    >>> t = reader_table(pd.DataFrame({"force_n": [1.23456], "name": ["a"]}), "demo", decimals=2)
+    >>> "1.23" in t.html and "force [N]" in t.html
+    True
+    """
+    import pandas as pd
+
+    frame = pd.DataFrame(frame)
+    if names is not None and not isinstance(names, Mapping):
+        raise InvalidInputError(f"names must be a mapping of column names to names, got {describe(names)}")
+    if frame.index.name or frame.index.nlevels > 1:
+        frame = frame.reset_index()
+    if not callable(decimals):
+        digits = as_count(decimals, "decimals", 0, MAX_DECIMALS)
+        decimals = lambda header: digits  # noqa: E731
+    rename = {c: dict(names or {}).get(c, header(c)) for c in frame.columns}
+    if isinstance(key, str):
+        key = [key]
+    missing = [k for k in key or () if k not in rename]
+    if missing:
+        raise InvalidInputError(f"key names columns the frame does not have: {missing}")
+    if text_cells:
+        digits = decimals(None)
+        frame, formats = frame.apply(lambda column: column.map(lambda v: cell_text(v, digits))), None
+    frame = frame.rename(columns=rename)
+    if not text_cells:
+        places = {c: as_count(decimals(c), "decimals", 0, MAX_DECIMALS) for c in frame.columns if frame[c].dtype.kind == "f"}
+        formats = {c: f"{{:.{n}f}}" for c, n in places.items()}
+    if key is None:
+        return table(frame, uuid, formats)
+    return split_table(frame, uuid, [rename[k] for k in key], formats, max_columns=max_columns)
+
+
+def values_text(values) -> str:
+    """Numbers as a list in the text: ``0.5, 1, ∞`` (``:g``, infinity as ∞).
+
+    >>> values_text([0.5, 1, float("inf")])
+    '0.5, 1, ∞'
+    """
+    try:
+        numbers = [float(v) for v in values]
+    except (TypeError, ValueError):
+        raise InvalidInputError(f"values must be numbers, got {describe(values)}") from None
+    if not numbers or any(v != v for v in numbers):
+        raise InvalidInputError(f"values must be at least one number, none NaN, got {describe(values)}")
+    return ", ".join("∞" if v == np.inf else f"{v:g}" for v in numbers)
+
+
+def span(values, fmt: str = "{:.1f}") -> str:
+    """The range of ``values`` (missing ones left out) as ``low to high`` in ``fmt``, an en
+    dash when none is left.
+
+    >>> span([2.0, float("nan"), 1.25]), span([float("nan")])
+    ('1.2 to 2.0', '–')
+    """
+    values = np.asarray(values, dtype=float)
+    values = values[~np.isnan(values)]
+    if not isinstance(fmt, str):
+        raise InvalidInputError(f"fmt must be a format string, got {describe(fmt)}")
+    return "–" if not values.size else f"{fmt.format(values.min())} to {fmt.format(values.max())}"
+
+
+def vector_text(value) -> str:
+    """A vector as the tables print it, ``(1, 1, 2)``; a word or a single number as it is."""
+    try:
+        if isinstance(value, str) or np.ndim(value) == 0:
+            return str(value)
+        return "(" + ", ".join(f"{v:g}" for v in value) + ")"
+    except (TypeError, ValueError):
+        raise InvalidInputError(f"value must be a text, a number or a vector of numbers, got {describe(value)}") from None
+
+
+def computed_printed(computed, printed) -> str:
+    """A recomputed value beside the printed one, ``computed / printed`` (each by
+    :func:`vector_text`), or one text when they read the same.
+
+    >>> computed_printed((1, 2), [1.0, 2.0]), computed_printed(3, 4)
+    ('(1, 2)', '3 / 4')
+    """
+    computed, printed = vector_text(computed), vector_text(printed)
+    return computed if computed == printed else f"{computed} / {printed}"
+
+
+def components(values, decimals: int = 2) -> str:
+    """Components as the text gives a force, ``-0.15, 2.50``: to ``decimals`` places,
+    never a negative zero."""
+    decimals = as_count(decimals, "decimals", 0, MAX_DECIMALS)
+    return ", ".join(f"{round(float(c), decimals) + 0.0:.{decimals}f}" for c in as_array(values, (None,), "values", MAX_SCALAR))

@@ -216,3 +216,16 @@ def printed_jump(trial: str = "successful") -> PrintedJump:
         desired_fy_n=None if pd.isna(row.desired_fy_n) else float(row.desired_fy_n),
         knee_path_mm=float(row.knee_path_mm),
     )
+
+
+#: What the paper prints with two decimals (headers holding one of these): positions
+#: in metres, angles in radians, ξ and Fx; the rest it prints with one.
+TWO_DECIMALS = ("[m]", "[rad]", "Fx", "ratio", "per mm")
+
+
+def printed_decimals(header: str) -> int:
+    """The decimals the paper prints a column with, from its header in words
+    (:func:`repro.common.display.header`): 2 for :data:`TWO_DECIMALS`, else 1."""
+    if not isinstance(header, str):
+        raise InvalidInputError(f"header must be a text, got {describe(header)}")
+    return 2 if any(key in header for key in TWO_DECIMALS) else 1

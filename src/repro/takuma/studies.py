@@ -336,3 +336,23 @@ def vertical_counts(frame: pd.DataFrame) -> pd.DataFrame:
     return frame.groupby("routing", sort=False).agg(
         variations=("vertical", "size"), lifted_off=("lifted_off", "sum"), vertical=("vertical", "sum")
     )
+
+
+#: How the text names a value of each variation of :data:`ROBUSTNESS` (the value in SI).
+VARIATION_TEXTS = {
+    "mass_scale": lambda value: f"all masses ×{value:g}",
+    "friction": lambda value: f"friction {value:g}",
+    "tension": lambda value: f"tension {value:g} N",
+    "rise_time": lambda value: f"a rise time of {value * 1e3:g} ms",
+    "free_speed": lambda value: f"the cylinder's force vanishing at {value:g} m/s",
+}
+
+
+def variation_text(parameter: str, value: float) -> str:
+    """A variation of the robustness study in words: ``variation_text("tension", 8.0)``
+    is ``"tension 8 N"`` (``parameter`` a key of :data:`ROBUSTNESS`)."""
+    if not isinstance(parameter, str) or parameter not in VARIATION_TEXTS:
+        raise InvalidInputError(f"parameter must be one of {', '.join(VARIATION_TEXTS)}, got {describe(parameter)}")
+    if not isinstance(value, (int, float, np.floating, np.integer)) or isinstance(value, bool) or value != value:
+        raise InvalidInputError(f"value must be a number, got {describe(value)}")
+    return VARIATION_TEXTS[parameter](value)

@@ -116,3 +116,24 @@ def test_cli(capsys):
     assert "sheath from the base over [1]" in out
     assert main(["route", "--jacobian", "[[0, 0]]"]) == 2
     assert "acts on no joint" in capsys.readouterr().err
+
+
+def test_the_routing_table_lists_every_tendon_with_its_pulleys():
+    from repro.ozawa.fingers.model import gripper_designs
+    from repro.ozawa.tdm.routing import route, routing_frame
+
+    finger = gripper_designs()["a"]
+    jacobian = np.vstack((finger.active, finger.passive))
+    routing = route(jacobian)
+    frame = routing_frame(routing, len(finger.active))
+    assert list(frame.tendon) == [f"{'a' if k <= len(finger.active) else 'p'}{k}" for k in range(1, len(jacobian) + 1)]
+    for row, entries, tendon in zip(frame.itertuples(index=False), jacobian, routing.tendons):
+        cells = row[1 : 1 + jacobian.shape[1]]
+        # A joint the tendon crosses has its side and pulley radius in mm; one it does not, a dash.
+        assert [cell == "–" for cell in cells] == [entry == 0 for entry in entries]
+        assert [cell for cell in cells if cell != "–"] == [f"{s} {r * 1e3:.1f}" for s, r in zip(tendon.sides, tendon.radii) if s]
+        assert row[-1] == tendon.anchor_link and row[-2] == (", ".join(map(str, tendon.sheath)) or "none")
+    with pytest.raises(InvalidInputError, match="routing"):
+        routing_frame(jacobian, 2)
+    with pytest.raises(InvalidInputError, match="active"):
+        routing_frame(routing, len(jacobian) + 1)

@@ -310,3 +310,16 @@ def pin_arm_table(angles_deg=(-60.0, -30.0, 0.0, 30.0, 60.0, 90.0), pin_distance
         arms = pin_crossing(np.radians(angles_deg), radius, distance)[1] / radius
         rows.append({"pin_distance_mm": distance * 1e3, **{f"{a:+.0f}°": float(v) for a, v in zip(angles_deg, arms)}})
     return rows
+
+
+def case_value(rows, design: str, case: str, column: str = "constraint_error_deg") -> float:
+    """The ``column`` of the one row of ``rows`` (a DataFrame of :func:`robustness`'s rows)
+    for ``design`` whose case begins with ``case``."""
+    if not hasattr(rows, "columns") or not {"design", "case", column} <= set(rows.columns):
+        raise InvalidInputError(f"rows must be a DataFrame with design, case and {column!r} columns, got {describe(rows)}")
+    if not isinstance(case, str):
+        raise InvalidInputError(f"case must be a text, got {describe(case)}")
+    found = rows[(rows.design == design) & rows.case.str.startswith(case)]
+    if len(found) != 1:
+        raise InvalidInputError(f"{len(found)} rows of design {design!r} begin with case {case!r}, not one")
+    return float(found[column].iloc[0])

@@ -33,6 +33,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Rectangle
@@ -284,3 +285,22 @@ def plot_routing(routing: Routing, title: str | None = None, *, active: int | No
     axes[1].legend(handles=handles, loc="center", ncol=2, fontsize=9, frameon=False)
     fig.tight_layout()
     return fig
+
+
+def routing_frame(routing: Routing, active: int) -> pd.DataFrame:
+    """``routing`` (:func:`route`) as a table for the reader: per tendon (``a…`` the first
+    ``active`` ones, ``p…`` the passive ones) the side and pulley radius (mm) at every
+    joint it crosses, the joints its sheath covers from the base, and the link it is
+    anchored on."""
+    if not isinstance(routing, Routing):
+        raise InvalidInputError(f"routing must be a Routing of route(), got {describe(routing)}")
+    active = as_count(active, "active", 0, len(routing.tendons))
+    rows = []
+    for t in routing.tendons:
+        row = {"tendon": f"{'a' if t.tendon <= active else 'p'}{t.tendon}"}
+        for k, (side, radius) in enumerate(zip(t.sides, t.radii), start=1):
+            row[f"joint {k}: side, radius [mm]"] = "–" if side is None else f"{side} {radius * 1e3:.1f}"
+        row["sheath from the base over joints"] = ", ".join(map(str, t.sheath)) or "none"
+        row["anchored on link"] = t.anchor_link
+        rows.append(row)
+    return pd.DataFrame(rows)

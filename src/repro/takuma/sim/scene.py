@@ -403,3 +403,27 @@ def plate_reading(loaded: Trajectory, zero: Trajectory, average_over: float, set
     reaction = readings[0] - readings[1]
     # The plate's reaction on the foot is minus the toe's push.
     return float(-reaction[0]), float(-reaction[1])
+
+
+def push_side(push_angle_deg: float) -> str:
+    """Which way a push leans in words (:attr:`JumpMetrics.push_angle_deg`, + towards the toe)."""
+    return "towards the toe" if as_bounded(push_angle_deg, "push_angle_deg", -180.0, 180.0, " deg") > 0 else "towards the heel"
+
+
+def spin_sense(spin_deg_s: float) -> str:
+    """Which way the robot spins in words (:attr:`JumpMetrics.spin_deg_s`, + the trunk pitching backwards)."""
+    spin = as_bounded(spin_deg_s, "spin_deg_s", -MAX_SCALAR, MAX_SCALAR, " deg/s")
+    return "the trunk pitching backwards" if spin > 0 else "the trunk pitching forwards"
+
+
+def sole_turn_deg(trajectory: Trajectory) -> np.ndarray:
+    """The heel-up rotation of the sole (deg, + heel up) in every stick-figure frame of a run,
+    from its first frame: the angle of the line from the ankle to the toe."""
+    if not isinstance(trajectory, Trajectory):
+        raise InvalidInputError(f"trajectory must be a Trajectory, got {describe(trajectory)}")
+    if not len(trajectory.frames):
+        raise InvalidInputError("trajectory records no stick-figure frame")
+    frames = as_array(trajectory.frames, (None, 5, 2), "trajectory.frames", MAX_SCALAR)
+    ankle, toe = frames[:, 3], frames[:, 4]
+    angle = np.degrees(np.arctan2(ankle[:, 1] - toe[:, 1], toe[:, 0] - ankle[:, 0]))
+    return angle - angle[0]
