@@ -117,7 +117,7 @@ def sliding_ratio(trajectory: Trajectory, total_mass: float) -> float:
 
 def deepest_sinking(result: JumpMetrics, trajectory: Trajectory) -> float:
     """How deep (m) the sole sinks into the ground at most from the start of the record
-    to lift-off (the negative of its lowest height, :data:`Trajectory.sole_height`)."""
+    to lift-off (the negative of the lowest ``sole_height`` of the trajectory)."""
     if not isinstance(result, JumpMetrics) or not result.lifted_off:
         raise InvalidInputError(f"result must be the JumpMetrics of a run that lifted off, got {describe(result)}")
     _trajectory(trajectory)

@@ -406,12 +406,12 @@ def plate_reading(loaded: Trajectory, zero: Trajectory, average_over: float, set
 
 
 def push_side(push_angle_deg: float) -> str:
-    """Which way a push leans in words (:attr:`JumpMetrics.push_angle_deg`, + towards the toe)."""
+    """Which way a push leans in words (``push_angle_deg`` of :class:`JumpMetrics`, + towards the toe)."""
     return "towards the toe" if as_bounded(push_angle_deg, "push_angle_deg", -180.0, 180.0, " deg") > 0 else "towards the heel"
 
 
 def spin_sense(spin_deg_s: float) -> str:
-    """Which way the robot spins in words (:attr:`JumpMetrics.spin_deg_s`, + the trunk pitching backwards)."""
+    """Which way the robot spins in words (``spin_deg_s`` of :class:`JumpMetrics`, + the trunk pitching backwards)."""
     spin = as_bounded(spin_deg_s, "spin_deg_s", -MAX_SCALAR, MAX_SCALAR, " deg/s")
     return "the trunk pitching backwards" if spin > 0 else "the trunk pitching forwards"
 
