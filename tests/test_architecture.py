@@ -61,6 +61,7 @@ ENGINE_RULES = {
     "takuma/sim/scene.py": ("repro.takuma.sim.bullet", "repro.takuma.sim.mujoco", "pybullet", "mujoco", "repro.common.bullet"),
     "takuma/sim/mujoco.py": ("repro.takuma.sim.bullet", "pybullet", "repro.common.bullet"),
     "takuma/sim/bullet.py": ("repro.takuma.sim.mujoco", "mujoco"),
+    "takuma/sim/contacts.py": ("repro.takuma.sim.mujoco", "mujoco"),
     # The comparison of the two engines imports both; the figures of it neither.
     "takuma/report/engines.py": (
         "repro.takuma.sim.bullet",

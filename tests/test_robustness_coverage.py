@@ -100,6 +100,7 @@ _ENGINES = "tests/takuma/test_engines.py::test_public_functions_name_a_bad_argum
 _DISPLAY = "tests/common/test_display.py::"
 _TEXTS = _DISPLAY + "test_the_texts_of_values_spans_vectors_and_components"
 _SCENE = "tests/takuma/sim/test_scene.py::"
+_CONTACTS = "tests/takuma/sim/test_contacts.py::test_the_heel_share_is_the_load_behind_the_middle_of_the_sole"
 _ROBOTFILE = "tests/takuma/leg/test_robotfile.py::"
 _INVENTORY = "tests/test_inventory.py::test_the_loader_refuses_a_bad_row_naming_file_line_and_column"
 _SIMULATION = "tests/takuma/sim/test_bullet.py::"
@@ -214,6 +215,8 @@ FUZZED_ELSEWHERE = {
     "repro.takuma.sim.scene.spin_sense": _SCENE + "test_the_signs_of_push_and_spin_in_words",
     "repro.takuma.sim.scene.sole_turn_deg": _SCENE + "test_the_sole_turn_is_heel_up_from_the_first_frame",
     "repro.takuma.studies.variation_text": _EXPERIMENTS + "test_every_variation_of_the_robustness_study_has_words",
+    "repro.takuma.sim.contacts.stepwise_run": _CONTACTS,
+    "repro.takuma.sim.contacts.heel_share": _CONTACTS,
 }
 
 _EXCEPTION = "an exception class: the library raises it, no user value is passed to it"
