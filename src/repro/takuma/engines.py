@@ -96,7 +96,7 @@ def _settings(timestep) -> Settings:
 
 
 def sliding_ratio(trajectory: Trajectory, total_mass: float) -> float:
-    """The largest |Fx|/Fz of the ground's force on the sole between firing and lift-off,
+    """The largest ``|Fx| / Fz`` of the ground's force on the sole between firing and lift-off,
     over the steps where it presses (Fz above 1 mN): the friction coefficient the
     contact reaches when the toe slides.  ``trajectory.ground_force`` must hold the
     ground's force every step (a run with ``probe=robot.ground_force``)."""
@@ -319,7 +319,7 @@ def caught_leg(params: MonopodParameters, points, *, iterations=(50, 100, 200), 
     knee beyond its straight limit), ``line_deg`` (the hip–ankle line from vertical, +
     towards the toe), ``force_deg`` (the force's direction from vertical),
     ``loop_residual_n`` (the clamp's x and z motor forces against the plate's force
-    less the robot's weight) and ``after`` (change → |F|, N)."""
+    less the robot's weight) and ``after`` (change → the magnitude of the force on the foot, N)."""
     _params(params)
     iterations = [as_count(n, "iterations", 1, scene.MAX_SOLVER_ITERATIONS) for n in iterations]
     after_steps = as_count(after_steps, "after_steps", 1, 10_000)
@@ -374,7 +374,7 @@ def resting_mujoco(params: MonopodParameters, points, **options):
 
 
 def reruns(robot: mj.MujocoMonopod, *, iterations=(50, 100, 200), duration: float = 0.02) -> list[float]:
-    """|F| (N) on the foot ``duration`` s after ``robot``'s present state, rerun with each
+    """The magnitude (N) of the force on the foot ``duration`` s after ``robot``'s present state, rerun with each
     solver iteration count (and no early stop), then with half the step."""
     if not isinstance(robot, mj.MujocoMonopod):
         raise InvalidInputError(f"robot must be a MujocoMonopod, got {describe(robot)}")
