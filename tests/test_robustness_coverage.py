@@ -100,6 +100,11 @@ _CHAIN = "tests/takuma/leg/test_chain.py::"
 _PULLEYS = "tests/takuma/leg/test_pulleys.py::"
 _EXPERIMENTS = "tests/takuma/test_studies.py::"
 _MUJOCO_MONOPOD = "tests/takuma/sim/test_mujoco.py::"
+_ENGINES = "tests/takuma/test_engines.py::test_public_functions_name_a_bad_argument"
+_DISPLAY = "tests/common/test_display.py::"
+_TEXTS = _DISPLAY + "test_the_texts_of_values_spans_vectors_and_components"
+_SCENE = "tests/takuma/sim/test_scene.py::"
+_CONTACTS = "tests/takuma/sim/test_contacts.py::test_the_heel_share_is_the_load_behind_the_middle_of_the_sole"
 _ROBOTFILE = "tests/takuma/leg/test_robotfile.py::"
 _INVENTORY = "tests/test_inventory.py::test_the_loader_refuses_a_bad_row_naming_file_line_and_column"
 _SIMULATION = "tests/takuma/sim/test_bullet.py::"
@@ -180,6 +185,44 @@ FUZZED_ELSEWHERE = {
     "repro.takuma.studies.limitations_fit": _EXPERIMENTS + "test_the_limitations_fit_names_a_bad_argument",
     "repro.takuma.report.limitations.figure_limitations": "tests/takuma/report/test_limitations.py::"
     "test_bad_fits_are_refused_naming_them",
+    "repro.takuma.engines.Tolerances": _ENGINES,
+    "repro.takuma.engines.sliding_ratio": _ENGINES,
+    "repro.takuma.engines.deepest_sinking": _ENGINES,
+    "repro.takuma.engines.bullet_frictions": _ENGINES,
+    "repro.takuma.engines.mujoco_frictions": _ENGINES,
+    "repro.takuma.engines.bullet_jump": _ENGINES,
+    "repro.takuma.engines.mujoco_jump": _ENGINES,
+    "repro.takuma.engines.jump_frame": _ENGINES,
+    "repro.takuma.engines.result_of": _ENGINES,
+    "repro.takuma.engines.verdicts": _ENGINES,
+    "repro.takuma.engines.largest_gaps": _ENGINES,
+    "repro.takuma.engines.largest_apex_gap": _ENGINES,
+    "repro.takuma.engines.sole_range": _ENGINES,
+    "repro.takuma.engines.caught_leg": _ENGINES,
+    "repro.takuma.engines.resting_mujoco": _ENGINES,
+    "repro.takuma.engines.reruns": _ENGINES,
+    "repro.takuma.engines.flat_landing": _ENGINES,
+    "repro.takuma.report.engines.figure_engine_jumps": "tests/takuma/report/test_engines.py::test_bad_input_is_refused",
+    "repro.ozawa.fingers.scene.first_touch": _FINGER_MUJOCO
+    + "test_the_touching_first_phalanx_is_read_from_either_engines_record",
+    "repro.ozawa.fingers.mujoco.grasp_frictions": _FINGER_MUJOCO + "test_bad_input_is_refused",
+    "repro.common.display.cell_text": _DISPLAY + "test_cell_text_writes_lists_as_tuples_and_never_a_negative_zero",
+    "repro.common.display.reader_table": _DISPLAY + "test_reader_table_words_the_headers_and_splits_on_the_key",
+    "repro.common.display.values_text": _TEXTS,
+    "repro.common.display.span": _TEXTS,
+    "repro.common.display.vector_text": _TEXTS,
+    "repro.common.display.computed_printed": _TEXTS,
+    "repro.common.display.components": _TEXTS,
+    "repro.ozawa.fingers.studies.case_value": "tests/ozawa/fingers/test_studies.py::"
+    + "test_one_case_of_a_design_is_read_by_the_start_of_its_name",
+    "repro.ozawa.tdm.routing.routing_frame": _ROUTING + "test_the_routing_table_lists_every_tendon_with_its_pulleys",
+    "repro.takuma.data.printed_decimals": "tests/takuma/test_data.py::test_the_printed_precision_of_a_column_follows_its_header",
+    "repro.takuma.sim.scene.push_side": _SCENE + "test_the_signs_of_push_and_spin_in_words",
+    "repro.takuma.sim.scene.spin_sense": _SCENE + "test_the_signs_of_push_and_spin_in_words",
+    "repro.takuma.sim.scene.sole_turn_deg": _SCENE + "test_the_sole_turn_is_heel_up_from_the_first_frame",
+    "repro.takuma.studies.variation_text": _EXPERIMENTS + "test_every_variation_of_the_robustness_study_has_words",
+    "repro.takuma.sim.contacts.stepwise_run": _CONTACTS,
+    "repro.takuma.sim.contacts.heel_share": _CONTACTS,
 }
 
 _EXCEPTION = "an exception class: the library raises it, no user value is passed to it"

@@ -202,3 +202,15 @@ def test_friction_while_pulling_only_widens_the_gap_of_the_wire_statics(params):
 def test_the_limitations_fit_names_a_bad_argument(keywords, message):
     with pytest.raises(InvalidInputError, match=message):
         experiments.limitations_fit(**keywords)
+def test_every_variation_of_the_robustness_study_has_words():
+    from repro.common.errors import InvalidInputError
+
+    assert set(experiments.VARIATION_TEXTS) == set(experiments.ROBUSTNESS)
+    assert experiments.variation_text("tension", 8.0) == "tension 8 N"
+    assert experiments.variation_text("rise_time", 0.005) == "a rise time of 5 ms"  # the value in SI, the text in ms
+    assert experiments.variation_text("free_speed", float("inf")) == "the cylinder's force vanishing at inf m/s"
+    bad = (("speed", 1.0, "parameter"), ("friction", "high", "value"), ("friction", float("nan"), "value"),
+           ("mass_scale", True, "value"))
+    for parameter, value, match in bad:
+        with pytest.raises(InvalidInputError, match=match):
+            experiments.variation_text(parameter, value)
