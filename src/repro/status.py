@@ -14,7 +14,21 @@ import pandas as pd
 
 from repro import bridge
 from repro.common.errors import InvalidInputError
-from repro.common.status import BEYOND, REPRODUCED, STATUSES, Entry
+from repro.common.status import (
+    BEYOND,
+    CAUSE_MEANINGS,
+    CAUSES,
+    CONTRADICTED,
+    INCONSISTENT,
+    NEEDS_CAUSE,
+    NOT_RECOMPUTABLE,
+    NOTHING_TO_REPRODUCE,
+    REGENERATED,
+    REPRODUCED,
+    STATUS_MEANINGS,
+    STATUSES,
+    Entry,
+)
 from repro.common.validate import describe
 from repro.ozawa.report.status import ozawa_entries
 from repro.takuma.report.status import takuma_entries
@@ -29,17 +43,33 @@ def bridge_entry() -> Entry:
         BEYOND,
         f"the wire is one tendon, {wire.classification} by Ozawa's Prop. 2.1, and {standing.classification} too on the one "
         f"degree of freedom left with the toe on the ground; Ozawa's method gives a {full.classification} design with "
-        f"{full.tendons} tendons for the same joints",
+        f"{full.tendons} tendons for the same joints (T̄ = I and the pulley radius are the book's choices); the wire's "
+        "moment arms change with the posture, which makes it a suspended TDM in Ozawa's Def. 2.3, while Ozawa's six "
+        "classes are for pulley-routed ones (§II-B), so the classes hold at the one jumping posture they are computed at",
         "bridge",
-        "",
+        "bridge-wire",
     )
 
 
 def status_table() -> pd.DataFrame:
-    """Every entry as a DataFrame (paper, item, status, finding, link)."""
+    """Every entry as a DataFrame (paper, item, status, cause, finding, assumes, link)."""
     entries = [*takuma_entries(), *ozawa_entries(), bridge_entry()]
     return pd.DataFrame(
-        [{"paper": e.paper, "item": e.item, "status": e.status, "finding": e.finding, "link": e.link} for e in entries]
+        [
+            {"paper": e.paper, "item": e.item, "status": e.status, "cause": e.cause, "finding": e.finding,
+             "assumes": e.assumes, "link": e.link}
+            for e in entries
+        ]
+    )  # fmt: skip
+
+
+def _label(colour: str, text: str, outline: bool = False) -> str:
+    style = (
+        f"background:white;color:{colour};border:1px solid {colour}" if outline else f"background:{colour};color:white"
+    )
+    return (
+        f'<span class="repro-badge" style="{style};border-radius:0.6em;'
+        f'padding:0.05em 0.55em;white-space:nowrap;font-size:0.85em">{escape(text)}</span>'
     )
 
 
@@ -49,45 +79,91 @@ def badge(status: str, text: str | None = None) -> str:
         raise InvalidInputError(f"status must be one of {list(STATUSES)}, got {describe(status)}")
     if text is not None and not isinstance(text, str):
         raise InvalidInputError(f"text must be a string or None, got {describe(text)}")
-    colour = STATUSES[status]
-    return (
-        f'<span class="repro-badge" style="background:{colour};color:white;border-radius:0.6em;'
-        f'padding:0.05em 0.55em;white-space:nowrap;font-size:0.85em">{escape(text or status)}</span>'
-    )
+    return _label(STATUSES[status], text or status)
+
+
+def cause_badge(cause: str) -> str:
+    """A cause (one of :data:`repro.common.status.CAUSES`) as an outlined label (HTML)."""
+    if not isinstance(cause, str) or cause not in CAUSES:
+        raise InvalidInputError(f"cause must be one of {list(CAUSES)}, got {describe(cause)}")
+    return _label(CAUSES[cause], f"cause: {cause}", outline=True)
+
+
+def _check_frame(frame) -> pd.DataFrame:
+    if not isinstance(frame, pd.DataFrame) or not {"paper", "item", "status", "cause", "finding", "link"} <= set(frame.columns):
+        raise InvalidInputError(f"frame must be a status_table(), got {describe(frame)}")
+    return frame
 
 
 def status_counts(frame: pd.DataFrame) -> pd.DataFrame:
     """How many entries of each paper have each status (columns in the order of :data:`repro.common.status.STATUSES`)."""
-    counts = frame.groupby(["paper", "status"], sort=False).size().unstack(fill_value=0)
+    counts = _check_frame(frame).groupby(["paper", "status"], sort=False).size().unstack(fill_value=0)
     return counts.reindex(columns=list(STATUSES), fill_value=0)
 
 
+def cause_counts(frame: pd.DataFrame) -> pd.DataFrame:
+    """How many entries of each paper have each cause (columns in the order of :data:`repro.common.status.CAUSES`)."""
+    frame = _check_frame(frame)
+    papers = list(dict.fromkeys(frame.paper))
+    caused = frame[frame.cause != ""]
+    counts = caused.groupby(["paper", "cause"], sort=False).size().unstack(fill_value=0)
+    return counts.reindex(index=papers, columns=list(CAUSES), fill_value=0)
+
+
+def _items(rows) -> str:
+    return ", ".join(f'<a href="{r.link}">{escape(r.item)}</a>' for r in rows.itertuples())
+
+
+def bottom_line(frame: pd.DataFrame, paper: str) -> str:
+    """One sentence about ``paper`` generated from its entries: how many of its recomputed
+    claims hold, which are contradicted by the recomputation or inconsistent in the paper
+    (with their causes), and how many cannot be checked (HTML)."""
+    rows = _check_frame(frame)[frame.paper == paper]
+    if rows.empty:
+        raise InvalidInputError(f"paper must be one of {sorted(set(frame.paper))}, got {describe(paper)}")
+    judged = rows[~rows.status.isin([BEYOND, NOTHING_TO_REPRODUCE, REGENERATED])]
+    if judged.empty:
+        return f"<b>{escape(paper)}</b>: {len(rows)} results beyond the papers, each with the check that validates it."
+    held = judged[judged.status == REPRODUCED]
+    parts = [f"<b>{escape(paper)}</b>: {len(held)} of the {len(judged)} claims recomputed hold"]
+    for status, words in ((CONTRADICTED, "the recomputation contradicts"), (INCONSISTENT, "the paper contradicts itself in")):
+        hit = judged[judged.status == status]
+        if not hit.empty:
+            causes = ", ".join(f"{n} {cause}" for cause, n in hit.cause.value_counts(sort=False).items())
+            parts.append(f"{words} {len(hit)} ({causes}): {_items(hit)}")
+    damaged = judged[~judged.status.isin([REPRODUCED, CONTRADICTED, INCONSISTENT, NOT_RECOMPUTABLE])]
+    if not damaged.empty:
+        parts.append(f"{len(damaged)} disagree only as the text was extracted")
+    missing = judged[judged.status == NOT_RECOMPUTABLE]
+    if not missing.empty:
+        parts.append(f"{len(missing)} cannot be recomputed from what the paper states")
+    return "; ".join(parts) + "."
+
+
 def findings_html(frame: pd.DataFrame | None = None) -> str:
-    """The findings, per paper, generated from the entries: how many claims have each
-    status, which hold and which do not (each linked to the section that shows it)."""
-    frame = status_table() if frame is None else frame
-    counts = status_counts(frame)
+    """The findings, per paper, generated from the entries: the bottom line in a sentence,
+    how many claims have each status and each cause, which hold and which do not (each
+    linked to the section that shows it, with what the recomputation had to assume)."""
+    frame = status_table() if frame is None else _check_frame(frame)
+    counts, causes = status_counts(frame), cause_counts(frame)
     parts = []
     for paper, rows in frame.groupby("paper", sort=False):
-        claims = rows[rows.status != BEYOND]
-        tally = ", ".join(f"{n} {badge(status)}" for status, n in counts.loc[paper].items() if n and status != BEYOND)
-        beyond = int(counts.loc[paper, BEYOND])
-        holds = claims[claims.status == REPRODUCED]
-        fails = claims[claims.status != REPRODUCED]
-        beyond_items = "; ".join(f'<a href="{r.link}">{escape(r.item)}</a>' for r in rows[rows.status == BEYOND].itertuples())
-        if claims.empty:
-            parts.append(f"<p><b>{escape(paper)}.</b> {badge(BEYOND)}: {beyond_items}.</p>")
-            continue
+        tally = ", ".join(f"{n} {badge(status)}" for status, n in counts.loc[paper].items() if n)
+        cause_tally = ", ".join(f"{n} {cause_badge(cause)}" for cause, n in causes.loc[paper].items() if n)
+        holds = rows[rows.status == REPRODUCED]
+        others = rows[rows.status != REPRODUCED]
         parts.append(
-            f"<p><b>{escape(paper)}.</b> Of the {len(claims)} items recomputed: {tally}"
-            + (f"; and {beyond} {badge(BEYOND, 'beyond the paper')}: {beyond_items}" if beyond else "")
-            + ".</p>"
-            + "<p>Holds: "
-            + "; ".join(f'<a href="{r.link}">{escape(r.item)}</a>' for r in holds.itertuples())
-            + ".</p><p>Does not hold, or cannot be checked:</p><ul>"
+            f"<p>{bottom_line(frame, paper)}</p>"
+            f"<p>All {len(rows)} entries: {tally}" + (f"; causes: {cause_tally}" if cause_tally else "") + ".</p>"
+            + (f"<p>Holds: {_items(holds)}.</p>" if not holds.empty else "")
+            + "<ul>"
             + "".join(
-                f'<li><a href="{r.link}">{escape(r.item)}</a> {badge(r.status)}: {escape(r.finding)}.</li>'
-                for r in fails.itertuples()
+                f'<li><a href="{r.link}">{escape(r.item)}</a> {badge(r.status)}'
+                + (f" {cause_badge(r.cause)}" if r.cause else "")
+                + f": {escape(r.finding)}."
+                + (f" <i>Assumes</i> (not in the paper): {escape(r.assumes)}." if r.assumes else "")
+                + "</li>"
+                for r in others.itertuples()
             )
             + "</ul>"
         )
@@ -95,15 +171,30 @@ def findings_html(frame: pd.DataFrame | None = None) -> str:
 
 
 def status_html(frame: pd.DataFrame | None = None) -> str:
-    """The status table as HTML, one section per paper, each status a coloured badge and
-    each item linked to the section that shows it (for the introduction)."""
-    frame = status_table() if frame is None else frame
+    """The status table as HTML, one section per paper, each status and cause a coloured
+    badge and each item linked to the section that shows it (for the introduction)."""
+    frame = status_table() if frame is None else _check_frame(frame)
     cells = []
     for paper, rows in frame.groupby("paper", sort=False):
         cells.append(f'<tr><th colspan="3" style="text-align:left">{escape(paper)}</th></tr>')
         for r in rows.itertuples():
+            status = badge(r.status) + (f" {cause_badge(r.cause)}" if r.cause else "")
+            assumes = f" <i>Assumes</i> (not in the paper): {escape(r.assumes)}." if r.assumes else ""
             cells.append(
-                f'<tr><td><a href="{r.link}">{escape(r.item)}</a></td><td>{badge(r.status)}</td><td>{escape(r.finding)}</td></tr>'
+                f'<tr><td><a href="{r.link}">{escape(r.item)}</a></td><td>{status}</td><td>{escape(r.finding)}{assumes}</td></tr>'
             )
     head = "<tr><th>item</th><th>status</th><th>finding</th></tr>"
     return f'<table class="repro-status">{head}{"".join(cells)}</table>'
+
+
+def legend_html() -> str:
+    """What each status and each cause means (from :mod:`repro.common.status`), as HTML."""
+    return (
+        "<ul>"
+        + "".join(f"<li>{badge(status)} {escape(meaning)}</li>" for status, meaning in STATUS_MEANINGS.items())
+        + "</ul><p>A status that says something disagrees ("
+        + ", ".join(badge(status) for status in NEEDS_CAUSE)
+        + ") carries its cause: "
+        + "; ".join(f"{cause_badge(cause)} {escape(meaning)}" for cause, meaning in CAUSE_MEANINGS.items())
+        + ".</p>"
+    )

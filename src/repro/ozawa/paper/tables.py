@@ -370,15 +370,27 @@ def _fitting(node, row, statements) -> list[Candidate]:
     return fits
 
 
-def reconstruct(row, frame: pd.DataFrame | None = None, max_edits: int = 2) -> Reconstruction:
+def reconstruct(
+    row, frame: pd.DataFrame | None = None, max_edits: int = 2, omit: str | None = None, statements=None
+) -> Reconstruction:
     """Breadth-first search for the fewest edits that make ``row`` consistent with its
     own listed properties and with the text (:func:`text_constraints`); ``max_edits`` is at most
-    :data:`MAX_EDITS` (each edit makes the search several times longer: audit takes 0.2 s at 1, 1.3 s at 2)."""
+    :data:`MAX_EDITS` (each edit makes the search several times longer: audit takes 0.2 s at 1, 1.3 s at 2).
+    ``omit`` names a statement of the text left out of the constraints (for a leave-one-out
+    check, :func:`leave_one_out`); ``statements`` replaces the text's (statement, predicate)
+    pairs (default :func:`text_constraints`)."""
     if not all(hasattr(row, name) for name in ("mechanism", "matrix", "bias_force")):
         raise InvalidInputError(f"row must be a row of ozawa_printed_tables(), got {describe(row)}")
     max_edits = as_count(max_edits, "max_edits", 0, MAX_EDITS)
     frame = ozawa_printed_tables() if frame is None else frame
-    statements = text_constraints(row.mechanism, frame)
+    statements = text_constraints(row.mechanism, frame) if statements is None else list(statements)
+    if omit is not None:
+        if not isinstance(omit, str) or omit not in [s for s, _ in statements]:
+            raise InvalidInputError(
+                f"omit must be one of the text's statements about {row.mechanism} {[s for s, _ in statements]}, "
+                f"got {describe(omit)}"
+            )
+        statements = [(s, p) for s, p in statements if s != omit]
     start = (
         tuple(tuple(float(v) for v in r) for r in row.matrix),
         None if row.bias_force is None else tuple(float(v) for v in row.bias_force),
@@ -535,24 +547,6 @@ def reconstructed_matrices() -> dict[str, np.ndarray]:
     """The reconstructed matrix of every printed row of Tables I–III that needed one
     (``data/ozawa2014_tables_reconstructed.csv``), by label."""
     return {row.mechanism: np.array(json.loads(row.matrix), dtype=float) for row in load(RECONSTRUCTIONS).itertuples(index=False)}
-
-
-def statements_with_reconstructions() -> dict[str, bool]:
-    """The statements of :func:`statement_checks` that compare a design with a printed row
-    of Tables I–III, evaluated again with that row's reconstruction where it has one: a
-    statement that fails as printed but holds with the reconstruction points at damage
-    in the extraction rather than at the paper."""
-    frame = ozawa_printed_tables()
-    fixed = reconstructed_matrices()
-
-    def rows(label):
-        return rows_as_set(fixed[label] if label in fixed else _printed(frame, label))
-
-    example = _example_52()
-    return {
-        "Fig. 7(b) combines (CF-1) and (UF-4)": rows_as_set(gripper_designs(radius=1.0)["b"].passive) == rows("CF-1"),
-        "J_j1 corresponds to (CS-2) up to row order (as printed)": rows_as_set(example[0]) == rows("CS-2"),
-    }
 
 
 def reconstruction_rows() -> list[dict]:

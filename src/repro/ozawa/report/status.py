@@ -6,7 +6,17 @@ from __future__ import annotations
 
 import pandas as pd
 
-from repro.common.status import AS_EXTRACTED, BEYOND, INCONSISTENT, NOT_REPRODUCIBLE, REPRODUCED, Entry
+from repro.common.status import (
+    AS_EXTRACTED,
+    BEYOND,
+    EXTRACTION_DAMAGE,
+    INCONSISTENT,
+    NOT_IDENTIFIED,
+    NOT_RECOMPUTABLE,
+    NOTHING_TO_REPRODUCE,
+    REPRODUCED,
+    Entry,
+)
 from repro.ozawa.data import ozawa_printed_tables
 from repro.ozawa.fingers.experiments import (
     free_bend_table,
@@ -16,8 +26,17 @@ from repro.ozawa.fingers.experiments import (
     index_free_motion,
     robustness_table,
 )
+from repro.ozawa.fingers.model import INDEX_MIN_TENSION
 from repro.ozawa.fingers.studies import printed_comparison
-from repro.ozawa.paper.tables import audit, label_class, statement_checks, statements_with_reconstructions
+from repro.ozawa.paper.statements import (
+    FAILS_WITHOUT_IT,
+    HOLDS_AS_PRINTED,
+    HOLDS_WITHOUT_IT,
+    failed_statement_causes,
+    leave_one_out_table,
+    printed_matrix_classes,
+)
+from repro.ozawa.paper.tables import audit, label_class, statement_checks
 from repro.ozawa.tdm.atlas import brute_force, count
 from repro.ozawa.tdm.mechanism import classify_ranks
 
@@ -39,6 +58,7 @@ def atlas_entry() -> Entry:
         ),
         "tdm_atlas",
         "ozawa-atlas",
+        "" if agrees else NOT_IDENTIFIED,
     )
 
 
@@ -67,35 +87,54 @@ def finger_entry() -> Entry:
             if part
         ),
         "fingers",
-        "",
+        "ozawa-finger-designs",
+        "" if not differing else NOT_IDENTIFIED,
     )
 
 
 def finger_behaviour_entry() -> Entry:
     """The behaviours §VI states, looked for in PyBullet: design (a) keeps q1 = q2 = q3
-    only with equal springs (§VI-A), the grippers close on an object phalanx by phalanx,
-    and the index finger's PIP and DIP move together in free motion but conversely when
-    the fingertip meets an object (§VI-B).  Each is a qualitative claim; the numbers are
-    in :func:`finger_simulation_entry`."""
+    only with equal springs (§VI-A), and the index finger's PIP and DIP move together in
+    free motion but conversely when the fingertip meets an object (§VI-B), with every
+    tendon held at :data:`repro.ozawa.fingers.experiments.INDEX_MIN_TENSION` or more (the
+    actuators pulling against each other).  Each is a qualitative claim; the numbers are
+    in :func:`finger_simulation_entry`, the grasp of a cylinder (which the paper does not
+    describe) in :func:`finger_grasp_entry`."""
     robust = robustness_table()
-    grasp, _ = grasp_table()
     motion = index_free_motion()
     blocked, _ = index_fingertip_contact()
     torsion = next(r for r in robust if r["case"].startswith("torsion"))
     broken = torsion["constraint_error_sim_deg"] > 1.0
-    adaptive = all(None not in r["first_contact_s"] for r in grasp)
     together = abs(motion["pip_minus_dip_deg"]) < 0.1
     pip, dip = (blocked[-1][k] - blocked[0][k] for k in ("pip_deg", "dip_deg"))
     conversely = pip * dip < 0
-    holds = broken and adaptive and together and conversely
+    holds = broken and together and conversely
     return Entry(
         PAPER,
         "§VI, the behaviours the text states for the grippers and the index finger",
         REPRODUCED if holds else INCONSISTENT,
-        f"in PyBullet: unequal torsion springs break (a)'s q1 = q2 = q3 by {torsion['constraint_error_sim_deg']:.1f}°; "
-        f"{'all three' if adaptive else 'not all'} grippers close on a cylinder phalanx by phalanx; the index finger's "
-        f"PIP and DIP differ by {abs(motion['pip_minus_dip_deg']):.3f}° in free motion, and with the fingertip blocked by an "
-        f"object the PIP turns {pip:+.1f}° while the DIP turns {dip:+.1f}°",
+        f"in PyBullet: unequal torsion springs break (a)'s q1 = q2 = q3 by {torsion['constraint_error_sim_deg']:.1f}°; the "
+        f"index finger's PIP and DIP differ by {abs(motion['pip_minus_dip_deg']):.3f}° in free motion (which its Jacobian "
+        f"Ozawa Eq. (60) implies), and with the fingertip blocked by an object the PIP turns {pip:+.1f}° while the DIP "
+        f"turns {dip:+.1f}°, provided every tendon is held at {INDEX_MIN_TENSION:g} N or more (the actuators pulling "
+        "against each other; the paper states no such condition)",
+        "fingers",
+        "ozawa-index-sim",
+        "" if holds else NOT_IDENTIFIED,
+    )
+
+
+def finger_grasp_entry() -> Entry:
+    """Beyond the paper: the three grippers closing on a cylinder in PyBullet (the paper
+    calls them adaptive grasping mechanisms, and shows no grasp)."""
+    grasp, _ = grasp_table()
+    touching = sum(None not in r["first_contact_s"] for r in grasp)
+    return Entry(
+        PAPER,
+        "The grippers closing on a cylinder (beyond the paper)",
+        BEYOND,
+        f"{touching} of {len(grasp)} grippers touch the cylinder with every phalanx in PyBullet; the order of the contacts "
+        "is shown, not judged",
         "fingers",
         "ozawa-gripper-sim",
     )
@@ -133,46 +172,72 @@ def audit_entry(table: pd.DataFrame | None = None) -> Entry:
     """Tables I–III: how many printed rows agree with their own listed N, f_b, ranks and
     class (``table`` is :func:`repro.ozawa.paper.tables.audit`, computed when not given).  The
     matrices are where the extraction flattens and loses signs, so a row that does not
-    is 'inconsistent as extracted', and its reconstruction is shown."""
+    is 'inconsistent as extracted'; its reconstructions are hypotheses (the search finds
+    one within two edits by design), shown with their alternatives."""
     table = audit() if table is None else table
     damaged = table[~table.printed_consistent]
-    high = int((damaged.confidence == "high").sum())
+    unique = int((damaged.alternatives == 1).sum())
     return Entry(
         PAPER,
         "Tables I–III, the example mechanisms",
         AS_EXTRACTED if len(damaged) else REPRODUCED,
         f"{int(table.printed_consistent.sum())} of {len(table)} rows as extracted agree with their own listed N, f_b, ranks "
-        f"and class; each of the other {len(damaged)} agrees after {int(damaged.edits.min())}–{int(damaged.edits.max())} "
-        f"edits of its matrix or f_b ({high} of them with a single reconstruction that also meets the text)",
+        f"and class; the other {len(damaged)} are damaged (the extraction warns that it garbled these matrices); each is "
+        f"given a reconstruction, a hypothesis: the search looks for the fewest edits, up to "
+        f"{int(damaged.edits.max())}, that fit the row's own properties and the text, and for {unique} of the "
+        f"{len(damaged)} a single matrix fits",
         "tdm_classification",
         "ozawa-audit",
+        EXTRACTION_DAMAGE if len(damaged) else "",
     )
 
 
-def classification_entry(table: pd.DataFrame | None = None) -> Entry:
-    """Table IV's decision rule applied to each row's printed properties (a bias force
-    listed or not, rank J_j, rank J_a, N) against the class its label names; no matrix is
-    used, so the check does not depend on the audit.  Rows where they disagree are
-    counted as extraction damage when the audit finds the row damaged."""
+def printed_classes_entry(table: pd.DataFrame | None = None, classes: pd.DataFrame | None = None) -> Entry:
+    """Ex. 3.1's class statements (each mechanism of Tables I–III is of the class its
+    label names) on the printed matrices: ranks and bias force computed from each
+    matrix (:func:`repro.ozawa.paper.statements.printed_matrix_classes`), none read from the
+    printed columns.  A row whose matrix gives another class is extraction damage when
+    the audit (``table``) finds its matrix damaged; otherwise the paper's own inconsistency."""
     table = audit() if table is None else table
+    classes = printed_matrix_classes() if classes is None else classes
     damaged = set(table[~table.printed_consistent].mechanism)
+    wrong = classes[~classes.agrees]
+    status = REPRODUCED if wrong.empty else (AS_EXTRACTED if set(wrong.mechanism) <= damaged else INCONSISTENT)
+    listed = ", ".join(f"{r.mechanism} → {'/'.join(r.classes)}" for r in wrong.itertuples())
+    return Entry(
+        PAPER,
+        "Ex. 3.1 and Tables I–III, the class of each printed matrix",
+        status,
+        f"classified from its own matrix (ranks and a linear-programme bias force, over the active/passive splits the "
+        f"extraction leaves open), {int(classes.agrees.sum())} of {len(classes)} printed mechanisms are of their label's class"
+        + (f"; not {listed}" if listed else "")
+        + (f", {len(set(wrong.mechanism) & damaged)} of them rows the audit finds damaged" if listed else ""),
+        "tdm_classification",
+        "ozawa-tables",
+        {REPRODUCED: "", AS_EXTRACTED: EXTRACTION_DAMAGE}.get(status, NOT_IDENTIFIED),
+    )
+
+
+def classification_entry() -> Entry:
+    """Table IV and Fig. 5: the definition of the six classes (Defs. 3.3–3.4) and its
+    decision tree, nothing to reproduce; the finding adds whether each printed label
+    follows from Table IV's rule applied to its own printed f_b, rank and N columns (a
+    check of the labelling, not of the matrices: :func:`printed_classes_entry`)."""
     printed = ozawa_printed_tables()
-    wrong = [
-        row.mechanism
+    labelled = sum(
+        classify_ranks(row.bias_force is not None, row.rank_j, row.rank_a, row.joints) == label_class(row.mechanism)
         for row in printed.itertuples(index=False)
-        if classify_ranks(row.bias_force is not None, row.rank_j, row.rank_a, row.joints) != label_class(row.mechanism)
-    ]
-    status = REPRODUCED if not wrong else (AS_EXTRACTED if set(wrong) <= damaged else INCONSISTENT)
+    )
     return Entry(
         PAPER,
         "Table IV and Fig. 5, the six classes",
-        status,
-        f"Table IV's rule on each row's printed f_b, ranks and N gives the class of its label for "
-        f"{len(printed) - len(wrong)} of {len(printed)} rows"
-        + (f"; not for {', '.join(wrong)}" if wrong else "")
-        + "; the classifier's invariance under Theorem 3.1 is property-tested",
+        NOTHING_TO_REPRODUCE,
+        "Table IV defines the classes by the ranks of J_j and J_a (Defs. 3.3–3.4) and Fig. 5 draws that rule as a tree "
+        f"(missing from the extraction, redrawn); the labels of {labelled} of {len(printed)} rows of Tables I–III follow "
+        "from the rule applied to their own printed f_b, rank and N columns; the classifier's invariance under "
+        "Theorem 3.1 is property-tested",
         "tdm_classification",
-        "ozawa-tables",
+        "ozawa-classes",
     )
 
 
@@ -181,10 +246,10 @@ def table5_entry() -> Entry:
     return Entry(
         PAPER,
         "Table V, robotic index fingers",
-        NOT_REPRODUCIBLE,
+        NOTHING_TO_REPRODUCE,
         "a survey of other robots' designs: digitised and shown; nothing in it follows from the paper's equations",
         "tdm_classification",
-        "",
+        "ozawa-table5",
     )
 
 
@@ -195,14 +260,15 @@ STATEMENT_GROUPS = {
 }
 
 
-def statement_entries(checks: pd.DataFrame | None = None) -> list[Entry]:
+def statement_entries(checks: pd.DataFrame | None = None, causes: dict | None = None) -> list[Entry]:
     """The text's computable statements (:func:`repro.ozawa.paper.tables.statement_checks`): one
     row for the statements of each group that hold, one row for each that fails.  A
-    failing statement that compares with a damaged printed row and holds with its
-    reconstruction (:func:`repro.ozawa.paper.tables.statements_with_reconstructions`) is
-    'inconsistent as extracted'; another failing one is the paper's own inconsistency."""
+    failing statement's cause is the one its evidence supports
+    (:func:`repro.ozawa.paper.statements.failed_statement_causes`, ``causes``): extraction
+    damage makes it 'inconsistent as extracted', any other cause the paper's own
+    inconsistency."""
     checks = statement_checks() if checks is None else checks
-    rechecked = statements_with_reconstructions()
+    causes = failed_statement_causes() if causes is None else causes
     entries = []
     for group, places in STATEMENT_GROUPS.items():
         part = checks[checks["where"].isin(places)]
@@ -212,22 +278,25 @@ def statement_entries(checks: pd.DataFrame | None = None) -> list[Entry]:
                 PAPER,
                 f"{group}: the statements that hold",
                 REPRODUCED,
-                f"{len(held)} statements: " + "; ".join(f"{r.where} {r.statement}" for r in held.itertuples()),
-                "tdm_design" if group.startswith("Examples") else "fingers",
-                "",
+                f"{len(held)} statements, each on the printed matrices: "
+                + "; ".join(f"{r.where} {r.statement}" for r in held.itertuples()),
+                "tdm_classification",
+                "ozawa-statements",
             )
         )
         for r in part[~part.holds].itertuples():
-            extraction = rechecked.get(r.statement, False)
+            cause, evidence = causes.get(r.statement, (NOT_IDENTIFIED, "no cause tested"))
             entries.append(
                 Entry(
                     PAPER,
                     f"{r.where}: {r.statement}",
-                    AS_EXTRACTED if extraction else INCONSISTENT,
-                    ("holds with the reconstruction of the damaged printed row" if extraction else "fails")
-                    + (f"; {r.detail}" if r.detail else ""),
-                    "tdm_design" if group.startswith("Examples") else "fingers",
-                    "",
+                    AS_EXTRACTED if cause == EXTRACTION_DAMAGE else INCONSISTENT,
+                    "fails"
+                    + (f"; {r.detail}" if r.detail else "")
+                    + (f"; {evidence}" if cause in (EXTRACTION_DAMAGE, NOT_IDENTIFIED) or not r.detail else ""),
+                    "tdm_classification",
+                    "ozawa-statements",
+                    cause,
                 )
             )
     covered = {w for places in STATEMENT_GROUPS.values() for w in places}
@@ -237,17 +306,76 @@ def statement_entries(checks: pd.DataFrame | None = None) -> list[Entry]:
     return entries
 
 
+def _matrix_words(matrix) -> str:
+    return "[" + "; ".join(" ".join(f"{v:g}".replace("-", "−") for v in row) for row in matrix) + "]"
+
+
+def constraint_entries(table: pd.DataFrame | None = None) -> list[Entry]:
+    """The statements of the text that the reconstruction of Tables I–III uses as
+    constraints, each checked leave-one-out (:func:`repro.ozawa.paper.statements.leave_one_out_table`,
+    ``table``): reconstructed without it, is the statement true?  Those that hold on the
+    printed matrix are reproduced; those that hold on every reconstruction made without
+    them, while the printed row is damaged, are inconsistent as extracted (the
+    statement agrees with the rest of the text, the extracted matrix does not); those
+    whose reconstructions disagree cannot be recomputed (the finding names the
+    alternatives); those that fail on every one are the paper's own inconsistency.
+    Those that hold on the printed matrix of an undamaged row (Ex. 4.1 and 5.2 on (CF-2),
+    (CF-4)) need no reconstruction and are among :func:`statement_entries`, as is Ex. 5.2's
+    J_j1, whose cause is this check."""
+    table = leave_one_out_table() if table is None else table
+    table = table[~table.statement.str.startswith("Ex. 5.2") & (table.outcome != HOLDS_AS_PRINTED)]
+    entries = []
+    held = table[table.outcome == HOLDS_WITHOUT_IT]
+    if not held.empty:
+        unique = bool((held.fitting == 1).all())
+        entries.append(
+            Entry(
+                PAPER,
+                "Examples 3.1, 4.1 and 4.2 on damaged rows, each left out of the reconstruction it is tested on",
+                AS_EXTRACTED,
+                "hold: "
+                + "; ".join(f"({r.mechanism}) {r.statement}" for r in held.itertuples())
+                + "; the printed matrices are damaged, and "
+                + ("each reconstruction made without the statement is unique" if unique else "every reconstruction "
+                   "made without the statement satisfies it"),
+                "tdm_classification",
+                "ozawa-audit",
+                EXTRACTION_DAMAGE,
+            )
+        )
+    for r in table[~table.outcome.isin([HOLDS_AS_PRINTED, HOLDS_WITHOUT_IT])].itertuples():
+        failed = r.outcome == FAILS_WITHOUT_IT
+        entries.append(
+            Entry(
+                PAPER,
+                f"{r.statement.split(':')[0]}: ({r.mechanism}) {r.statement.split(': ', 1)[1]} (left out of its reconstruction)",
+                INCONSISTENT if failed else NOT_RECOMPUTABLE,
+                f"{r.outcome}: {r.satisfying} of the {r.fitting} matrices that fit the damaged row's own properties and the "
+                f"rest of the text satisfy it"
+                + ("" if failed else f" ({'; '.join(_matrix_words(m) for m in r.matrices)}); missing: the undamaged printed "
+                   "matrix"),
+                "tdm_classification",
+                "ozawa-audit",
+                NOT_IDENTIFIED if failed else "",
+            )
+        )
+    return entries
+
+
 def ozawa_entries() -> list[Entry]:
     """Status of Ozawa et al. 2014's items (Tables I–V, Examples, §VI); the audit is
     computed once for the entries that share it."""
     table = audit()
     return [
         audit_entry(table),
-        classification_entry(table),
+        printed_classes_entry(table),
+        classification_entry(),
         table5_entry(),
+        *constraint_entries(),
         *statement_entries(),
         finger_entry(),
         finger_behaviour_entry(),
+        finger_grasp_entry(),
         finger_simulation_entry(),
         atlas_entry(),
     ]
