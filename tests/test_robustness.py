@@ -570,9 +570,11 @@ PUBLIC.update({
     "takuma.report.status.eq2_comparison": (takuma_status.eq2_comparison, [params_or_wrong]),
     "takuma.report.status.construction_residual": (takuma_status.construction_residual, [params_or_wrong]),
     **{f"takuma.report.status.{name}": (getattr(takuma_status, name), [params_or_wrong])
-       for name in ("eq5_entry", "eq2_entry", "table1_entry", "construction_entry", "pulley_positions_entry",
-                    "design_forces_entry", "measured_forces_entry", "xi_entry", "jump_entry", "wire_design_jump_entry",
+       for name in ("eq5_entry", "eq2_entry", "table1_entry", "construction_entry", "table2_pulleys_entry",
+                    "table3_pulleys_entry", "design_forces_entry", "direction_table", "direction_entry",
+                    "relative_errors_entry", "measured_forces_entry", "xi_entry", "jump_entry", "wire_design_jump_entry",
                     "force_traces_entry", "takuma_entries")},
+    "takuma.report.status.simulation_assumptions": (takuma_status.simulation_assumptions, [st.one_of(st.none(), texts)]),
     # ------------------------------------------------ Ozawa's design, atlas, routing, tables and figures
     "ozawa.tdm.design.has_series_rows": (ozawa_design.has_series_rows, [jacobians]),
     "ozawa.tdm.design.is_stm": (ozawa_design.is_stm, [jacobians]),
@@ -690,6 +692,7 @@ CHEAP = {
                                             "takuma.report.status.construction_residual")},
     **{name: wrong_params_only for name in PUBLIC if name.startswith("takuma.report.status.") and name.endswith("entries")},
     **{name: wrong_params_only for name in PUBLIC if name.startswith("takuma.report.status.") and name.endswith("_entry")},
+    "takuma.report.status.direction_table": wrong_params_only,
     "ozawa.paper.tables.audit": lambda m: m not in (1, 2, 3) or type(m) is not int,
     "ozawa.paper.tables.reconstruct": lambda row, m: m not in (2, 3) or type(m) is not int,
     "ozawa.paper.tables.regenerated_tables": lambda use: use not in ("printed", "reconstructed"),

@@ -106,6 +106,11 @@ _WRONG_OBJECTS = _MUJOCO_MONOPOD + "test_an_object_argument_of_the_wrong_type_is
 
 #: Fed bad input by a test of its own (not a registry): full name → "file::test".
 FUZZED_ELSEWHERE = {
+    "repro.status.cause_badge": _STATUS + "test_the_first_screen_counts_statuses_and_causes_and_says_the_bottom_line",
+    "repro.status.bottom_line": _STATUS + "test_the_first_screen_counts_statuses_and_causes_and_says_the_bottom_line",
+    **{f"repro.ozawa.paper.statements.{name}": "tests/ozawa/paper/test_statements.py::test_the_checks_refuse_bad_input"
+       for name in ("printed_matrix_classes", "constraint_statements", "leave_one_out", "leave_one_out_table",
+                    "matching_labels")},
     "repro.cli.main": _CLI_FUZZ,
     # The argparse types of the options (they raise argparse's error, which main turns
     # into its one line): every option gets junk, numbers in every notation and "--".
@@ -124,7 +129,7 @@ FUZZED_ELSEWHERE = {
     "repro.common.memo.disk_cached": _MEMO + "test_a_failing_study_stores_nothing_and_a_wrong_call_gets_its_own_error",
     "repro.common.plotting.save": _ROBUSTNESS + "test_the_reported_library_failures_raise_invalid_input_naming_the_argument",
     "repro.common.plotting.save_gif": _ROBUSTNESS + "test_the_reported_library_failures_raise_invalid_input_naming_the_argument",
-    "repro.common.status.Entry": _STATUS + "test_an_entry_refuses_a_status_that_is_not_one_of_the_six",
+    "repro.common.status.Entry": _STATUS + "test_an_entry_refuses_a_status_or_cause_outside_the_vocabulary",
     "repro.common.sweep.run": _SWEEP + "test_bad_run_options_are_named",
     "repro.common.validate.describe": _ROBUSTNESS + "test_describe_is_safe_whatever_the_repr_raises",
     "repro.ozawa.data.read": _CORRUPTED_FILES,
@@ -211,6 +216,9 @@ NO_BOUNDARY = {
     "repro.ozawa.report.status.finger_behaviour_entry": _NO_ARGUMENTS,
     "repro.ozawa.report.status.finger_simulation_entry": _NO_ARGUMENTS,
     "repro.ozawa.report.status.table5_entry": _NO_ARGUMENTS,
+    "repro.ozawa.report.status.finger_grasp_entry": _NO_ARGUMENTS,
+    "repro.ozawa.paper.statements.failed_statement_causes": _NO_ARGUMENTS,
+    "repro.status.legend_html": _NO_ARGUMENTS,
     "repro.ozawa.report.status.ozawa_entries": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.statement_checks": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstructed_matrices": _NO_ARGUMENTS,
@@ -281,16 +289,20 @@ NO_BOUNDARY = {
     "repro.ozawa.tdm.routing.routing_legend_handles": "legend entries; its one argument is a flag, read for its truth only",
     "repro.ozawa.report.status.audit_entry": "its frame, when given, is repro.ozawa.paper.tables.audit()'s, as "
     "ozawa_entries passes it",
-    "repro.ozawa.report.status.classification_entry": "its frame, when given, is repro.ozawa.paper.tables.audit()'s, as "
-    "ozawa_entries passes it",
-    "repro.ozawa.report.status.statement_entries": "its frame, when given, is repro.ozawa.paper.tables.statement_checks()'s, as "
-    "ozawa_entries passes it",
+    "repro.ozawa.report.status.classification_entry": _NO_ARGUMENTS,
+    "repro.ozawa.report.status.printed_classes_entry": "its frames, when given, are repro.ozawa.paper.tables.audit()'s and "
+    "repro.ozawa.paper.statements.printed_matrix_classes()'s, as ozawa_entries and the tests pass them",
+    "repro.ozawa.report.status.constraint_entries": "its frame, when given, is "
+    "repro.ozawa.paper.statements.leave_one_out_table()'s, as the tests pass it",
+    "repro.ozawa.report.status.statement_entries": "its frame, when given, is repro.ozawa.paper.tables.statement_checks()'s, "
+    "and its causes failed_statement_causes()'s, as the tests pass them",
     "repro.ozawa.paper.tables.problems": "takes a Candidate and a row of ozawa_printed_tables() (checked on load); called by "
     "check_row, reconstruct and regenerated_tables",
     "repro.ozawa.paper.tables.check_row": "takes a row of ozawa_printed_tables() (checked on load); called by audit",
     "repro.ozawa.paper.tables.text_constraints": "takes a label and the frame of ozawa_printed_tables() (checked on load); "
     "called by reconstruct",
     "repro.status.status_counts": "takes status_table()'s frame, built from the library's Entry records",
+    "repro.status.cause_counts": "takes status_table()'s frame, built from the library's Entry records",
     "repro.status.findings_html": "takes status_table()'s frame (the default), built from the library's Entry records",
     "repro.status.status_html": "takes status_table()'s frame (the default), built from the library's Entry records",
     "repro.takuma.leg.chain.default_free": "takes the private _Setup that chain.design builds from its checked arguments; "

@@ -51,7 +51,7 @@ from repro.takuma.leg.statics import (
 #: point in Σk at the jumping posture.
 READINGS = ("straight", "pulleys-at-jump", "all-at-jump")
 
-#: The reading the book settles on (chapter *Experiments* shows why).
+#: The reading the book uses: the one §2.4 states for P0 and P3 (the text fixes it; chapter *Experiments* compares the others).
 TABLE_READING = "straight"
 
 #: Half a unit of the last printed digit: the printed pulley positions are in
