@@ -115,7 +115,7 @@ def test_the_findings_and_the_table_list_every_item_once(table):
     counts = status.status_counts(table)
     assert counts.to_numpy().sum() == len(table)
     for paper in counts.index:
-        assert f"<b>{paper}.</b>" in findings
+        assert f"<b>{escape(paper)}</b>" in findings
 
 
 def test_every_equation_is_named_with_its_paper_and_no_matrix_is_a_python_list(table):

@@ -15,6 +15,7 @@ import pandas as pd
 from repro import bridge
 from repro.common.errors import InvalidInputError
 from repro.common.status import (
+    AS_EXTRACTED,
     BEYOND,
     CAUSE_MEANINGS,
     CAUSES,
@@ -82,11 +83,14 @@ def badge(status: str, text: str | None = None) -> str:
     return _label(STATUSES[status], text or status)
 
 
-def cause_badge(cause: str) -> str:
-    """A cause (one of :data:`repro.common.status.CAUSES`) as an outlined label (HTML)."""
+def cause_badge(cause: str, text: str | None = None) -> str:
+    """A cause (one of :data:`repro.common.status.CAUSES`) as an outlined label (HTML),
+    reading ``cause: …`` unless ``text`` is given."""
     if not isinstance(cause, str) or cause not in CAUSES:
         raise InvalidInputError(f"cause must be one of {list(CAUSES)}, got {describe(cause)}")
-    return _label(CAUSES[cause], f"cause: {cause}", outline=True)
+    if text is not None and not isinstance(text, str):
+        raise InvalidInputError(f"text must be a string or None, got {describe(text)}")
+    return _label(CAUSES[cause], text or f"cause: {cause}", outline=True)
 
 
 def _check_frame(frame) -> pd.DataFrame:
@@ -114,26 +118,33 @@ def _items(rows) -> str:
     return ", ".join(f'<a href="{r.link}">{escape(r.item)}</a>' for r in rows.itertuples())
 
 
+def _causes_text(rows) -> str:
+    counts = rows.cause.value_counts()
+    return ", ".join(f"{int(counts[cause])} {cause}" for cause in CAUSES if cause in counts)
+
+
 def bottom_line(frame: pd.DataFrame, paper: str) -> str:
     """One sentence about ``paper`` generated from its entries: how many of its recomputed
-    claims hold, which are contradicted by the recomputation or inconsistent in the paper
-    (with their causes), and how many cannot be checked (HTML)."""
+    claims hold, how many the recomputation contradicts (naming them) and in how many the
+    paper or its extraction disagrees with itself (with their causes), and how many cannot
+    be recomputed (HTML)."""
     rows = _check_frame(frame)[frame.paper == paper]
     if rows.empty:
         raise InvalidInputError(f"paper must be one of {sorted(set(frame.paper))}, got {describe(paper)}")
     judged = rows[~rows.status.isin([BEYOND, NOTHING_TO_REPRODUCE, REGENERATED])]
     if judged.empty:
-        return f"<b>{escape(paper)}</b>: {len(rows)} results beyond the papers, each with the check that validates it."
+        count = f"{len(rows)} result" + ("s" if len(rows) > 1 else "")
+        return f"<b>{escape(paper)}</b>: {count} beyond the papers, each with the check that validates it."
     held = judged[judged.status == REPRODUCED]
     parts = [f"<b>{escape(paper)}</b>: {len(held)} of the {len(judged)} claims recomputed hold"]
-    for status, words in ((CONTRADICTED, "the recomputation contradicts"), (INCONSISTENT, "the paper contradicts itself in")):
+    hit = judged[judged.status == CONTRADICTED]
+    if not hit.empty:
+        named = " and ".join(f'<a href="{r.link}">{escape(r.item)}</a>' for r in hit.itertuples())
+        parts.append(f"the recomputation contradicts {len(hit)} ({_causes_text(hit)}): {named}")
+    for status, words in ((INCONSISTENT, "the paper disagrees with itself in"), (AS_EXTRACTED, "the text as extracted disagrees with itself in")):
         hit = judged[judged.status == status]
         if not hit.empty:
-            causes = ", ".join(f"{n} {cause}" for cause, n in hit.cause.value_counts(sort=False).items())
-            parts.append(f"{words} {len(hit)} ({causes}): {_items(hit)}")
-    damaged = judged[~judged.status.isin([REPRODUCED, CONTRADICTED, INCONSISTENT, NOT_RECOMPUTABLE])]
-    if not damaged.empty:
-        parts.append(f"{len(damaged)} disagree only as the text was extracted")
+            parts.append(f"{words} {len(hit)} ({_causes_text(hit)})")
     missing = judged[judged.status == NOT_RECOMPUTABLE]
     if not missing.empty:
         parts.append(f"{len(missing)} cannot be recomputed from what the paper states")
@@ -149,7 +160,7 @@ def findings_html(frame: pd.DataFrame | None = None) -> str:
     parts = []
     for paper, rows in frame.groupby("paper", sort=False):
         tally = ", ".join(f"{n} {badge(status)}" for status, n in counts.loc[paper].items() if n)
-        cause_tally = ", ".join(f"{n} {cause_badge(cause)}" for cause, n in causes.loc[paper].items() if n)
+        cause_tally = ", ".join(f"{n} {cause_badge(cause, cause)}" for cause, n in causes.loc[paper].items() if n)
         holds = rows[rows.status == REPRODUCED]
         others = rows[rows.status != REPRODUCED]
         parts.append(

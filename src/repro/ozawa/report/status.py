@@ -279,7 +279,7 @@ def statement_entries(checks: pd.DataFrame | None = None, causes: dict | None = 
                 f"{group}: the statements that hold",
                 REPRODUCED,
                 f"{len(held)} statements, each on the printed matrices: "
-                + "; ".join(f"{r.where} {r.statement}" for r in held.itertuples()),
+                + "; ".join(f"{r.where} {r.statement}" + (f" ({r.detail})" if r.detail else "") for r in held.itertuples()),
                 "tdm_classification",
                 "ozawa-statements",
             )

@@ -225,7 +225,8 @@ def _knee_verdict(search) -> tuple[int, int, str]:
     half = POSITION_ROUNDING * 1e3
     off = search[~search.within_rounding]
     finite = off.smallest_knee_gap_mm[np.isfinite(off.smallest_knee_gap_mm)]
-    parts = [f"{finite.min():.1f}–{finite.max():.1f} mm from the nearest construction"] if len(finite) else []
+    low, high = (f"{finite.min():.1f}", f"{finite.max():.1f}") if len(finite) else ("", "")
+    parts = [f"{low if low == high else f'{low}–{high}'} mm from the nearest construction"] if len(finite) else []
     if len(finite) < len(off):
         parts.append(f"{len(off) - len(finite)} with no construction whose t1 reaches the hip box")
     return len(off), int(np.sum(search.smallest_hip_gap_mm <= half + 1e-9)), ", ".join(parts)
