@@ -222,7 +222,6 @@ NO_BOUNDARY = {
     "repro.ozawa.report.status.ozawa_entries": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.statement_checks": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstructed_matrices": _NO_ARGUMENTS,
-    "repro.ozawa.paper.tables.statements_with_reconstructions": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstruction_rows": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstruction_csv": _NO_ARGUMENTS,
     "repro.status.bridge_entry": _NO_ARGUMENTS,

@@ -115,7 +115,7 @@ def cause_counts(frame: pd.DataFrame) -> pd.DataFrame:
 
 
 def _items(rows) -> str:
-    return ", ".join(f'<a href="{r.link}">{escape(r.item)}</a>' for r in rows.itertuples())
+    return "; ".join(f'<a href="{r.link}">{escape(r.item)}</a>' for r in rows.itertuples())
 
 
 def _causes_text(rows) -> str:
