@@ -141,7 +141,11 @@ def bottom_line(frame: pd.DataFrame, paper: str) -> str:
     if not hit.empty:
         named = " and ".join(f'<a href="{r.link}">{escape(r.item)}</a>' for r in hit.itertuples())
         parts.append(f"the recomputation contradicts {len(hit)} ({_causes_text(hit)}): {named}")
-    for status, words in ((INCONSISTENT, "the paper disagrees with itself in"), (AS_EXTRACTED, "the text as extracted disagrees with itself in")):
+    disagreements = (
+        (INCONSISTENT, "the paper disagrees with itself in"),
+        (AS_EXTRACTED, "the text as extracted disagrees with itself in"),
+    )
+    for status, words in disagreements:
         hit = judged[judged.status == status]
         if not hit.empty:
             parts.append(f"{words} {len(hit)} ({_causes_text(hit)})")
