@@ -118,6 +118,11 @@ FUZZED_ELSEWHERE = {
     # The argparse types of the options (TENSION, FORCE, ... of repro.cli.takuma: closures of
     # repro.cli.shared._quantity, so not walked as that module's own) are fuzzed through main:
     # every option gets junk, numbers in every notation and "--".
+    "repro.status.cause_badge": _STATUS + "test_the_first_screen_counts_statuses_and_causes_and_says_the_bottom_line",
+    "repro.status.bottom_line": _STATUS + "test_the_first_screen_counts_statuses_and_causes_and_says_the_bottom_line",
+    **{f"repro.ozawa.paper.evidence.{name}": "tests/ozawa/paper/test_evidence.py::test_the_checks_refuse_bad_input"
+       for name in ("printed_matrix_classes", "constraint_statements", "leave_one_out", "leave_one_out_table",
+                    "matching_labels")},
     "repro.cli.main": _CLI_FUZZ,
     "repro.common.cachefile.read_entry": _SWEEP + "test_a_damaged_entry_is_reported_once_and_recomputed",
     "repro.common.datafiles.strict_json": _DATA + "test_a_matrix_cell_is_read_exactly_when_it_is_a_matrix_in_range",
@@ -129,7 +134,7 @@ FUZZED_ELSEWHERE = {
     "repro.common.memo.disk_cached": _MEMO + "test_a_failing_study_stores_nothing_and_a_wrong_call_gets_its_own_error",
     "repro.common.plotting.save": _ROBUSTNESS + "test_the_reported_library_failures_raise_invalid_input_naming_the_argument",
     "repro.common.plotting.save_gif": _ROBUSTNESS + "test_the_reported_library_failures_raise_invalid_input_naming_the_argument",
-    "repro.common.status.Entry": _STATUS + "test_an_entry_refuses_a_status_that_is_not_one_of_the_six",
+    "repro.common.status.Entry": _STATUS + "test_an_entry_refuses_a_status_or_cause_outside_the_vocabulary",
     "repro.common.sweep.run": _SWEEP + "test_bad_run_options_are_named",
     "repro.common.validate.describe": _ROBUSTNESS + "test_describe_is_safe_whatever_the_repr_raises",
     "repro.ozawa.data.read": _CORRUPTED_FILES,
@@ -265,10 +270,12 @@ NO_BOUNDARY = {
     "repro.ozawa.report.status.finger_behaviour_entry": _NO_ARGUMENTS,
     "repro.ozawa.report.status.finger_simulation_entry": _NO_ARGUMENTS,
     "repro.ozawa.report.status.table5_entry": _NO_ARGUMENTS,
+    "repro.ozawa.report.status.finger_grasp_entry": _NO_ARGUMENTS,
+    "repro.ozawa.paper.evidence.failed_statement_causes": _NO_ARGUMENTS,
+    "repro.status.legend_html": _NO_ARGUMENTS,
     "repro.ozawa.report.status.ozawa_entries": _NO_ARGUMENTS,
     "repro.ozawa.paper.statements.statement_checks": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstructed_matrices": _NO_ARGUMENTS,
-    "repro.ozawa.paper.statements.statements_with_reconstructions": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstruction_rows": _NO_ARGUMENTS,
     "repro.ozawa.paper.tables.reconstruction_csv": _NO_ARGUMENTS,
     "repro.status.bridge_entry": _NO_ARGUMENTS,
@@ -336,16 +343,20 @@ NO_BOUNDARY = {
     "repro.ozawa.tdm.routing.routing_legend_handles": "legend entries; its one argument is a flag, read for its truth only",
     "repro.ozawa.report.status.audit_entry": "its frame, when given, is repro.ozawa.paper.tables.audit()'s, as "
     "ozawa_entries passes it",
-    "repro.ozawa.report.status.classification_entry": "its frame, when given, is repro.ozawa.paper.tables.audit()'s, as "
-    "ozawa_entries passes it",
-    "repro.ozawa.report.status.statement_entries": "its frame, when given, is "
-    "repro.ozawa.paper.statements.statement_checks()'s, as ozawa_entries passes it",
+    "repro.ozawa.report.status.classification_entry": _NO_ARGUMENTS,
+    "repro.ozawa.report.status.printed_classes_entry": "its frames, when given, are repro.ozawa.paper.tables.audit()'s and "
+    "repro.ozawa.paper.evidence.printed_matrix_classes()'s, as ozawa_entries and the tests pass them",
+    "repro.ozawa.report.status.constraint_entries": "its frame, when given, is "
+    "repro.ozawa.paper.evidence.leave_one_out_table()'s, as the tests pass it",
+    "repro.ozawa.report.status.statement_entries": "its frame, when given, is repro.ozawa.paper.statements.statement_checks()'s, "
+    "and its causes failed_statement_causes()'s, as the tests pass them",
     "repro.ozawa.paper.tables.problems": "takes a Candidate and a row of ozawa_printed_tables() (checked on load); called by "
     "check_row, reconstruct and regenerated_tables",
     "repro.ozawa.paper.tables.check_row": "takes a row of ozawa_printed_tables() (checked on load); called by audit",
     "repro.ozawa.paper.tables.text_constraints": "takes a label and the frame of ozawa_printed_tables() (checked on load); "
     "called by reconstruct",
     "repro.status.status_counts": "takes status_table()'s frame, built from the library's Entry records",
+    "repro.status.cause_counts": "takes status_table()'s frame, built from the library's Entry records",
     "repro.status.findings_html": "takes status_table()'s frame (the default), built from the library's Entry records",
     "repro.status.status_html": "takes status_table()'s frame (the default), built from the library's Entry records",
     "repro.takuma.leg.chain.default_free": "takes the private _Setup that chain.design builds from its checked arguments; "

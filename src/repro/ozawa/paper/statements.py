@@ -1,10 +1,8 @@
 """Ozawa, Kobayashi & Hashirii 2014: the statements of the text that can be computed
 (:func:`statement_checks`: the examples' Jacobians, bias forces, classes and
-separations, the fingers' radii and stiffnesses), each with its outcome, and those
-comparing a design with a printed row of Tables I–III evaluated again with the row's
-reconstruction (:func:`statements_with_reconstructions`), so that a slip of the paper
-can be told from damage in the extraction (the audit itself is
-:mod:`repro.ozawa.paper.tables`).
+separations, the fingers' radii and stiffnesses), each with its outcome (the audit of
+Tables I–III is :mod:`repro.ozawa.paper.tables`; the checks that must not lean on its
+reconstruction, :mod:`repro.ozawa.paper.evidence`).
 """
 
 from __future__ import annotations
@@ -23,7 +21,6 @@ from repro.ozawa.paper.tables import (
     _number_text,
     _printed,
     _vectors_text,
-    reconstructed_matrices,
     rows_as_set,
 )
 from repro.ozawa.tdm.design import is_cstm, is_stm, is_tstm
@@ -124,21 +121,3 @@ def statement_checks() -> pd.DataFrame:
         "(chapter Ozawa's fingers, also in PyBullet)",
     )
     return pd.DataFrame(checks)
-
-
-def statements_with_reconstructions() -> dict[str, bool]:
-    """The statements of :func:`statement_checks` that compare a design with a printed row
-    of Tables I–III, evaluated again with that row's reconstruction where it has one: a
-    statement that fails as printed but holds with the reconstruction points at damage
-    in the extraction rather than at the paper."""
-    frame = ozawa_printed_tables()
-    fixed = reconstructed_matrices()
-
-    def rows(label):
-        return rows_as_set(fixed[label] if label in fixed else _printed(frame, label))
-
-    example = _example_52()
-    return {
-        "Fig. 7(b) combines (CF-1) and (UF-4)": rows_as_set(gripper_designs(radius=1.0)["b"].passive) == rows("CF-1"),
-        "J_j1 corresponds to (CS-2) up to row order (as printed)": rows_as_set(example[0]) == rows("CS-2"),
-    }
