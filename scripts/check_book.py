@@ -23,6 +23,16 @@ first, hidden code inputs stay closed):
   ``<... object at 0x``, ``np.float64(``, ``array(``), a nested Python list,
   a negative zero ("-0.0", "−0.0") or a matplotlib ``<Figure size ...>`` line;
 - ``small_image``: images narrower than 400 px as displayed;
+- ``uncaptioned_image``: images that are not in a figure with a numbered caption;
+- ``filename_alt``: images whose alt text is missing or a file name;
+- ``unnumbered_table``: tables (outermost) with no "Table N" caption, their own or
+  that of the numbered output around them (``book/_ext/book_outputs.py``);
+- ``top_link``: links of the text into another page of the book that land on its
+  top instead of on a section, figure or table (the toctrees aside);
+- ``history_phrase``: phrases speaking of the book's own history ("this revision",
+  "since fixed", ...: :data:`HISTORY_PHRASES`) in the page's text, outputs included;
+- ``comment_line``: lines of the page's markdown source beginning with ``%``,
+  which MyST drops as comments;
 - ``visible_inputs``: code inputs shown without a toggle, reported but not a
   failure (the cells that show the method stay visible).
 
@@ -67,13 +77,50 @@ RAW_TEX_TEST = (
 )
 
 #: Layout categories measured by :data:`LAYOUT_TEST`; all but the last fail the check.
-LAYOUT = ("wide", "truncated", "integer_index", "snake_case_header", "raw_repr", "small_image", "visible_inputs")
+LAYOUT = (
+    "wide",
+    "truncated",
+    "integer_index",
+    "snake_case_header",
+    "raw_repr",
+    "small_image",
+    "uncaptioned_image",
+    "filename_alt",
+    "unnumbered_table",
+    "top_link",
+    "history_phrase",
+    "comment_line",
+    "visible_inputs",
+)
 #: Reported, not failed: a chapter shows the code of its method.
 REPORTED_ONLY = ("visible_inputs",)
 #: Generated pages without content of the book, not measured for layout.
 NOT_READ = ("search.html", "py-modindex.html", "prf-prf.html")
 #: Narrower than this on the page (CSS px at a 1280-px window), a figure is not legible.
 MIN_IMAGE_WIDTH = 400
+
+#: Phrases that speak to the book's authors about its own history instead of to the
+#: reader (case-insensitive regular expressions, matched on a page's text, code
+#: inputs left out).
+HISTORY_PHRASES = (
+    r"\b(this|earlier|previous|former|last|an? earlier|the first) revisions?\b",
+    r"\brevisions? of (this|the) book\b",
+    r"\bsince fixed\b",
+    r"\b(it|this|that|the bug|the fault) (is|was|has been) (now )?(fixed|corrected)\b",
+    r"\bcorrected in\b",
+    r"\buntil (this|now|recently)\b",
+    r"\b(reported|said|gave) (here )?before\b",
+    r"\bwhat this (chapter|book|page) (reported|said|gave)\b",
+    r"\b(earlier|previous|older) versions? of (this|the) (book|chapter|library)\b",
+    r"\bthe book['’]s (earlier|previous|former|old)\b",
+    r"\b(is|are) now (set|given|computed|run)\b",
+)
+#: The text of the page's article as a reader can open it (outputs included, code inputs left out).
+ARTICLE_TEXT = (
+    "() => { const a = document.querySelector('article.bd-article') || document.querySelector('main');"
+    " if (!a) return ''; const c = a.cloneNode(true); c.querySelectorAll('.cell_input, script, style')"
+    ".forEach(e => e.remove()); return c.textContent.replace(/\\s+/g, ' '); }"
+)
 
 #: A JavaScript function of the minimum image width returning, for the page's
 #: article, each layout category's offenders as short descriptions.
@@ -144,6 +191,7 @@ def main(argv: list[str] | None = None) -> int:
             return request_route.continue_()
 
         page.route("**/*", lambda r: route(r, r.request))
+        chapters = [p.name for p in pages(html) if _is_chapter(p)]
         for path in pages(html):
             console.clear()
             page.goto(f"{base}/{path.name}", wait_until="load")
@@ -177,7 +225,9 @@ def main(argv: list[str] | None = None) -> int:
                 summary["screenshots"] += 1
             # Last: it opens the page's toggles.  Generated indexes and redirects (index.html) are not pages to read.
             if path.name not in NOT_READ and page.url.endswith(path.name):
-                layout[path.name] = page.evaluate(LAYOUT_TEST, MIN_IMAGE_WIDTH)
+                layout[path.name] = page.evaluate(LAYOUT_TEST, [MIN_IMAGE_WIDTH, chapters])
+                layout[path.name]["history_phrase"] = history_phrases(page.evaluate(ARTICLE_TEXT))
+                layout[path.name]["comment_line"] = comment_lines(path.stem)
         problems += [f"API page {name}.html is missing" for name in API_PAGES if not (html / f"{name}.html").exists()]
         # Links: every internal target exists, and so does its anchor.
         for source, href, base_url in links:
@@ -212,6 +262,41 @@ def main(argv: list[str] | None = None) -> int:
     summary["problems"] = problems
     print(json.dumps(summary, indent=2))
     return 1 if problems else 0
+
+
+def history_phrases(text: str) -> list[str]:
+    """Each match of :data:`HISTORY_PHRASES` in ``text``, with some words around it."""
+    found = []
+    for pattern in HISTORY_PHRASES:
+        for match in re.finditer(pattern, text, flags=re.IGNORECASE):
+            found.append('"' + text[max(0, match.start() - 40) : match.end() + 20].strip() + '"')
+    return found
+
+
+def markdown_sources(stem: str) -> list[str]:
+    """The markdown of page ``stem``: a notebook's markdown cells, or the page's .md file."""
+    notebook, page = ROOT / "book" / f"{stem}.ipynb", ROOT / "book" / f"{stem}.md"
+    if notebook.exists():
+        cells = json.loads(notebook.read_text())["cells"]
+        return ["".join(c["source"]) for c in cells if c["cell_type"] == "markdown"]
+    return [page.read_text()] if page.exists() else []
+
+
+def comment_lines(stem: str) -> list[str]:
+    """Lines of the page's markdown that MyST drops as comments: a line beginning with
+    ``%`` outside a code fence (a sentence wrapped so that it begins with "% shorter"
+    vanishes from the page)."""
+    found = []
+    for source in markdown_sources(stem):
+        fence = None
+        for line in source.splitlines():
+            stripped = line.lstrip()
+            opener = re.match(r"(`{3,}|~{3,})", stripped)
+            if opener and (fence is None or stripped.startswith(fence)):
+                fence = None if fence else opener.group(1)
+            elif fence is None and line.startswith("%"):
+                found.append(repr(line[:60]))
+    return found
 
 
 def _layout_report(layout: dict[str, dict[str, list[str]]]) -> dict[str, dict[str, int]]:

@@ -1,6 +1,6 @@
-(minImage) => {
+([minImage, chapters]) => {
   const article = document.querySelector('article.bd-article') || document.querySelector('main');
-  const result = {wide: [], truncated: [], integer_index: [], snake_case_header: [], raw_repr: [], small_image: [], visible_inputs: []};
+  const result = {wide: [], truncated: [], integer_index: [], snake_case_header: [], raw_repr: [], small_image: [], uncaptioned_image: [], filename_alt: [], unnumbered_table: [], top_link: [], visible_inputs: []};
   if (!article) return result;
   // Inside a closed <details> (its summary aside) an element is hidden, yet Chromium still lays it out.
   const folded = e => { const d = e.closest('details:not([open])'); return !!d && !e.closest('summary'); };
@@ -70,6 +70,32 @@
     if (inHiddenInput(img) || !shown(img)) continue;
     const w = img.getBoundingClientRect().width;
     if (w < minImage) result.small_image.push((img.getAttribute('src') || '').split('/').pop() + ' ' + Math.round(w) + ' px');
+  }
+  // Citable: every image a numbered figure with a real alt text, every table numbered.
+  const fileName = /(^|\/)[\w.-]+\.(png|jpe?g|gif|svg|webp)$|^[0-9a-f]{16,}/i;
+  for (const img of article.querySelectorAll('img')) {
+    if (inHiddenInput(img)) continue;
+    const src = (img.getAttribute('src') || '').split('/').pop();
+    const fig = img.closest('figure');
+    if (!fig || !fig.querySelector('figcaption .caption-number')) result.uncaptioned_image.push(src);
+    const alt = (img.getAttribute('alt') || '').trim();
+    if (!alt || fileName.test(alt)) result.filename_alt.push(src + ' alt "' + alt.slice(0, 40) + '"');
+  }
+  for (const t of article.querySelectorAll('table')) {
+    if (inHiddenInput(t) || t.parentElement.closest('table')) continue;
+    const own = t.querySelector(':scope > caption .caption-number');
+    const wrap = t.closest('.book-table');
+    const numbered = own || (wrap && wrap.querySelector(':scope > .caption .caption-number'));
+    if (!numbered) result.unnumbered_table.push('table "' + text(t).slice(0, 50) + '"');
+  }
+  // Links into another page of the book land on a section, not on the page's top.
+  const here = location.pathname.split('/').pop();
+  for (const a of article.querySelectorAll('a[href]')) {
+    if (a.closest('.toctree-wrapper') || inHiddenInput(a)) continue;
+    const url = new URL(a.href, location.href);
+    const target = url.pathname.split('/').pop();
+    if (url.origin !== location.origin || !target.endsWith('.html') || url.hash || target === here) continue;
+    if (chapters.includes(target)) result.top_link.push(target + ' "' + text(a).slice(0, 40) + '"');
   }
   return result;
 }
