@@ -36,6 +36,7 @@ sphinx:
   local_extensions:
     dedupe_scripts: _ext
     book_equations: _ext
+    book_outputs: _ext
   extra_extensions:
     - sphinx_proof
     - sphinx-mathjax-offline
@@ -60,6 +61,14 @@ sphinx:
     # The book's own equations are (B1), (B2), ... (book/_ext/book_equations.py),
     # so that they cannot be read as the papers' numbers.
     math_eqref_format: "(B{number})"
+    # The book's figures and tables likewise: Figure B1, Table B1, ... on each page,
+    # so that "Table 2" always means the paper's.  Code cells caption their outputs
+    # through book/_ext/book_outputs.py.
+    numfig_format:
+      figure: "Figure B%s"
+      table: "Table B%s"
+      code-block: "Listing %s"
+      section: "Section %s"
     bibtex_reference_style: author_year
     html_show_copyright: false
     suppress_warnings: ["mystnb.unknown_mime_type"]

@@ -85,7 +85,7 @@
     if (inHiddenInput(t) || t.parentElement.closest('table')) continue;
     const own = t.querySelector(':scope > caption .caption-number');
     const wrap = t.closest('.book-table');
-    const numbered = own || (wrap && wrap.querySelector(':scope > .caption .caption-number'));
+    const numbered = own || (wrap && wrap.querySelector(':scope > .caption > .caption-number'));
     if (!numbered) result.unnumbered_table.push('table "' + text(t).slice(0, 50) + '"');
   }
   // Links into another page of the book land on a section, not on the page's top.
