@@ -80,7 +80,8 @@ def _place(renderer, entry, shown, line):
     kind = "figure" if "figure" in entry else "table" if "table" in entry else None
     options = entry.get(kind) if kind else None
     if not isinstance(options, dict) or not options.get("name") or not options.get("caption"):
-        raise ValueError(f"{renderer.document['source']}: an output entry needs a figure or table with a name and a caption, got {entry!r}")
+        source = renderer.document["source"]
+        raise ValueError(f"{source}: an output entry needs a figure or table with a name and a caption, got {entry!r}")
     if kind == "figure":
         with create_figure_context(renderer, options, line):
             renderer.current_node.extend(shown)
