@@ -27,8 +27,9 @@ first, hidden code inputs stay closed):
 - ``filename_alt``: images whose alt text is missing or a file name;
 - ``unnumbered_table``: tables (outermost) with no "Table N" caption, their own or
   that of the numbered output around them (``book/_ext/book_outputs.py``);
-- ``top_link``: links of the text into another page of the book that land on its
-  top instead of on a section, figure or table (the toctrees aside);
+- ``top_link``: links of the text into another chapter (a notebook) that land on
+  its top instead of on a section, figure or table (the toctrees aside);
+  ``top_link_output``: the same inside code outputs, reported, not a failure;
 - ``history_phrase``: phrases speaking of the book's own history ("this revision",
   "since fixed", ...: :data:`HISTORY_PHRASES`) in the page's text, outputs included;
 - ``comment_line``: lines of the page's markdown source beginning with ``%``,
@@ -88,12 +89,14 @@ LAYOUT = (
     "filename_alt",
     "unnumbered_table",
     "top_link",
+    "top_link_output",
     "history_phrase",
     "comment_line",
     "visible_inputs",
 )
-#: Reported, not failed: a chapter shows the code of its method.
-REPORTED_ONLY = ("visible_inputs",)
+#: Reported, not failed: a chapter shows the code of its method; links inside code
+#: outputs (the intro's status table) are written by the package, not by the text.
+REPORTED_ONLY = ("visible_inputs", "top_link_output")
 #: Generated pages without content of the book, not measured for layout.
 NOT_READ = ("search.html", "py-modindex.html", "prf-prf.html")
 #: Narrower than this on the page (CSS px at a 1280-px window), a figure is not legible.
@@ -191,7 +194,7 @@ def main(argv: list[str] | None = None) -> int:
             return request_route.continue_()
 
         page.route("**/*", lambda r: route(r, r.request))
-        chapters = [p.name for p in pages(html) if _is_chapter(p)]
+        chapters = [p.name for p in pages(html) if (ROOT / "book" / f"{p.stem}.ipynb").exists()]
         for path in pages(html):
             console.clear()
             page.goto(f"{base}/{path.name}", wait_until="load")

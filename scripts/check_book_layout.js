@@ -1,6 +1,6 @@
 ([minImage, chapters]) => {
   const article = document.querySelector('article.bd-article') || document.querySelector('main');
-  const result = {wide: [], truncated: [], integer_index: [], snake_case_header: [], raw_repr: [], small_image: [], uncaptioned_image: [], filename_alt: [], unnumbered_table: [], top_link: [], visible_inputs: []};
+  const result = {wide: [], truncated: [], integer_index: [], snake_case_header: [], raw_repr: [], small_image: [], uncaptioned_image: [], filename_alt: [], unnumbered_table: [], top_link: [], top_link_output: [], visible_inputs: []};
   if (!article) return result;
   // Inside a closed <details> (its summary aside) an element is hidden, yet Chromium still lays it out.
   const folded = e => { const d = e.closest('details:not([open])'); return !!d && !e.closest('summary'); };
@@ -95,7 +95,7 @@
     const url = new URL(a.href, location.href);
     const target = url.pathname.split('/').pop();
     if (url.origin !== location.origin || !target.endsWith('.html') || url.hash || target === here) continue;
-    if (chapters.includes(target)) result.top_link.push(target + ' "' + text(a).slice(0, 40) + '"');
+    if (chapters.includes(target)) (a.closest('.cell_output, .output') ? result.top_link_output : result.top_link).push(target + ' "' + text(a).slice(0, 40) + '"');
   }
   return result;
 }
