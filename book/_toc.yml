@@ -22,6 +22,7 @@ parts:
     chapters:
       - file: own_robot
       - file: notation
+      - file: glossary
       - file: reexecute
       - file: benchmarks
       - file: api
