@@ -20,6 +20,7 @@ parts:
       - file: bridge
   - caption: Using the book
     chapters:
+      - file: install
       - file: own_robot
       - file: notation
       - file: glossary

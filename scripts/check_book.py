@@ -4,7 +4,8 @@ Checks, on every HTML page of ``book/_build/html``: no broken internal link (the
 target file exists and so does its anchor), no missing image, every equation
 typeset by the local MathJax (no raw TeX left), no JavaScript error in the
 console, and no request leaving 127.0.0.1 (the book must read offline).  The
-search page must return a hit for a word of the book.  The API reference
+search page must return a hit for a word of the book.  Every chapter (a notebook)
+must link to its notebook for download (``_sources/<chapter>.ipynb``).  The API reference
 (``book/api*.md``) must be there with an entry for each of its ``automodule``
 directives, and each entry must document at least one object.  Screenshots of the
 landing page and of every chapter go to ``<build>/screenshots/``.
@@ -125,6 +126,9 @@ ARTICLE_TEXT = (
     ".forEach(e => e.remove()); return c.textContent.replace(/\\s+/g, ' '); }"
 )
 
+#: True when the page links to the given file (the download button's .ipynb item).
+DOWNLOAD_TEST = "(file) => Array.from(document.querySelectorAll('a[href]')).some(a => a.getAttribute('href').endsWith(file))"
+
 #: A JavaScript function of the minimum image width returning, for the page's
 #: article, each layout category's offenders as short descriptions.
 LAYOUT_TEST = (Path(__file__).with_name("check_book_layout.js")).read_text()
@@ -174,7 +178,16 @@ def main(argv: list[str] | None = None) -> int:
     problems: list[str] = []
     ids: dict[str, set[str]] = {}
     links: list[tuple[str, str, str]] = []
-    summary = {"pages": 0, "links": 0, "images": 0, "equations": 0, "screenshots": 0, "search_hits": 0, "api_objects": 0}
+    summary = {
+        "pages": 0,
+        "links": 0,
+        "images": 0,
+        "equations": 0,
+        "screenshots": 0,
+        "search_hits": 0,
+        "api_objects": 0,
+        "notebook_downloads": 0,
+    }
     layout: dict[str, dict[str, list[str]]] = {}
     shots.mkdir(parents=True, exist_ok=True)
     with sync_playwright() as playwright, tempfile.TemporaryDirectory() as profile:
@@ -221,6 +234,12 @@ def main(argv: list[str] | None = None) -> int:
             if path.stem in API_PAGES:
                 problems += _check_api_page(page, path)
                 summary["api_objects"] += page.evaluate("() => document.querySelectorAll('dt.sig-object[id]').length")
+            if (ROOT / "book" / f"{path.stem}.ipynb").exists():
+                # Each chapter can be downloaded as its notebook (the link's target is checked with the others).
+                if page.evaluate(DOWNLOAD_TEST, f"_sources/{path.stem}.ipynb"):
+                    summary["notebook_downloads"] += 1
+                else:
+                    problems.append(f"{path.name}: no download link to _sources/{path.stem}.ipynb")
             errors = [c for c in console if not any(allowed in c for allowed in ALLOWED_CONSOLE)]
             problems += [f"{path.name}: console error: {c}" for c in errors]
             if path.name not in ("search.html",) and (path.name == "intro.html" or _is_chapter(path)):
