@@ -33,6 +33,8 @@ first, hidden code inputs stay closed):
   ``top_link_output``: the same inside code outputs, reported, not a failure;
 - ``history_phrase``: phrases speaking of the book's own history ("this revision",
   "since fixed", ...: :data:`HISTORY_PHRASES`) in the page's text, outputs included;
+- ``bold_glue``: glued values ({glue:text}) set in another weight than the text
+  around them (myst-nb's stylesheet makes them bold);
 - ``comment_line``: lines of the page's markdown source beginning with ``%``,
   which MyST drops as comments;
 - ``visible_inputs``: code inputs shown without a toggle, reported but not a
@@ -93,6 +95,7 @@ LAYOUT = (
     "top_link_output",
     "history_phrase",
     "comment_line",
+    "bold_glue",
     "visible_inputs",
 )
 #: Reported, not failed: a chapter shows the code of its method; links inside code

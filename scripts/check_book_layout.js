@@ -1,6 +1,6 @@
 ([minImage, chapters]) => {
   const article = document.querySelector('article.bd-article') || document.querySelector('main');
-  const result = {wide: [], truncated: [], integer_index: [], snake_case_header: [], raw_repr: [], small_image: [], uncaptioned_image: [], filename_alt: [], unnumbered_table: [], top_link: [], top_link_output: [], visible_inputs: []};
+  const result = {wide: [], truncated: [], integer_index: [], snake_case_header: [], raw_repr: [], small_image: [], uncaptioned_image: [], filename_alt: [], unnumbered_table: [], top_link: [], top_link_output: [], bold_glue: [], visible_inputs: []};
   if (!article) return result;
   // Inside a closed <details> (its summary aside) an element is hidden, yet Chromium still lays it out.
   const folded = e => { const d = e.closest('details:not([open])'); return !!d && !e.closest('summary'); };
@@ -87,6 +87,11 @@
     const wrap = t.closest('.book-table');
     const numbered = own || (wrap && wrap.querySelector(':scope > .caption > .caption-number'));
     if (!numbered) result.unnumbered_table.push('table "' + text(t).slice(0, 50) + '"');
+  }
+  // A glued number reads as the text around it: myst-nb's stylesheet sets it in bold.
+  for (const g of article.querySelectorAll('span.pasted-text')) {
+    if (inHiddenInput(g) || !g.parentElement) continue;
+    if (getComputedStyle(g).fontWeight !== getComputedStyle(g.parentElement).fontWeight) result.bold_glue.push('"' + text(g.parentElement).slice(0, 40) + '": ' + text(g));
   }
   // Links into another page of the book land on a section, not on the page's top.
   const here = location.pathname.split('/').pop();
