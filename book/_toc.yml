@@ -20,8 +20,10 @@ parts:
       - file: bridge
   - caption: Using the book
     chapters:
+      - file: install
       - file: own_robot
       - file: notation
+      - file: glossary
       - file: reexecute
       - file: benchmarks
       - file: api
