@@ -370,7 +370,7 @@ def reconstruct(
     own listed properties and with the text (:func:`text_constraints`); ``max_edits`` is at most
     :data:`MAX_EDITS` (each edit makes the search several times longer: audit takes 0.2 s at 1, 1.3 s at 2).
     ``omit`` names a statement of the text left out of the constraints (for a leave-one-out
-    check, :func:`leave_one_out`); ``statements`` replaces the text's (statement, predicate)
+    check, :func:`repro.ozawa.paper.evidence.leave_one_out`); ``statements`` replaces the text's (statement, predicate)
     pairs (default :func:`text_constraints`)."""
     if not all(hasattr(row, name) for name in ("mechanism", "matrix", "bias_force")):
         raise InvalidInputError(f"row must be a row of ozawa_printed_tables(), got {describe(row)}")

@@ -97,7 +97,7 @@ def finger_behaviour_entry() -> Entry:
     """The behaviours §VI states, looked for in PyBullet: design (a) keeps q1 = q2 = q3
     only with equal springs (§VI-A), and the index finger's PIP and DIP move together in
     free motion but conversely when the fingertip meets an object (§VI-B), with every
-    tendon held at :data:`repro.ozawa.fingers.experiments.INDEX_MIN_TENSION` or more (the
+    tendon held at :data:`repro.ozawa.fingers.model.INDEX_MIN_TENSION` or more (the
     actuators pulling against each other).  Each is a qualitative claim; the numbers are
     in :func:`finger_simulation_entry`, the grasp of a cylinder (which the paper does not
     describe) in :func:`finger_grasp_entry`."""

@@ -157,7 +157,7 @@ def eq2_entry(params=None) -> Entry:
     )
 
 
-#: The columns of Takuma Eq. (5) are each proportional to |Fy|, so Table 1's 27 cells fix
+#: The columns of Takuma Eq. (5) are each proportional to the magnitude of Fy, so Table 1's 27 cells fix
 #: three slopes: a hypothesis with this many unbounded free parameters fits any table.
 TABLE1_SLOPES = 3
 
@@ -375,7 +375,7 @@ def direction_entry(params=None) -> Entry:
 
 
 def relative_errors_entry(params=None) -> Entry:
-    """Tables 2–3's printed relative errors against |measured − desired| / |desired| of the
+    """Tables 2–3's printed relative errors against the magnitude of (measured − desired) over that of desired, for the
     printed forces, each to the printed 0.1 % (``params`` enters no step of it)."""
     parameters_or_default(params)
     pairs = []
