@@ -576,7 +576,7 @@ PUBLIC.update({
        for name in ("eq5_entry", "eq2_entry", "table1_entry", "construction_entry", "table2_pulleys_entry",
                     "table3_pulleys_entry", "design_forces_entry", "direction_table", "direction_entry",
                     "relative_errors_entry", "measured_forces_entry", "xi_entry", "jump_entry", "wire_design_jump_entry",
-                    "force_traces_entry", "takuma_entries")},
+                    "force_traces_entry", "limitations_entry", "takuma_entries")},
     "takuma.report.status.simulation_assumptions": (takuma_status.simulation_assumptions, [st.one_of(st.none(), texts)]),
     # ------------------------------------------------ Ozawa's design, atlas, routing, tables and figures
     "ozawa.tdm.design.has_series_rows": (ozawa_design.has_series_rows, [jacobians]),

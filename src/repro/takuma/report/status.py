@@ -53,7 +53,15 @@ from repro.takuma.paper.tables import (
     xi_hypotheses,
 )
 from repro.takuma.sim.bullet import force_trace
-from repro.takuma.studies import VERTICAL_TOLERANCE_DEG, force_plate_table, jump_table
+from repro.takuma.studies import (
+    LIMIT_FRICTION,
+    LIMIT_RADIUS,
+    THIN_PIN_RADIUS,
+    VERTICAL_TOLERANCE_DEG,
+    force_plate_table,
+    jump_table,
+    limitations_fit,
+)
 
 PAPER = "Takuma 2020"
 
@@ -527,6 +535,28 @@ def force_traces_entry(params=None) -> Entry:
 
 
 #: Every entry of Takuma 2020, in the order of the status table.
+def limitations_entry(params=None) -> Entry:
+    """Beyond the paper: Takuma §5's two named limitations, the pulley radius and the
+    wire–pulley friction, tested as the cause of the gap between the wire's statics and
+    the measured forces of Tables 2–3 (:func:`repro.takuma.studies.limitations_fit`, the
+    friction acting as it does while the actuator pulls)."""
+    params = parameters_or_default(params)
+    pull = limitations_fit(params, "wire", "pull")
+    grid = pull["grid"]
+    thin = float(grid[grid.radius_m <= THIN_PIN_RADIUS + 1e-12].rms_n.min())
+    return Entry(
+        PAPER,
+        "§5, pulley radius and wire–pulley friction as the cause of the force error (beyond the paper)",
+        BEYOND,
+        f"over pulleys of radius 0–{LIMIT_RADIUS[1] * 1e3:g} mm with capstan friction μ = {LIMIT_FRICTION[0]:g}–"
+        f"{LIMIT_FRICTION[1]:g}, the wire's statics comes nearest the measured forces at r = {pull['radius_m'] * 1e3:.1f} mm "
+        f"and μ = {pull['friction']:.2f}, {pull['rms_n']:.2f} N RMS (on pins {pull['rms_n_pins']:.2f} N); with pins of "
+        f"at most {THIN_PIN_RADIUS * 1e3:g} mm radius (thin pins, as §2.2 describes them) it stays at {thin:.2f} N",
+        "experiments",
+        "experiments-limitations",
+    )
+
+
 ENTRIES = (
     eq5_entry,
     eq2_entry,
@@ -542,6 +572,7 @@ ENTRIES = (
     jump_entry,
     wire_design_jump_entry,
     force_traces_entry,
+    limitations_entry,
 )
 
 
