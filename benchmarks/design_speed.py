@@ -7,7 +7,7 @@ The requests are the desired forces of the paper's Tables 2 and 3 (read from
 ``data/``), under both statics, on the monopod's robot file
 (:func:`repro.takuma.paper.monopod.monopod_toml`).  For each one:
 
-* ``design``: :func:`repro.takuma.leg.chain.design` with its default free distance
+* ``design``: :func:`repro.takuma.leg.construction.design` with its default free distance
   (the choice of P1 included), without the feasibility checks, which the
   optimiser does not make either; its time is the median of :data:`REPEATS` runs;
 * ``SLSQP``: :func:`scipy.optimize.minimize` over the four pulley coordinates
@@ -32,7 +32,8 @@ import numpy as np
 from scipy.optimize import minimize
 
 from repro.takuma.data import load
-from repro.takuma.leg.chain import design, forward_force
+from repro.takuma.leg.chain import forward_force
+from repro.takuma.leg.construction import design
 from repro.takuma.leg.robotfile import robot_from_dict
 from repro.takuma.paper.monopod import monopod_toml
 

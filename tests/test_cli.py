@@ -217,7 +217,7 @@ def test_the_tiny_tension_leaks_no_warning(capfd):
 
 def test_numbers_in_exponent_notation_are_read_back(capsys):
     # A design whose coordinates print in exponent notation (-9.95e-05) must feed back into force.
-    code, out, _ = run(capsys, "design", "--fx", "-1e-7", "--fy", "-6", "--p1-along-t1", "0.06")
+    code, out, _ = run(capsys, "design", "--fx", "-1e-7", "--fy", "-6", "--p1-along-t1", "0.06", "--statics", "paper")
     assert code == 0
     design = json.loads(out)
     code, out, err = run(capsys, "force", "--knee", "-1e-7", "0.09", "--hip", "-3e-2", "2.3E-1")

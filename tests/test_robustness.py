@@ -39,7 +39,7 @@ from repro.takuma import data as takuma_data
 from repro.takuma import studies as experiments
 from repro.takuma.data import takuma_parameters
 from repro.takuma.leg import body as robot
-from repro.takuma.leg import chain, design, model, statics
+from repro.takuma.leg import chain, construction, design, drawing, model, statics
 from repro.takuma.leg.body import BodyParameters
 from repro.takuma.leg.robotfile import load_robot
 from repro.takuma.paper import monopod, tables
@@ -400,7 +400,7 @@ def before_drawing(function):
 
     def call(*args):
         with contextlib.ExitStack() as stack:
-            for module in (takuma_figures, ozawa_figures, routing, chain):
+            for module in (takuma_figures, ozawa_figures, routing, drawing):
                 stack.enter_context(mock.patch.object(module, "subplots", _drawing))
             try:
                 return function(*args)
@@ -516,9 +516,9 @@ PUBLIC.update({
     "chain.required_arms": (lambda f, s, t, th: chain.required_arms(CHAIN, f, s, t, th),
                             [near((0.0, -6.8), 400), statics_names, st.one_of(st.none(), near(10.0, 60)),
                              st.one_of(st.none(), near(CHAIN.posture))]),
-    "chain.design": (lambda f, s, t: chain.design(CHAIN, f, statics=s, tension=t, free=[0.05]),
+    "construction.design": (lambda f, s, t: construction.design(CHAIN, f, statics=s, tension=t, free=[0.05]),
                      [near((0.0, -6.8), 400), statics_names, st.one_of(st.none(), near(10.0, 60))]),
-    "chain.plot_designs": (before_drawing(chain.plot_designs), [st.one_of(st.just({"a": None}), bad_scalar), integer(-1, 4)]),
+    "drawing.plot_designs": (before_drawing(drawing.plot_designs), [st.one_of(st.just({"a": None}), bad_scalar), integer(-1, 4)]),
     "robot.heel_length": (robot.heel_length, [st.one_of(st.just(PARAMS), wrong_params)]),
     "robot.trunk_com_distance": (robot.trunk_com_distance, [st.one_of(st.just(PARAMS), wrong_params),
                                                             st.one_of(st.just(BodyParameters()), bad_scalar)]),

@@ -35,9 +35,11 @@ REGISTRY_MODULES = {
     "atlas": "repro.ozawa.tdm.atlas",
     "bridge": "repro.bridge",
     "chain": "repro.takuma.leg.chain",
+    "construction": "repro.takuma.leg.construction",
     "datafiles": "repro.common.datafiles",
     "design": "repro.takuma.leg.design",
     "display": "repro.common.display",
+    "drawing": "repro.takuma.leg.drawing",
     "experiments": "repro.takuma.studies",
     "finger_experiments": "repro.ozawa.fingers.experiments",
     "finger_scene": "repro.ozawa.fingers.scene",
@@ -192,6 +194,7 @@ NO_BOUNDARY = {
     "repro.common.errors.PulleyOffLinkError": _EXCEPTION,
     "repro.common.errors.DataFileError": _EXCEPTION,
     "repro.takuma.leg.chain.WireThroughLinkError": _EXCEPTION,
+    "repro.takuma.leg.chain.ShortSegmentError": _EXCEPTION,
     "repro.takuma.leg.chain.SlackWireError": _EXCEPTION,
     "repro.takuma.leg.chain.NoRoutingError": _EXCEPTION,
     # ---------------------------------------------------------------- no arguments
@@ -293,11 +296,21 @@ NO_BOUNDARY = {
     "repro.status.status_counts": "takes status_table()'s frame, built from the library's Entry records",
     "repro.status.findings_html": "takes status_table()'s frame (the default), built from the library's Entry records",
     "repro.status.status_html": "takes status_table()'s frame (the default), built from the library's Entry records",
-    "repro.takuma.leg.chain.default_free": "takes the private _Setup that chain.design builds from its checked arguments; "
+    "repro.takuma.leg.construction.check_feasible": "takes a ChainDesign of construction.design (refused otherwise) and a "
+    "length checked by as_bounded",
+    "repro.takuma.leg.construction.search": "takes the Setup that construction.design builds from its checked arguments; "
     "called only by design",
-    "repro.takuma.leg.chain.check_feasible": "takes a ChainDesign; called by chain.design on the design it just made",
-    "repro.takuma.leg.chain.draw_design": "plotting function whose inputs are an axis and a ChainDesign of chain.design, "
-    "besides a labels flag (read for its truth) and a title that matplotlib writes as text",
+    "repro.takuma.leg.construction.grid_points": "takes the count of free distances of a checked Chain; called only by search",
+    "repro.takuma.leg.construction.combos": "takes a checked Chain; called only by search",
+    "repro.takuma.leg.construction.request_in_link_frame": "its force and frame are checked (as_array, FRAMES) and "
+    "fuzzed through construction.design's frame argument",
+    "repro.takuma.leg.construction.Setup": _RECORD + ": what construction.design builds from its checked arguments",
+    "repro.takuma.leg.construction.SearchResult": _RECORD + ": what construction.search returns",
+    "repro.takuma.leg.chain.check_chain": "the check itself: refuses what is not a Chain, whatever it is given",
+    "repro.takuma.leg.chain.check_regular": "takes the float of Chain.wrench_regularity; called by toe_wrench and design",
+    "repro.takuma.leg.chain.segment_distance": "unchecked helper on the arrays of a checked routing (ChainDesign.gaps)",
+    "repro.takuma.leg.drawing.draw_design": "plotting function whose inputs are an axis and a ChainDesign of "
+    "construction.design, besides a labels flag (read for its truth) and a title that matplotlib writes as text",
     "repro.takuma.leg.design.default_p1_distance": "takes the private _Setup that construct builds from its checked "
     "arguments; called only by construct",
     "repro.takuma.report.figures.draw_design": "plotting function whose inputs are an axis, a Design of construct and the "

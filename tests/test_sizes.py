@@ -19,7 +19,6 @@ MAX_FUNCTION_LINES = 60
 #: Modules over the limit: path → (lines now, what would split it).
 LONG_MODULES = {
     "ozawa/paper/tables.py": (643, "the printed tables' audit apart from the text's statements"),
-    "takuma/leg/chain.py": (914, "the chain record and kinematics apart from the N-joint construction and its drawings"),
     "takuma/report/figures.py": (709, "figures of the design, of the experiments and of the jumps"),
     "takuma/sim/rig.py": (798, "the rig apart from the knee-reach and set-up studies"),
     "takuma/paper/tables.py": (

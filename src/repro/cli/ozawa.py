@@ -175,24 +175,25 @@ def add_commands(commands) -> None:
     base_radius = _quantity(0.0, MAX_BASE_RADIUS, "m", low_open=True)
     radius_help = f"pulley radius [m] of a unit entry, in (0, {MAX_BASE_RADIUS:g}] (default {DEFAULT_BASE_RADIUS:g} m)"
     route_parser.add_argument("--base-radius", type=base_radius, default=DEFAULT_BASE_RADIUS, metavar="R", help=radius_help)
-    route_parser.add_argument("--json", action="store_true")
+    route_parser.add_argument("--json", action="store_true", help="print the routing as JSON (default: a text table)")
     route_parser.set_defaults(run=_route)
 
     classify = commands.add_parser("classify", help="classify a tendon-driven mechanism (Ozawa 2014)")
     limits = f"at most {MAX_DECOMPOSITION_TENDONS} tendons in all and {MAX_JOINTS} joints, entries finite within ±{MAX_ENTRY:g}"
     classify.add_argument("--active", default=None, help=f'active tendon Jacobian as JSON rows, e.g. "[[1,1],[1,-1]]"; {limits}')
     classify.add_argument("--passive", default=None, help="passive tendon Jacobian as JSON rows, on the same joints")
-    classify.add_argument("--json", action="store_true")
+    classify.add_argument("--json", action="store_true", help="print the classification as JSON (default: text)")
     classify.set_defaults(run=_classify)
 
     finger = commands.add_parser("finger", help="a finger design of Ozawa 2014 §VI")
-    finger.add_argument("--design", choices=("a", "b", "c", "index"), required=True)
-    finger.add_argument("--json", action="store_true")
+    finger.add_argument("--design", choices=("a", "b", "c", "index"), required=True,
+                        help="the designed finger: a, b or c of Ozawa 2014 Fig. 9, or index (the index finger)")  # fmt: skip
+    finger.add_argument("--json", action="store_true", help="print the finger's statics as JSON (default: text)")
     finger.add_argument("--simulate", action="store_true", help="also bend the finger in PyBullet (30, 60, 90 deg)")
     finger.set_defaults(run=_finger)
 
     atlas_parser = commands.add_parser("atlas", help="count every {-1,0,1} mechanism by class")
     atlas_parser.add_argument("--max-joints", type=_count(1, MAX_ATLAS_JOINTS), default=MAX_ATLAS_JOINTS, metavar="N",
                               help=f"largest joint count, 1 to {MAX_ATLAS_JOINTS} (default {MAX_ATLAS_JOINTS})")  # fmt: skip
-    atlas_parser.add_argument("--json", action="store_true")
+    atlas_parser.add_argument("--json", action="store_true", help="print the counts as JSON (default: a text table)")
     atlas_parser.set_defaults(run=_atlas)

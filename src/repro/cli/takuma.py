@@ -15,10 +15,11 @@ from repro.common.errors import ReproError
 from repro.common.geometry import distance_to_segment
 from repro.common.validate import MAX_JOINT_ANGLE, as_path
 from repro.takuma.data import takuma_parameters
-from repro.takuma.leg.chain import design as chain_design
 from repro.takuma.leg.chain import force_from_polar
 from repro.takuma.leg.chain import forward_force as chain_forward_force
-from repro.takuma.leg.design import check_on_links, construct
+from repro.takuma.leg.construction import FRAMES, MIN_BUILDABLE_SEGMENT, MIN_SEGMENT
+from repro.takuma.leg.construction import design as chain_design
+from repro.takuma.leg.design import check_on_links
 from repro.takuma.leg.model import MAX_LENGTH, MAX_TENSION, MAX_TOE_FORCE, check_tension, joint_positions
 from repro.takuma.leg.model import MIN_TENSION as MIN_WIRE_TENSION
 from repro.takuma.leg.statics import STATICS, forward_force
@@ -30,8 +31,10 @@ from repro.takuma.paper.tables import routing_points, table1, table_coordinates
 #: book's) and MuJoCo (:mod:`repro.takuma.sim.mujoco`).
 ENGINES = ("pybullet", "mujoco")
 TENSION = _quantity(MIN_WIRE_TENSION, MAX_TENSION, "N")
-TENSION_HELP = (f"wire tension [N], in (0, {MAX_TENSION:g}] and at least {MIN_WIRE_TENSION:g}, the force plate's tare "
-                "(default: the paper's 10 N)")
+TENSION_HELP = (
+    f"wire tension [N], in (0, {MAX_TENSION:g}] and at least {MIN_WIRE_TENSION:g}, the force plate's tare "
+    "(default: the paper's 10 N)"
+)
 FORCE = _quantity(-MAX_TOE_FORCE, MAX_TOE_FORCE, "N")
 FORCE_RANGE = f"within ±{MAX_TOE_FORCE:g}"
 POSITION = _quantity(-MAX_LENGTH, MAX_LENGTH, "m")
@@ -40,6 +43,10 @@ DISTANCE = _quantity(0.0, MAX_LENGTH, "m", low_open=True)
 ANGLE = _quantity(-MAX_JOINT_ANGLE, MAX_JOINT_ANGLE, "rad")
 ANGLE_RANGE = f"within ±{MAX_JOINT_ANGLE:.4g}"
 ROBOT_HELP = "a robot description file (TOML, see the README); default: the paper's monopod"
+STATICS_HELP = (
+    "wire (default): the first-principles statics of the wire, -T dL/dtheta; paper: Takuma Eq. (2) "
+    "with its printed sign reversed, which the book shows wrong (chapter The monopod model)"
+)
 PULLEYS_HELP = (
     "with --robot: P1…P(N-1) as a JSON list of [x, y] pairs [m] in Σk at the file's reference posture, "
     "or the JSON printed by design --robot (its tension and statics then serve as defaults)"
@@ -140,16 +147,12 @@ def _design(args) -> None:
         return
     if args.free is not None:
         raise ReproError("--free needs --robot FILE (the paper's monopod takes --p1-along-t1)")
+    # The paper's monopod is its robot file: one construction, one search (design --robot on
+    # the file monopod-file writes prints the same routing, to the last digit).
     params = takuma_parameters()
-    design = construct(
-        params,
-        force,
-        tension=args.tension,
-        statics=args.statics,
-        p1_along_t1=args.p1_along_t1,
-    )
+    free = None if args.p1_along_t1 is None else [args.p1_along_t1]
+    design = _chain_design(_monopod_chain(), force, args, free)
     knee, hip = table_coordinates(params, design.points)
-    p1_distance = float((design.points[1] - design.points[0]) @ design.t1.direction)
     _print_json(
         {
             "statics": design.statics,
@@ -160,8 +163,32 @@ def _design(args) -> None:
             "hip": hip.tolist(),
             "radii_mm": (design.radii * 1e3).tolist(),
             "moment_arms_mm": (design.arms * 1e3).tolist(),
-            "p1_along_t1": p1_distance,
+            "p1_along_t1": float(design.free[0]),
+            "gaps_mm": (design.gaps() * 1e3).tolist(),
         }
+    )
+
+
+def _monopod_chain():
+    import tomllib
+
+    from repro.takuma.leg.robotfile import robot_from_dict
+    from repro.takuma.paper.monopod import monopod_toml
+
+    return robot_from_dict(tomllib.loads(monopod_toml()), "the paper's monopod").chain
+
+
+def _chain_design(chain, force, args, free):
+    polar = args.magnitude is not None
+    return chain_design(
+        chain,
+        None if polar else force,
+        polar=(args.magnitude, args.xi) if polar else None,
+        statics=args.statics,
+        tension=args.tension,
+        free=free,
+        frame=args.frame,
+        min_segment=args.min_segment,
     )
 
 
@@ -169,7 +196,7 @@ def _design_robot(args, force) -> None:
     if args.p1_along_t1 is not None:
         raise ReproError("with --robot the free distances are given as --free S1 … (N − 2 of them)")
     robot = _load_robot(args.robot)
-    design = chain_design(robot.chain, force, statics=args.statics, tension=args.tension, free=args.free)
+    design = _chain_design(robot.chain, force, args, args.free)
     _print_json(
         {
             "robot": robot.name,
@@ -182,6 +209,7 @@ def _design_robot(args, force) -> None:
             "moment_arms_mm": (design.arms * 1e3).tolist(),
             "free": design.free.tolist(),
             "gaps_mm": (design.gaps() * 1e3).tolist(),
+            "orientations": list(design.orientations),
         }
     )
 
@@ -199,7 +227,7 @@ def _force(args) -> None:
             raise ReproError("force needs --knee and --hip (or --robot FILE with --pulleys)")
         params = takuma_parameters()
         tension = params.tension_or_own(args.tension)
-        statics = args.statics or "paper"
+        statics = args.statics or "wire"
         points = routing_points(params, args.knee, args.hip)
         wrench = forward_force(points, params.jump_posture, params.lengths, tension, statics)
         cop, extra = wrench.cop, {}
@@ -251,9 +279,7 @@ def _robot_routing(args, command: str):
     if (
         not isinstance(value, list)
         or len(value) != n - 1
-        or not all(
-            isinstance(p, list) and len(p) == 2 and all(type(v) in (int, float) for v in p) for p in value
-        )
+        or not all(isinstance(p, list) and len(p) == 2 and all(type(v) in (int, float) for v in p) for p in value)
     ):
         raise ReproError(f"--pulleys must hold {n - 1} [x, y] pairs of finite numbers (m) for {robot.path}, got {shown!r}")
     value = [[float(v) for v in p] for p in value]
@@ -264,7 +290,7 @@ def _robot_routing(args, command: str):
     if isinstance(tension, bool) or not isinstance(tension, (int, float)):
         raise ReproError(f"--pulleys: the design's 'tension' must be a number, got {tension!r}")
     tension = check_tension(tension)
-    statics = getattr(args, "statics", None) or defaults.get("statics", "paper")
+    statics = getattr(args, "statics", None) or defaults.get("statics", "wire")
     if statics not in STATICS:
         raise ReproError(f"--pulleys: the design's 'statics' must be one of {STATICS}, got {statics!r}")
     return robot, value, tension, statics
@@ -297,14 +323,20 @@ def add_commands(commands) -> None:
     force.add_argument("--robot", default=None, metavar="FILE", help=ROBOT_HELP)
     force.add_argument("--pulleys", default=None, metavar="JSON", help=PULLEYS_HELP)
     force.add_argument("--tension", type=TENSION, default=None, help=TENSION_HELP)
-    force.add_argument("--statics", choices=STATICS, default=None, help="paper (default) or wire")
+    force.add_argument("--statics", choices=STATICS, default=None,
+                       help=STATICS_HELP + " (default: the design's, when --pulleys is design's output; else wire)")  # fmt: skip
     force.set_defaults(run=_force)
 
 
 def _add_design_command(commands) -> None:
     design = commands.add_parser("design", help="pulley positions for a desired toe force (JSON)")
-    design.add_argument("--fx", type=FORCE, default=None, help=f"toe force along Xk [N], {FORCE_RANGE}")
-    design.add_argument("--fy", type=FORCE, default=None, help=f"toe force along Yk [N], negative pushes down, {FORCE_RANGE}")
+    design.add_argument("--fx", type=FORCE, default=None, help=f"toe force along X of --frame [N], {FORCE_RANGE}")
+    design.add_argument("--fy", type=FORCE, default=None,
+                        help=f"toe force along Y of --frame [N], {FORCE_RANGE}; negative pushes along -Y (down in the "
+                        "world frame; in the link frame only when the last link lies flat)")  # fmt: skip
+    design.add_argument("--frame", choices=FRAMES, default="link",
+                        help="the frame of --fx/--fy: link (default), the last link's frame Sigma_k (Xk along it); "
+                        "world, the base's frame Sigma_0 (Y0 up); --magnitude/--xi are always in the link frame")  # fmt: skip
     design.add_argument(
         "--magnitude",
         type=FORCE,
@@ -320,11 +352,14 @@ def _add_design_command(commands) -> None:
         nargs="+",
         default=None,
         metavar="S",
-        help=f"with --robot: the N - 2 free distances [m], each in (0, {MAX_LENGTH:g}] (default: the rule "
-        "of repro.takuma.leg.chain.default_free)",
+        help=f"with --robot: the N - 2 free distances [m], each in (0, {MAX_LENGTH:g}]; every tangent orientation is "
+        "still searched (default: the search over them too, for the pulleys nearest their links)",
     )
+    design.add_argument("--min-segment", type=_quantity(MIN_SEGMENT, MAX_LENGTH, "m"), default=MIN_BUILDABLE_SEGMENT,
+                        metavar="M", help=f"shortest wire segment admitted [m], in [{MIN_SEGMENT:g}, {MAX_LENGTH:g}] "
+                        f"(default {MIN_BUILDABLE_SEGMENT:g}: two pin pulleys closer than that touch)")  # fmt: skip
     design.add_argument("--tension", type=TENSION, default=None, help=TENSION_HELP)
-    design.add_argument("--statics", choices=STATICS, default="paper")
+    design.add_argument("--statics", choices=STATICS, default="wire", help=STATICS_HELP)
     p1_help = f"distance of P1 from P0 along t1 [m], in (0, {MAX_LENGTH:g}] (default: the pulleys nearest their links)"
     design.add_argument("--p1-along-t1", type=DISTANCE, default=None, help=p1_help)
     design.set_defaults(run=_design)

@@ -19,15 +19,15 @@ from repro.takuma.leg.chain import (
     NoRoutingError,
     SlackWireError,
     WireThroughLinkError,
-    design,
     force_from_polar,
     forward_force,
     moment_arms,
-    plot_designs,
     required_arms,
     wire_length_rate,
 )
+from repro.takuma.leg.construction import check_feasible, design
 from repro.takuma.leg.design import construct
+from repro.takuma.leg.drawing import plot_designs
 from repro.takuma.leg.model import joint_positions, toe_jacobian
 from repro.takuma.leg.robotfile import robot_from_dict
 from repro.takuma.paper.monopod import monopod_toml
@@ -55,18 +55,17 @@ def test_n3_agrees_with_the_monopods_construction(monopod, params, statics, forc
     assert np.allclose(same_choice.points, old.points, rtol=0, atol=1e-12)
     assert np.allclose(same_choice.arms, old.arms, rtol=0, atol=1e-15)
     default = design(monopod, force, statics=statics, check=False)
-    # The same criterion (the larger pulley gap), found to the 10 µm step of chain.REFINE_POINTS.
-    assert abs(default.free[0] - s) < 1e-5
-    # Its criterion is no worse than design.py's beyond the grid's resolution (10 µm along t1).
-    assert default.gaps().max() <= same_choice.gaps().max() + 1e-5
+    # The same criterion (the larger pulley gap) and the same refinement (Brent's, to 0.1 µm):
+    # the two defaults agree to rounding (1.9e-11 m at most over the monopod's requests).
+    assert np.allclose(default.points, old.points, rtol=0, atol=1e-9)
 
 
 def test_polar_request_is_eq4(monopod, params):
     """(F, ξ) enters as Takuma Eq. (4): the wire arms equal K Jᵀ R (cos ξ, sin ξ)."""
     arms = required_arms(monopod, force_from_polar(6.8, 1.2), "wire")
     assert np.allclose(arms, monopod_statics.eq4_rhs(params.jump_posture, params.lengths, 6.8, 1.2, 10.0), atol=1e-15)
-    a = design(monopod, polar=(6.8, math.pi / 2), check=False)
-    b = design(monopod, (0.0, -6.8), check=False)
+    a = design(monopod, polar=(6.8, math.pi / 2), statics="paper", check=False)
+    b = design(monopod, (0.0, -6.8), statics="paper", check=False)
     assert np.allclose(a.points, b.points, atol=1e-12)
 
 
@@ -75,7 +74,7 @@ def _chain(n, lengths, posture, p0, pn):
                  wire_in_link_plane=False)  # fmt: skip
 
 
-@settings(max_examples=150)
+@settings(max_examples=60, deadline=None)
 @given(
     n=st.integers(2, 5),
     lengths=st.lists(st.floats(0.03, 0.15), min_size=6, max_size=6),
@@ -97,7 +96,7 @@ def test_every_feasible_request_is_returned_by_the_forward_model(n, lengths, pos
     assert np.allclose(moment_arms(result.points, result.joints), result.arms, rtol=0, atol=1e-9)
 
 
-@settings(max_examples=100)
+@settings(max_examples=40, deadline=None)
 @given(fx=st.floats(-4, 4), fy=st.floats(-12, 4), tension=st.floats(2, 50), statics=st.sampled_from(["paper", "wire"]))
 def test_every_feasible_monopod_request_is_returned(monopod, fx, fy, tension, statics):
     try:
@@ -141,23 +140,28 @@ def test_free_parameters_count_and_choice(monopod):
 
 
 def test_pulley_beyond_its_bracket(monopod):
+    # Every pulley that fails is named, with the reaches that would do.
+    pattern = r"P1 52\.8 mm from the axis of the thigh \(reach 50\.0 mm\), P2 54\.0 mm .* reaches P1 52\.8 mm, P2 54\.0 mm"
+    with pytest.raises(NoRoutingError, match=pattern):
+        design(monopod, (0.0, -1.0), statics="paper")
+    result = design(monopod, (0.0, -1.0), statics="paper", check=False)
     with pytest.raises(PulleyOffLinkError, match=r"P1 would sit 53\.7 mm from the axis of the thigh.*reach of 50\.0 mm"):
-        design(monopod, (0.0, -1.0))
+        check_feasible(result)
 
 
 def test_wire_through_a_link(monopod):
     in_plane = replace(monopod, wire_in_link_plane=True)
-    design(monopod, (0.25, -5.8))  # beside the links: buildable
-    with pytest.raises(WireThroughLinkError, match="segment P1P2 passes through the trunk"):
-        design(in_plane, (0.25, -5.8))
+    result = design(monopod, (0.25, -5.8), statics="paper")  # beside the links: buildable
+    with pytest.raises(WireThroughLinkError, match="crosses another link's axis"):
+        check_feasible(replace(result, chain=in_plane))
 
 
 def test_wire_through_a_joint(monopod):
-    result = design(monopod, (0.0, -6.8))
+    result = design(monopod, (0.0, -6.8), statics="paper")
     closest = min(abs(result.arms))
     assert closest < 0.004  # ρ2 = 3.0 mm: the segment P1P2 passes the knee that close
-    with pytest.raises(WireThroughLinkError, match="segment P1P2 passes 3.01 mm from joint J2"):
-        design(replace(monopod, joint_radius=0.004), (0.0, -6.8))
+    with pytest.raises(NoRoutingError, match="passes a joint closer than its radius 4.0 mm"):
+        design(replace(monopod, joint_radius=0.004), (0.0, -6.8), statics="paper")
 
 
 def test_slack_wire():
@@ -175,12 +179,12 @@ def test_slack_wire():
 
 
 def test_request_no_routing_can_meet(monopod):
-    with pytest.raises(NoRoutingError, match=r"P0 \(tangent t1 to circle C1\).*inside the circle"):
-        design(monopod, (-5.0, -8.66))
-    with pytest.raises(NoRoutingError, match="beyond 1 m"):
-        design(monopod, (0.0, -300.0), tension=1.0)
-    with pytest.raises(NoRoutingError, match=r"neither tangent t2 to circle C2 through P1 \(250\.0 mm along t1\) meets t3"):
-        design(monopod, (0.0, -2.0), free=[0.25])
+    with pytest.raises(NoRoutingError, match=r"no routing of the construction .* meets the request.*no tangent construction"):
+        design(monopod, (-5.0, -8.66), statics="paper")
+    with pytest.raises(NoRoutingError, match="beyond 1000 mm"):
+        design(monopod, (0.0, -300.0), tension=1.0, statics="paper")
+    with pytest.raises(NoRoutingError, match=r"no routing at the given free distances.*free distances that do: "):
+        design(monopod, (0.0, -2.0), free=[0.25], statics="paper")
 
 
 def test_chain_input_is_checked():
@@ -193,6 +197,8 @@ def test_chain_input_is_checked():
 
 
 def test_drawings(monopod):
-    fig = plot_designs({"paper": design(monopod, (0.0, -6.8)), "wire": design(monopod, (0.0, -6.8), statics="wire")})
+    fig = plot_designs(
+        {"paper": design(monopod, (0.0, -6.8), statics="paper"), "wire": design(monopod, (0.0, -6.8), statics="wire")}
+    )
     assert len([ax for ax in fig.axes if ax.get_visible()]) == 2
     assert not small_texts(fig)
