@@ -165,6 +165,7 @@ def _design(args) -> None:
             "moment_arms_mm": (design.arms * 1e3).tolist(),
             "p1_along_t1": float(design.free[0]),
             "gaps_mm": (design.gaps() * 1e3).tolist(),
+            "force_world": (design.chain.foot_rotation() @ design.force).tolist(),
         }
     )
 
@@ -210,6 +211,7 @@ def _design_robot(args, force) -> None:
             "free": design.free.tolist(),
             "gaps_mm": (design.gaps() * 1e3).tolist(),
             "orientations": list(design.orientations),
+            "force_world": (design.chain.foot_rotation() @ design.force).tolist(),
         }
     )
 

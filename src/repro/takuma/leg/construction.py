@@ -108,7 +108,7 @@ TOWARDS, AWAY = 1, -1
 INFEASIBLE = math.inf
 
 #: Steps of the bisection on the force's fraction when a request is refused.
-FRACTION_STEPS = 8
+FRACTION_STEPS = 5
 
 
 @dataclass(frozen=True, eq=False)
@@ -228,11 +228,16 @@ def _masks(setup: Setup, points: np.ndarray, geometry: np.ndarray) -> dict:
     }
 
 
-def _objective(masks: dict) -> np.ndarray:
-    """The largest pulley-to-link distance (m) of each admissible routing, ∞ for the others."""
-    bad = masks["geometry"] | masks["short"] | masks["crossing"] | masks["clearance"] | masks["reach"]
-    largest = masks["gaps"].max(axis=1) if masks["gaps"].shape[1] else np.zeros(len(bad))
-    return np.where(bad, INFEASIBLE, largest)
+def _objective(setup: Setup, masks: dict) -> np.ndarray:
+    """The objective (m) of each routing with no structural fault, ∞ for the others: its largest
+    pulley-to-link distance when the brackets' reaches are equal (then the routing that minimises
+    it is within reach if any is), else its largest excess of a pulley's distance over its reach."""
+    bad = masks["geometry"] | masks["short"] | masks["crossing"] | masks["clearance"]
+    if not masks["gaps"].shape[1]:
+        return np.where(bad, INFEASIBLE, 0.0)
+    equal = np.all(setup.reaches == setup.reaches[0])
+    value = masks["gaps"].max(axis=1) if equal else (masks["gaps"] - setup.reaches).max(axis=1)
+    return np.where(bad, INFEASIBLE, value)
 
 
 def _gaps_xy(x, y, a, b) -> np.ndarray:
@@ -282,7 +287,7 @@ def combos(chain: Chain):
 def _best(setup: Setup, combo, free: np.ndarray):
     """(objective, free, points) of the best of the routings of ``combo`` at ``free``."""
     points, masks = _evaluate(setup, combo, free)
-    objective = _objective(masks)
+    objective = _objective(setup, masks)
     index = int(np.argmin(objective))
     return float(objective[index]), free[index % len(free)], points[index]
 
@@ -302,7 +307,7 @@ def _refine(setup: Setup, combo, start: np.ndarray, step: float):
         )
         candidate = _best(setup, combo, np.array([[float(refined.x)]]))
         return candidate if candidate[0] <= value else (value, chosen, points)
-    per_axis = 41 if len(start) == 2 else (9 if len(start) == 3 else 5)
+    per_axis = 21 if len(start) == 2 else (9 if len(start) == 3 else 5)
     steps = np.full(len(start), step)
     while steps.max() > XATOL:
         axes = [np.linspace(max(c - h, low), c + h, per_axis) for c, h in zip(chosen, steps)]
@@ -310,7 +315,9 @@ def _refine(setup: Setup, combo, start: np.ndarray, step: float):
         candidate = _best(setup, combo, grid)
         if candidate[0] <= value:
             value, chosen, points = candidate
-        steps = np.array([axis[1] - axis[0] for axis in axes])
+        # A quarter of the window a round (half for 5 points an axis): slow enough to follow the
+        # valleys of a largest distance along the kinks where two pulleys' distances are equal.
+        steps = steps * (0.25 if per_axis >= 9 else 0.5)
     return value, chosen, points
 
 
@@ -341,7 +348,7 @@ def search(setup: Setup, given=None) -> SearchResult:
     starts, counts, searched, nearest = [], dict.fromkeys(("geometry", "short", "crossing", "clearance", "reach"), 0), 0, None
     for combo in combos(setup.chain):
         points, masks = _evaluate(setup, combo, grid)
-        objective = _objective(masks)
+        objective = _objective(setup, masks)
         searched += len(objective)
         for key in counts:
             counts[key] += int(masks[key].sum())
@@ -356,6 +363,11 @@ def search(setup: Setup, given=None) -> SearchResult:
         )
         if value < best[0]:
             best = (value, np.array(chosen, dtype=float), points, combo)
+    if best[2] is not None:
+        masks = _masks(setup, best[2][None], np.zeros(1, dtype=bool))
+        if masks["reach"][0]:  # the routing nearest its links is beyond reach: so is every other
+            nearest = _nearer(setup, None, best[3], best[1][None], best[2][None], masks)
+            best = (INFEASIBLE, best[1], None, best[3])
     return SearchResult(best[2], best[0], best[1], best[3], searched, counts, nearest)
 
 
