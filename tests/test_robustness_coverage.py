@@ -302,7 +302,7 @@ NO_BOUNDARY = {
     "called only by design",
     "repro.takuma.leg.construction.grid_points": "takes the count of free distances of a checked Chain; called only by search",
     "repro.takuma.leg.construction.combos": "takes a checked Chain; called only by search",
-    "repro.takuma.leg.construction.request_in_link_frame": "its force and frame are checked (as_array, FRAMES) and "
+    "repro.takuma.leg.chain.request_in_link_frame": "its force and frame are checked (as_array, FRAMES) and "
     "fuzzed through construction.design's frame argument",
     "repro.takuma.leg.construction.Setup": _RECORD + ": what construction.design builds from its checked arguments",
     "repro.takuma.leg.construction.SearchResult": _RECORD + ": what construction.search returns",

@@ -15,9 +15,9 @@ from repro.common.errors import ReproError
 from repro.common.geometry import distance_to_segment
 from repro.common.validate import MAX_JOINT_ANGLE, as_path
 from repro.takuma.data import takuma_parameters
-from repro.takuma.leg.chain import force_from_polar
+from repro.takuma.leg.chain import FRAMES, force_from_polar
 from repro.takuma.leg.chain import forward_force as chain_forward_force
-from repro.takuma.leg.construction import FRAMES, MIN_BUILDABLE_SEGMENT, MIN_SEGMENT
+from repro.takuma.leg.construction import MIN_BUILDABLE_SEGMENT, MIN_SEGMENT
 from repro.takuma.leg.construction import design as chain_design
 from repro.takuma.leg.design import check_on_links
 from repro.takuma.leg.model import MAX_LENGTH, MAX_TENSION, MAX_TOE_FORCE, check_tension, joint_positions

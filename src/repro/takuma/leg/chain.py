@@ -18,7 +18,7 @@ Frames generalise those of :mod:`repro.takuma.leg.model` (for N = 3 they are the
   (from J_N towards its tip), Yk = Xk turned by +90°; the toe force (Fx, Fy) is
   stated in Σk (the force the toe exerts on the ground; Fy < 0 pushes along −Yk,
   which is down only when the last link lies flat: a request may also be stated in
-  Σ0, see :func:`repro.takuma.leg.construction.request_in_link_frame`), and
+  Σ0, see :func:`request_in_link_frame`), and
   the anchors and pulleys are stated in Σk at a reference posture and carried
   with their links, as the paper states P0 and P3 (§2.4).
 
@@ -447,3 +447,16 @@ def wire_length_rate(chain: Chain, points, force_k) -> float:
     push = chain.foot_rotation() @ (force / norm)
     motion = np.linalg.pinv(chain.toe_jacobian()) @ push
     return float(-moment_arms(points, chain.joint_positions()) @ motion)
+
+
+def request_in_link_frame(chain: Chain, force, frame: str) -> np.ndarray:
+    """The toe force (Fx, Fy) in Σk of ``force`` given in ``frame``: ``link`` (Σk, the last
+    link's frame) or ``world`` (Σ0, the base's: Y0 up, so Fy < 0 pushes down)."""
+    force = as_array(force, (2,), "force (Fx, Fy)", MAX_TOE_FORCE, " N")
+    if frame not in FRAMES:
+        raise InvalidInputError(f"frame must be one of {FRAMES}, got {frame!r}")
+    return force if frame == "link" else check_chain(chain).foot_rotation().T @ force
+
+
+#: The frames a request may be stated in (:func:`request_in_link_frame`).
+FRAMES = ("link", "world")

@@ -35,11 +35,11 @@ two holding its ends (when the wire runs in the links' plane), none passing a
 joint closer than its radius, and every pulley within its bracket's reach of its
 link's axis.  **Objective**: among admissible routings, the default is the one
 whose largest pulley-to-link distance (m) is smallest.  A request none of the
-searched routings meets is refused with :class:`NoRoutingError`, whose message says
+searched routings meets is refused with :class:`~repro.takuma.leg.chain.NoRoutingError`, whose message says
 so, names every constraint that fails on the routings nearest to meeting it, and
 the nearest alternative (the bracket reaches that would do, the largest fraction of
 the force that a routing meets).  The wire's shortening as the leg extends
-(:func:`wire_length_rate`) does not depend on the routing: every routing has the
+(:func:`~repro.takuma.leg.chain.wire_length_rate`) does not depend on the routing: every routing has the
 required arms, so it is checked once, for the request.
 """
 
@@ -64,6 +64,7 @@ from repro.takuma.leg.chain import (
     check_chain,
     check_regular,
     force_from_polar,
+    request_in_link_frame,
     required_arms,
     wire_length_rate,
 )
@@ -475,19 +476,6 @@ def _fraction(chain, force, statics, tension, min_segment) -> float:
     return low
 
 
-def request_in_link_frame(chain: Chain, force, frame: str) -> np.ndarray:
-    """The toe force (Fx, Fy) in Σk of ``force`` given in ``frame``: ``link`` (Σk, the last
-    link's frame) or ``world`` (Σ0, the base's: Y0 up, so Fy < 0 pushes down)."""
-    force = as_array(force, (2,), "force (Fx, Fy)", MAX_TOE_FORCE, " N")
-    if frame not in FRAMES:
-        raise InvalidInputError(f"frame must be one of {FRAMES}, got {frame!r}")
-    return force if frame == "link" else check_chain(chain).foot_rotation().T @ force
-
-
-#: The frames a request may be stated in (:func:`request_in_link_frame`).
-FRAMES = ("link", "world")
-
-
 def design(
     chain: Chain,
     force_k=None,
@@ -501,14 +489,14 @@ def design(
     check: bool = True,
 ) -> ChainDesign:
     """The routing of ``chain`` whose toe pushes with ``force_k`` (Fx, Fy, N, in ``frame``:
-    see :func:`request_in_link_frame`) — or with ``polar`` = (F, ξ) of Takuma Eq. (4), in Σk —
+    see :func:`repro.takuma.leg.chain.request_in_link_frame`) — or with ``polar`` = (F, ξ) of Takuma Eq. (4), in Σk —
     under ``statics`` (Takuma §2.3, steps 1–6, generalised: see the module's docstring).
 
     ``free``: the N − 2 free distances (m, each > 0), searched over every orientation, or None
     for the search over them too.  ``min_segment``: the shortest segment (m) admitted, at least
     :data:`MIN_SEGMENT`.  With ``check`` a request no routing meets raises
-    :class:`NoRoutingError` (see :func:`search`); without, the best constructible routing is
-    returned whatever its reach and segments (None of them: :class:`NoRoutingError` too).
+    :class:`~repro.takuma.leg.chain.NoRoutingError` (see :func:`search`); without, the best constructible routing is
+    returned whatever its reach and segments (None of them: :class:`~repro.takuma.leg.chain.NoRoutingError` too).
     """
     if (force_k is None) == (polar is None):
         raise InvalidInputError("give the toe force either as force_k = (Fx, Fy) or as polar = (F, xi), not both")
@@ -557,9 +545,9 @@ def _push(setup: Setup) -> np.ndarray:
 def check_feasible(result: ChainDesign, min_segment: float = MIN_BUILDABLE_SEGMENT) -> None:
     """Refuse a routing a builder cannot make, naming every fault: a pulley beyond its
     bracket's reach (:class:`~repro.common.errors.PulleyOffLinkError`), a segment through
-    another link's axis or a joint's radius (:class:`WireThroughLinkError`), a segment shorter
-    than ``min_segment`` (:class:`ShortSegmentError`), a wire that lengthens as the leg
-    extends (:class:`SlackWireError`)."""
+    another link's axis or a joint's radius (:class:`~repro.takuma.leg.chain.WireThroughLinkError`), a segment shorter
+    than ``min_segment`` (:class:`~repro.takuma.leg.chain.ShortSegmentError`), a wire that lengthens as the leg
+    extends (:class:`~repro.takuma.leg.chain.SlackWireError`)."""
     if not isinstance(result, ChainDesign):
         raise InvalidInputError(f"result must be a ChainDesign, got {type(result).__name__}")
     min_segment = as_bounded(min_segment, "min_segment", 0.0, MAX_LENGTH, " m")
