@@ -105,6 +105,9 @@ MIN_BUILDABLE_SEGMENT = 5e-3
 #: Orientation of a line t_i: from its point towards its tangent point, or away.
 TOWARDS, AWAY = 1, -1
 
+#: Most rows of one batch of the grid (orientations × grid points).
+BATCH_ROWS = 4096
+
 #: Stand-in objective (m) of a routing that is not admissible.
 INFEASIBLE = math.inf
 
@@ -160,31 +163,32 @@ def _tangent(px, py, centre, arm: float, orientation: int):
 
 
 def _evaluate(setup: Setup, combo, free: np.ndarray):
-    """Every routing of orientation ``combo`` (t_1…t_{N−2}, then t_N) at the free distances
-    ``free`` (K × (N−2)): both closing tangents, so 2K rows.  Returns the points
+    """Every routing of orientation ``combo`` (t_1…t_{N−2}, then t_N; one for all rows, or one a
+    row) at the free distances ``free`` (K × (N−2)): both closing tangents, so 2K rows.  Returns the points
     (2K × (N+1) × 2), the pulley gaps (2K × (N−1)) and the failure masks (2K rows each)
     ``geometry`` (no such construction), ``short``, ``crossing``, ``clearance``, ``reach``."""
     n = setup.chain.joints
     joints, arms = setup.joints, setup.arms
     k = free.shape[0]
+    combo = np.broadcast_to(np.asarray(combo, dtype=float), (k, n - 1))  # one orientation set a row
     px, py = np.full(k, setup.p0[0]), np.full(k, setup.p0[1])
     broken = np.zeros(k, dtype=bool)
     pulleys = []
     for i in range(1, n - 1):
-        dx, dy, inside = _tangent(px, py, joints[i - 1], -arms[i - 1], combo[i - 1])
+        dx, dy, inside = _tangent(px, py, joints[i - 1], -arms[i - 1], combo[:, i - 1])
         broken |= inside
         px, py = px + free[:, i - 1] * dx, py + free[:, i - 1] * dy
         pulleys.append((px, py))
     # The closing line t_{N−1} through P_{N−2} (P0 for N = 2): both tangents, either way.
     (cx, cy), arm_prev = joints[n - 2], arms[n - 2]
-    ndx, ndy, n_inside = _tangent(setup.pn[0], setup.pn[1], joints[-1], arms[-1], combo[-1])
+    ndx, ndy, n_inside = _tangent(setup.pn[0], setup.pn[1], joints[-1], arms[-1], combo[:, -1])
     radius = abs(arm_prev)
     plus_x, plus_y, inside = _tangent(px, py, joints[n - 2], radius, TOWARDS)
     minus_x, minus_y, _ = _tangent(px, py, joints[n - 2], -radius, TOWARDS)
     ux, uy = np.stack((plus_x, minus_x)), np.stack((plus_y, minus_y))
     gx, gy = setup.pn[0] - px, setup.pn[1] - py
     denominator = ux * ndy - uy * ndx
-    ok = ~inside & ~broken & (np.abs(denominator) >= 1e-9) & (not bool(n_inside))
+    ok = ~inside & ~broken & (np.abs(denominator) >= 1e-9) & ~n_inside
     denominator = np.where(ok, denominator, 1.0)
     u = (gx * ndy - gy * ndx) / denominator
     v = (gx * uy - gy * ux) / denominator
@@ -209,15 +213,17 @@ def _masks(setup: Setup, points: np.ndarray, geometry: np.ndarray) -> dict:
     lengths = np.hypot(segments[..., 0], segments[..., 1])
     gaps = np.stack([_gaps_xy(points[:, i, 0], points[:, i, 1], tips[i], tips[i + 1]) for i in range(1, n)], axis=1)
     crossing = np.zeros(len(points), dtype=bool)
-    clearance = np.zeros(len(points), dtype=bool)
-    for i in range(1, n + 1):
-        p, q = points[:, i - 1], points[:, i]
-        if chain.wire_in_link_plane:
+    if chain.wire_in_link_plane:
+        for i in range(1, n + 1):
             for link in range(n + 1):
                 if link not in (i - 1, i):
-                    crossing |= _crosses(p, q, tips[link], tips[link + 1])
-        for joint in setup.joints:
-            clearance |= _segment_distances(joint, p, q) <= max(chain.joint_radius, 1e-9)
+                    crossing |= _crosses(points[:, i - 1], points[:, i], tips[link], tips[link + 1])
+    # Every joint against every segment at once (rows × segments × joints).
+    start, d = points[:, :-1, None, :], segments[:, :, None, :]
+    w = setup.joints[None, None, :, :] - start
+    t = np.minimum(np.maximum((w * d).sum(axis=-1) / np.maximum((d * d).sum(axis=-1), 1e-300), 0.0), 1.0)
+    off = w - t[..., None] * d
+    clearance = np.any(np.hypot(off[..., 0], off[..., 1]) <= max(chain.joint_radius, 1e-9), axis=(1, 2))
     return {
         "gaps": gaps,
         "lengths": lengths,
@@ -247,14 +253,6 @@ def _gaps_xy(x, y, a, b) -> np.ndarray:
     dx, dy = x - a[0], y - a[1]
     t = np.minimum(np.maximum((dx * abx + dy * aby) * (1.0 / (abx * abx + aby * aby)), 0.0), 1.0)
     return np.hypot(dx - t * abx, dy - t * aby)
-
-
-def _segment_distances(c, p, q) -> np.ndarray:
-    """Distance of the point ``c`` from each segment p–q (rows)."""
-    dx, dy = q[:, 0] - p[:, 0], q[:, 1] - p[:, 1]
-    wx, wy = c[0] - p[:, 0], c[1] - p[:, 1]
-    t = np.minimum(np.maximum((wx * dx + wy * dy) / np.maximum(dx * dx + dy * dy, 1e-300), 0.0), 1.0)
-    return np.hypot(wx - t * dx, wy - t * dy)
 
 
 def _crosses(p, q, a, b, end_tolerance: float = 1e-9) -> np.ndarray:
@@ -347,15 +345,24 @@ def search(setup: Setup, given=None) -> SearchResult:
         grid = grid_points(n - 2) if n > 2 else np.zeros((1, 0))
     step = FREE_SEARCH[2] if n <= 3 else (FREE_SEARCH[1] - FREE_SEARCH[0]) / max(len(np.unique(grid[:, 0])) - 1, 1)
     starts, counts, searched, nearest = [], dict.fromkeys(("geometry", "short", "crossing", "clearance", "reach"), 0), 0, None
-    for combo in combos(setup.chain):
-        points, masks = _evaluate(setup, combo, grid)
+    every, per = np.array(combos(setup.chain)), len(grid)
+    batch = max(1, BATCH_ROWS // per)  # orientations evaluated together: numpy's per-call cost dominates small grids
+    for first in range(0, len(every), batch):
+        combo_rows = np.repeat(every[first : first + batch], per, axis=0)
+        free_rows = np.tile(grid, (len(combo_rows) // per, 1))
+        points, masks = _evaluate(setup, combo_rows, free_rows)
         objective = _objective(setup, masks)
         searched += len(objective)
         for key in counts:
             counts[key] += int(masks[key].sum())
-        nearest = _nearer(setup, nearest, combo, grid, points, masks)
+        nearest = _nearer(setup, nearest, combo_rows, free_rows, points, masks)
+        rows = len(free_rows)
         order = np.argsort(objective, kind="stable")[:REFINE_STARTS]
-        starts += [(float(objective[i]), combo, grid[i % len(grid)]) for i in order if objective[i] < INFEASIBLE]
+        starts += [
+            (float(objective[i]), tuple(int(o) for o in combo_rows[i % rows]), free_rows[i % rows])
+            for i in order
+            if objective[i] < INFEASIBLE
+        ]
     starts.sort(key=lambda item: item[0])
     best = (INFEASIBLE, np.zeros(n - 2), None, None)
     for _, combo, start in starts[: 1 if n == 3 else REFINE_STARTS]:
@@ -387,7 +394,7 @@ def _nearer(setup: Setup, nearest, combo, grid, points, masks):
         "gaps": masks["gaps"][index],
         "lengths": masks["lengths"][index],
         "free": grid[index % len(grid)],
-        "orientations": combo,
+        "orientations": tuple(int(o) for o in np.atleast_2d(combo)[index % len(grid) if np.ndim(combo) == 2 else 0]),
         "faults": {key: bool(masks[key][index]) for key in ("short", "crossing", "clearance", "reach")},
     }
 
