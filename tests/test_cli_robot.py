@@ -52,6 +52,7 @@ def test_design_without_robot_is_todays(capsys, statics):
         "moment_arms_mm",
         "p1_along_t1",
         "gaps_mm",
+        "force_world",
     }
     assert (printed["statics"], printed["fx"], printed["fy"], printed["tension"]) == (statics, 0.25, -5.8, 10.0)
     assert np.allclose(printed["knee"] + printed["hip"], knee.tolist() + hip.tolist(), rtol=0, atol=1e-9)

@@ -237,7 +237,7 @@ NO_BOUNDARY = {
     "repro.ozawa.paper.tables.RowCheck": _RECORD + ": what check_row found",
     "repro.ozawa.paper.tables.Reconstruction": _RECORD + ": what reconstruct found",
     "repro.takuma.leg.chain.ChainWrench": _RECORD + ": what chain.forward_force computes",
-    "repro.takuma.leg.chain.ChainDesign": _RECORD + ": what chain.design computes",
+    "repro.takuma.leg.chain.ChainDesign": _RECORD + ": what construction.design computes",
     "repro.takuma.leg.design.Design": _RECORD + ": what construct computes",
     "repro.takuma.leg.robotfile.Robot": _RECORD + ": what robot_from_dict builds from a checked file",
     "repro.takuma.sim.rig.Reading": _RECORD + ": what rig_reading reads",

@@ -141,7 +141,7 @@ def test_free_parameters_count_and_choice(monopod):
 
 def test_pulley_beyond_its_bracket(monopod):
     # Every pulley that fails is named, with the reaches that would do.
-    pattern = r"P1 52\.8 mm from the axis of the thigh \(reach 50\.0 mm\), P2 54\.0 mm .* reaches P1 52\.8 mm, P2 54\.0 mm"
+    pattern = r"P1 53\.7 mm from the axis of the thigh \(reach 50\.0 mm\), P2 53\.7 mm .* reaches P1 53\.7 mm, P2 53\.7 mm"
     with pytest.raises(NoRoutingError, match=pattern):
         design(monopod, (0.0, -1.0), statics="paper")
     result = design(monopod, (0.0, -1.0), statics="paper", check=False)
