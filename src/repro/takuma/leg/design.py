@@ -228,7 +228,11 @@ def default_p1_distance(setup: _Setup) -> float:
     The paper leaves the choice to "the design of the robot, such as the link
     size"; the book takes the position that keeps both pulleys closest to their
     links (the smallest of the larger of the two pulley-to-link distances),
-    searched on the grid :data:`P1_SEARCH` and refined.
+    searched on the grid :data:`P1_SEARCH` and refined.  The N-joint search of
+    :mod:`repro.takuma.leg.construction` refines its best grid point for N = 3 the same way and
+    lands on the same P1 to rounding (1.9e-11 m at most over the 64 monopod requests of
+    ``tests/takuma/leg/test_chain.py`` and the book); it also tries the other orientation of t1
+    and t3 (away from their circles), which this construction does not.
     """
 
     def worst_gap(s: float) -> float:
