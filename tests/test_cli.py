@@ -360,3 +360,18 @@ def test_jump_in_mujoco_prints_the_same_keys(capsys):
         assert main([*argv, "--engine", engine]) == 0
         keys.append(sorted(json.loads(capsys.readouterr().out)))
     assert keys[0] == keys[1]
+
+
+def test_every_option_of_every_command_is_described():
+    import argparse
+
+    from repro.cli import build_parser
+
+    (commands,) = [a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction)]
+    bare = [(name, action.option_strings) for name, parser in commands.choices.items() for action in parser._actions
+            if action.option_strings and not action.help]  # fmt: skip
+    assert not bare
+    # The statics' default is named in its help, and it is the wire's.
+    design = commands.choices["design"]
+    (statics,) = [a for a in design._actions if "--statics" in a.option_strings]
+    assert statics.default == "wire" and "wire (default)" in statics.help
