@@ -300,7 +300,8 @@ NO_BOUNDARY = {
     "length checked by as_bounded",
     "repro.takuma.leg.construction.search": "takes the Setup that construction.design builds from its checked arguments; "
     "called only by design",
-    "repro.takuma.leg.construction.grid_points": "takes the count of free distances of a checked Chain; called only by search",
+    "repro.takuma.leg.construction.grid_points": "takes the Setup that construction.design builds; called only by search",
+    "repro.takuma.leg.construction.free_bounds": "takes the Setup that construction.design builds; called by grid_points",
     "repro.takuma.leg.construction.combos": "takes a checked Chain; called only by search",
     "repro.takuma.leg.chain.request_in_link_frame": "its force and frame are checked (as_array, FRAMES) and "
     "fuzzed through construction.design's frame argument",
@@ -309,6 +310,8 @@ NO_BOUNDARY = {
     "repro.takuma.leg.chain.check_chain": "the check itself: refuses what is not a Chain, whatever it is given",
     "repro.takuma.leg.chain.check_regular": "takes the float of Chain.wrench_regularity; called by toe_wrench and design",
     "repro.takuma.leg.chain.segment_distance": "unchecked helper on the arrays of a checked routing (ChainDesign.gaps)",
+    "repro.takuma.leg.chain.segment_distances_xy": "unchecked vectorised helper of construction.search on the arrays it builds",
+    "repro.takuma.leg.chain.segments_cross": "unchecked vectorised helper of construction.search on the arrays it builds",
     "repro.takuma.leg.drawing.draw_design": "plotting function whose inputs are an axis and a ChainDesign of "
     "construction.design, besides a labels flag (read for its truth) and a title that matplotlib writes as text",
     "repro.takuma.leg.design.default_p1_distance": "takes the private _Setup that construct builds from its checked "

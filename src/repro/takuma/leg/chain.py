@@ -460,3 +460,24 @@ def request_in_link_frame(chain: Chain, force, frame: str) -> np.ndarray:
 
 #: The frames a request may be stated in (:func:`request_in_link_frame`).
 FRAMES = ("link", "world")
+
+
+def segment_distances_xy(x, y, a, b) -> np.ndarray:
+    """Distances of the points (x, y) (arrays) from the segment a–b (unchecked: the construction's vectorised helper)."""
+    abx, aby = b[0] - a[0], b[1] - a[1]
+    dx, dy = x - a[0], y - a[1]
+    t = np.minimum(np.maximum((dx * abx + dy * aby) * (1.0 / (abx * abx + aby * aby)), 0.0), 1.0)
+    return np.hypot(dx - t * abx, dy - t * aby)
+
+
+def segments_cross(p, q, a, b, end_tolerance: float = 1e-9) -> np.ndarray:
+    """Whether each segment p–q (rows) crosses the segment a–b away from p and q (unchecked: the
+    construction's vectorised helper)."""
+    d, e = q - p, b - a
+    denominator = d[:, 0] * e[1] - d[:, 1] * e[0]
+    safe = np.where(np.abs(denominator) < 1e-15, 1.0, denominator)
+    w = a - p
+    t = (w[:, 0] * e[1] - w[:, 1] * e[0]) / safe
+    u = (w[:, 0] * d[:, 1] - w[:, 1] * d[:, 0]) / safe
+    margin = end_tolerance / np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-300)
+    return (np.abs(denominator) >= 1e-15) & (margin < t) & (t < 1 - margin) & (u >= 0.0) & (u <= 1.0)

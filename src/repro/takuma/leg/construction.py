@@ -20,27 +20,23 @@ point, the paper's and :mod:`repro.takuma.leg.design`'s choice) and :data:`AWAY`
 line t_{N−1} takes whichever tangent, traversed either way, meets t_N where the
 sign rule holds.
 
-**Search space**: the orientations of t_1…t_{N−2} and t_N (2^{N−1} combinations)
-and the N − 2 free distances, each in :data:`FREE_SEARCH` (m).  Every combination is
-evaluated on a grid over the free distances (the 2 mm step of :data:`FREE_SEARCH`
-for N = 3; for N ≥ 4 :func:`grid_points` points per distance, about
-:data:`GRID_BUDGET` per combination), and the best grid points are refined
-(N = 3: Brent's bounded method to :data:`XATOL`, the refinement of
-:func:`repro.takuma.leg.design.default_p1_distance`; N ≥ 4: nested grids to
-:data:`XATOL`).
+**Search space**: the orientations of t_1…t_{N−2} and t_N (2^{N−1} combinations) and the
+N − 2 free distances, each from :data:`FREE_SEARCH`'s start to :func:`free_bounds`, beyond
+which no routing is within reach: a grid (N = 3: the 2 mm step of :data:`FREE_SEARCH`; N ≥ 4:
+about :data:`GRID_BUDGET` points a combination), its best points refined to :data:`XATOL`
+(N = 3: Brent's bounded method, as :func:`repro.takuma.leg.design.default_p1_distance`).
 
-**Admissible routing**: every segment at least ``min_segment`` long (default
-:data:`MIN_BUILDABLE_SEGMENT`), none crossing the axis of a link other than the
-two holding its ends (when the wire runs in the links' plane), none passing a
-joint closer than its radius, and every pulley within its bracket's reach of its
-link's axis.  **Objective**: among admissible routings, the default is the one
-whose largest pulley-to-link distance (m) is smallest.  A request none of the
-searched routings meets is refused with :class:`~repro.takuma.leg.chain.NoRoutingError`, whose message says
-so, names every constraint that fails on the routings nearest to meeting it, and
-the nearest alternative (the bracket reaches that would do, the largest fraction of
-the force that a routing meets).  The wire's shortening as the leg extends
-(:func:`~repro.takuma.leg.chain.wire_length_rate`) does not depend on the routing: every routing has the
-required arms, so it is checked once, for the request.
+**Admissible**: every segment at least ``min_segment`` long (default
+:data:`MIN_BUILDABLE_SEGMENT`), none across the axis of a link other than the two holding its
+ends (when the wire runs in the links' plane) or closer to a joint than its radius, every
+pulley within its bracket's reach.  **Objective**: the default is the admissible routing whose
+largest pulley-to-link distance (m) is smallest.  A request no searched routing meets raises
+:class:`~repro.takuma.leg.chain.NoRoutingError`, whose message says so, counts what ruled the
+routings out, names every constraint that fails on the nearest and the nearest alternative
+(the reaches that would do, free distances that do, the largest fraction of the force that a
+routing meets).  The wire's shortening as the leg extends
+(:func:`~repro.takuma.leg.chain.wire_length_rate`) depends on the arms alone, so on the
+request: it is checked once.
 """
 
 from __future__ import annotations
@@ -66,6 +62,8 @@ from repro.takuma.leg.chain import (
     force_from_polar,
     request_in_link_frame,
     required_arms,
+    segment_distances_xy,
+    segments_cross,
     wire_length_rate,
 )
 from repro.takuma.leg.model import MAX_LENGTH, MAX_TOE_FORCE, check_tension
@@ -211,13 +209,13 @@ def _masks(setup: Setup, points: np.ndarray, geometry: np.ndarray) -> dict:
     chain, n, tips = setup.chain, setup.chain.joints, setup.tips
     segments = np.diff(points, axis=1)
     lengths = np.hypot(segments[..., 0], segments[..., 1])
-    gaps = np.stack([_gaps_xy(points[:, i, 0], points[:, i, 1], tips[i], tips[i + 1]) for i in range(1, n)], axis=1)
+    gaps = np.stack([segment_distances_xy(points[:, i, 0], points[:, i, 1], tips[i], tips[i + 1]) for i in range(1, n)], axis=1)
     crossing = np.zeros(len(points), dtype=bool)
     if chain.wire_in_link_plane:
         for i in range(1, n + 1):
             for link in range(n + 1):
                 if link not in (i - 1, i):
-                    crossing |= _crosses(points[:, i - 1], points[:, i], tips[link], tips[link + 1])
+                    crossing |= segments_cross(points[:, i - 1], points[:, i], tips[link], tips[link + 1])
     # Every joint against every segment at once (rows × segments × joints).
     start, d = points[:, :-1, None, :], segments[:, :, None, :]
     w = setup.joints[None, None, :, :] - start
@@ -247,35 +245,31 @@ def _objective(setup: Setup, masks: dict) -> np.ndarray:
     return np.where(bad, INFEASIBLE, value)
 
 
-def _gaps_xy(x, y, a, b) -> np.ndarray:
-    """Distances of the points (x, y) from the segment a–b."""
-    abx, aby = b[0] - a[0], b[1] - a[1]
-    dx, dy = x - a[0], y - a[1]
-    t = np.minimum(np.maximum((dx * abx + dy * aby) * (1.0 / (abx * abx + aby * aby)), 0.0), 1.0)
-    return np.hypot(dx - t * abx, dy - t * aby)
+def free_bounds(setup: Setup) -> np.ndarray:
+    """The largest free distances (m) a routing within reach can have: P_i lies within reach r_i
+    of link i, so s_1 ≤ |P0 − J1| + l_1 + r_1 and s_i ≤ l_{i−1} + r_{i−1} + l_i + r_i (each reach at
+    most :data:`~repro.takuma.leg.model.MAX_LENGTH`); beyond them every routing is out of reach,
+    so a grid up to them misses none."""
+    chain, reaches = setup.chain, np.minimum(setup.reaches, MAX_LENGTH)
+    lengths = np.array(chain.lengths)
+    first = math.hypot(*(setup.p0 - setup.joints[0])) + lengths[1] + reaches[0]
+    rest = [lengths[i - 1] + reaches[i - 2] + lengths[i] + reaches[i - 1] for i in range(2, chain.joints - 1)]
+    return np.array([first, *rest])
 
 
-def _crosses(p, q, a, b, end_tolerance: float = 1e-9) -> np.ndarray:
-    """Whether each segment p–q (rows) crosses the segment a–b away from p and q."""
-    d, e = q - p, b - a
-    denominator = d[:, 0] * e[1] - d[:, 1] * e[0]
-    safe = np.where(np.abs(denominator) < 1e-15, 1.0, denominator)
-    w = a - p
-    t = (w[:, 0] * e[1] - w[:, 1] * e[0]) / safe
-    u = (w[:, 0] * d[:, 1] - w[:, 1] * d[:, 0]) / safe
-    margin = end_tolerance / np.maximum(np.hypot(d[:, 0], d[:, 1]), 1e-300)
-    return (np.abs(denominator) >= 1e-15) & (margin < t) & (t < 1 - margin) & (u >= 0.0) & (u <= 1.0)
-
-
-def grid_points(count: int) -> np.ndarray:
-    """The search grid of ``count`` ≥ 1 free distances (rows): the 2 mm grid of
-    :data:`FREE_SEARCH` for one, about :data:`GRID_BUDGET` points evenly over the range otherwise."""
+def grid_points(setup: Setup) -> np.ndarray:
+    """The search grid of the N − 2 ≥ 1 free distances (rows) and its step on each: for one, the
+    2 mm grid of :data:`FREE_SEARCH` (on to :func:`free_bounds` if that is farther); otherwise about
+    :data:`GRID_BUDGET` points evenly from :data:`FREE_SEARCH`'s start to :func:`free_bounds`."""
     low, high, step = FREE_SEARCH
+    bounds = np.maximum(free_bounds(setup), low + step)
+    count = len(bounds)
     if count == 1:
-        return np.arange(low, high, step)[:, None]
+        return np.arange(low, max(high, float(bounds[0])), step)[:, None], np.array([step])
     per_axis = max(2, int(GRID_BUDGET ** (1.0 / count)))
-    axis = np.linspace(low, high, per_axis)
-    return np.array(np.meshgrid(*[axis] * count, indexing="ij")).reshape(count, -1).T
+    axes = [np.linspace(low, bound, per_axis) for bound in bounds]
+    grid = np.array(np.meshgrid(*axes, indexing="ij")).reshape(count, -1).T
+    return grid, np.array([axis[1] - axis[0] for axis in axes])
 
 
 def combos(chain: Chain):
@@ -291,7 +285,7 @@ def _best(setup: Setup, combo, free: np.ndarray):
     return float(objective[index]), free[index % len(free)], points[index]
 
 
-def _refine(setup: Setup, combo, start: np.ndarray, step: float):
+def _refine(setup: Setup, combo, start: np.ndarray, step: np.ndarray):
     """Refine a grid point of ``combo`` to :data:`XATOL`: Brent's bounded method for one free
     distance (as :func:`repro.takuma.leg.design.default_p1_distance`), nested grids otherwise."""
     value, chosen, points = _best(setup, combo, start[None, :])
@@ -302,12 +296,12 @@ def _refine(setup: Setup, combo, start: np.ndarray, step: float):
             return min(_best(setup, combo, np.array([[s]]))[0], 1e6)
 
         refined = minimize_scalar(
-            objective, bounds=(max(start[0] - step, low), start[0] + step), method="bounded", options={"xatol": XATOL}
+            objective, bounds=(max(start[0] - step[0], low), start[0] + step[0]), method="bounded", options={"xatol": XATOL}
         )
         candidate = _best(setup, combo, np.array([[float(refined.x)]]))
         return candidate if candidate[0] <= value else (value, chosen, points)
     per_axis = 21 if len(start) == 2 else (9 if len(start) == 3 else 5)
-    steps = np.full(len(start), step)
+    steps = np.array(step, dtype=float)
     while steps.max() > XATOL:
         axes = [np.linspace(max(c - h, low), c + h, per_axis) for c, h in zip(chosen, steps)]
         grid = np.array(np.meshgrid(*axes, indexing="ij")).reshape(len(start), -1).T
@@ -340,10 +334,9 @@ def search(setup: Setup, given=None) -> SearchResult:
     routing with the smallest largest pulley-to-link distance (see the module docstring)."""
     n = setup.chain.joints
     if given is not None:
-        grid = np.array(given, dtype=float)[None, :]
+        grid, step = np.array(given, dtype=float)[None, :], np.zeros(len(given))
     else:
-        grid = grid_points(n - 2) if n > 2 else np.zeros((1, 0))
-    step = FREE_SEARCH[2] if n <= 3 else (FREE_SEARCH[1] - FREE_SEARCH[0]) / max(len(np.unique(grid[:, 0])) - 1, 1)
+        grid, step = grid_points(setup) if n > 2 else (np.zeros((1, 0)), np.zeros(0))
     starts, counts, searched, nearest = [], dict.fromkeys(("geometry", "short", "crossing", "clearance", "reach"), 0), 0, None
     every, per = np.array(combos(setup.chain)), len(grid)
     batch = max(1, BATCH_ROWS // per)  # orientations evaluated together: numpy's per-call cost dominates small grids
@@ -410,7 +403,8 @@ def _refusal(setup: Setup, result: SearchResult, given) -> str:
     where = (
         "at the given free distances"
         if given is not None
-        else "of the construction (every tangent orientation, the free distances searched)"
+        else "of the construction (every tangent orientation; the free distances on a grid up to where no pulley can be "
+        "within reach)"
     )
     parts = [f"no routing {where} meets the request ({result.searched} routings tried)"]
     nearest = result.nearest
