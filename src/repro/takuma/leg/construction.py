@@ -247,14 +247,15 @@ def _objective(setup: Setup, masks: dict) -> np.ndarray:
 
 def free_bounds(setup: Setup) -> np.ndarray:
     """The largest free distances (m) a routing within reach can have: P_i lies within reach r_i
-    of link i, so s_1 ≤ |P0 − J1| + l_1 + r_1 and s_i ≤ l_{i−1} + r_{i−1} + l_i + r_i (each reach at
-    most :data:`~repro.takuma.leg.model.MAX_LENGTH`); beyond them every routing is out of reach,
-    so a grid up to them misses none."""
-    chain, reaches = setup.chain, np.minimum(setup.reaches, MAX_LENGTH)
-    lengths = np.array(chain.lengths)
+    of link i, so s_1 ≤ |P0 − J1| + l_1 + r_1 and s_i ≤ l_{i−1} + r_{i−1} + l_i + r_i; beyond them
+    every routing is out of reach, so a grid up to them misses none."""
+    chain, unbounded = setup.chain, ~np.isfinite(setup.reaches)
+    reaches, lengths = np.where(unbounded, 0.0, setup.reaches), np.array(chain.lengths)
     first = math.hypot(*(setup.p0 - setup.joints[0])) + lengths[1] + reaches[0]
     rest = [lengths[i - 1] + reaches[i - 2] + lengths[i] + reaches[i - 1] for i in range(2, chain.joints - 1)]
-    return np.array([first, *rest])
+    bounds = np.array([first, *rest])
+    # Without reaches (design's check=False) the grid's own range stands in for them.
+    return np.where(unbounded[: len(bounds)] | unbounded[1 : len(bounds) + 1], np.maximum(bounds, FREE_SEARCH[1]), bounds)
 
 
 def grid_points(setup: Setup) -> np.ndarray:
