@@ -217,7 +217,7 @@ def test_the_tiny_tension_leaks_no_warning(capfd):
 
 def test_numbers_in_exponent_notation_are_read_back(capsys):
     # A design whose coordinates print in exponent notation (-9.95e-05) must feed back into force.
-    code, out, _ = run(capsys, "design", "--fx", "-1e-7", "--fy", "-6", "--p1-along-t1", "0.06")
+    code, out, _ = run(capsys, "design", "--fx", "-1e-7", "--fy", "-6", "--p1-along-t1", "0.06", "--statics", "paper")
     assert code == 0
     design = json.loads(out)
     code, out, err = run(capsys, "force", "--knee", "-1e-7", "0.09", "--hip", "-3e-2", "2.3E-1")
@@ -360,3 +360,18 @@ def test_jump_in_mujoco_prints_the_same_keys(capsys):
         assert main([*argv, "--engine", engine]) == 0
         keys.append(sorted(json.loads(capsys.readouterr().out)))
     assert keys[0] == keys[1]
+
+
+def test_every_option_of_every_command_is_described():
+    import argparse
+
+    from repro.cli import build_parser
+
+    (commands,) = [a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction)]
+    bare = [(name, action.option_strings) for name, parser in commands.choices.items() for action in parser._actions
+            if action.option_strings and not action.help]  # fmt: skip
+    assert not bare
+    # The statics' default is named in its help, and it is the wire's.
+    design = commands.choices["design"]
+    (statics,) = [a for a in design._actions if "--statics" in a.option_strings]
+    assert statics.default == "wire" and "wire (default)" in statics.help

@@ -26,7 +26,6 @@ MAX_NOTEBOOK_FUNCTIONS = 10
 
 #: Modules over the limit: path → (lines now, what would split it).
 LONG_MODULES = {
-    "takuma/leg/chain.py": (914, "the chain record and kinematics apart from the N-joint construction and its drawings"),
 }
 
 #: Functions over the limit: "path:name" → (lines now, why it is long or what would split it).
