@@ -120,6 +120,8 @@ def test_the_property_test_sees_feasible_requests_of_every_size():
         except NoRoutingError:
             continue
         met.add(n)
+        if met == {2, 3, 4, 5}:
+            break  # each size met once is all the guard asks
     assert met == {2, 3, 4, 5}
 
 
