@@ -247,7 +247,7 @@ def _objective(setup: Setup, masks: dict) -> np.ndarray:
 
 def free_bounds(setup: Setup) -> np.ndarray:
     """The largest free distances (m) a routing within reach can have: P_i lies within reach r_i
-    of link i, so s_1 ≤ |P0 − J1| + l_1 + r_1 and s_i ≤ l_{i−1} + r_{i−1} + l_i + r_i; beyond them
+    of link i, so s_1 ≤ ‖P0 − J1‖ + l_1 + r_1 and s_i ≤ l_{i−1} + r_{i−1} + l_i + r_i; beyond them
     every routing is out of reach, so a grid up to them misses none."""
     chain, unbounded = setup.chain, ~np.isfinite(setup.reaches)
     reaches, lengths = np.where(unbounded, 0.0, setup.reaches), np.array(chain.lengths)
