@@ -22,7 +22,8 @@ first, hidden code inputs stay closed):
 - ``snake_case_header``: tables with a header such as ``rms_fy_vs_desired_n``;
 - ``raw_repr``: outputs showing an object repr (``ClassName(field=``,
   ``<... object at 0x``, ``np.float64(``, ``array(``), a nested Python list,
-  a negative zero ("-0.0", "−0.0") or a matplotlib ``<Figure size ...>`` line;
+  a negative zero ("-0.0", "−0.0") or a matplotlib ``<Figure size ...>`` line
+  (except in a cell tagged ``verbatim``, which shows a file or a command's output as it is);
 - ``small_image``: images narrower than 400 px as displayed;
 - ``uncaptioned_image``: images that are not in a figure with a numbered caption;
 - ``filename_alt``: images whose alt text is missing or a file name;

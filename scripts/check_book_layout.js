@@ -53,7 +53,9 @@
   for (const o of article.querySelectorAll('.cell_output, .output')) {
     if (inHiddenInput(o) || o.parentElement.closest('.cell_output, .output')) continue;
     const raw = o.textContent || '';
-    for (const [pattern, label] of reprs) { const m = raw.match(pattern); if (m) result.raw_repr.push(label + ': "' + raw.slice(Math.max(0, m.index - 15), m.index + 35).replace(/\s+/g, ' ') + '"'); }
+    // A cell tagged "verbatim" shows a file or a command's output as it is (TOML arrays, JSON lists).
+    const verbatim = o.closest('.tag_verbatim') !== null;
+    for (const [pattern, label] of verbatim ? [] : reprs) { const m = raw.match(pattern); if (m) result.raw_repr.push(label + ': "' + raw.slice(Math.max(0, m.index - 15), m.index + 35).replace(/\s+/g, ' ') + '"'); }
     for (const pre of o.querySelectorAll('pre')) {
       const lines = pre.textContent.split('\n');
       const cut = lines.filter(l => /\s(\.\.\.|…)(\s|$)|\w(\.\.\.|…)$/.test(l));

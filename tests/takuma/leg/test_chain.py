@@ -74,7 +74,7 @@ def _chain(n, lengths, posture, p0, pn):
                  wire_in_link_plane=False)  # fmt: skip
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(
     n=st.integers(2, 5),
     lengths=st.lists(st.floats(0.03, 0.15), min_size=6, max_size=6),

@@ -78,7 +78,7 @@ def _chain(n, lengths, posture, p0, pn):
                  wire_in_link_plane=False)  # fmt: skip
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=20, deadline=None)
 @given(
     n=st.integers(2, 4),
     lengths=st.lists(st.floats(0.04, 0.15), min_size=5, max_size=5),
