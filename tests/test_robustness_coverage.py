@@ -190,6 +190,7 @@ FUZZED_ELSEWHERE = {
        for name in ("check_sliding", "check_friction", "default_sides", "wire_path", "capstan_tensions",
                     "path_moment_arms", "pulley_torques", "pulley_force")},
     "repro.takuma.studies.limitations_fit": _EXPERIMENTS + "test_the_limitations_fit_names_a_bad_argument",
+    "repro.takuma.studies.best_thin_pin": _EXPERIMENTS + "test_the_best_thin_pin_is_the_grid_s_best_within_the_thin_radius",
     "repro.takuma.report.limitations.figure_limitations": "tests/takuma/report/test_limitations.py::"
     "test_bad_fits_are_refused_naming_them",
     "repro.takuma.engines.Tolerances": _ENGINES,

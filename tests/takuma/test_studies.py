@@ -214,3 +214,14 @@ def test_every_variation_of_the_robustness_study_has_words():
     for parameter, value, match in bad:
         with pytest.raises(InvalidInputError, match=match):
             experiments.variation_text(parameter, value)
+
+
+def test_the_best_thin_pin_is_the_grid_s_best_within_the_thin_radius():
+    grid = pd.DataFrame({"radius_m": [0.0, 0.002, 0.004], "friction": [0.0, 0.1, 0.2], "rms_n": [2.0, 1.5, 0.5],
+                         "rms_fy_n": [1.0, 1.0, 1.0]})  # fmt: skip
+    # 0.004 m has the smallest RMS but is no thin pin (above THIN_PIN_RADIUS = 3 mm).
+    assert experiments.best_thin_pin({"grid": grid}).radius_m == 0.002
+    with pytest.raises(InvalidInputError, match="fit must be"):
+        experiments.best_thin_pin(grid)
+    with pytest.raises(InvalidInputError, match="no grid point"):
+        experiments.best_thin_pin({"grid": grid[grid.radius_m > 0.003]})

@@ -443,6 +443,21 @@ def limitations_fit(params=None, statics: str = "wire", sliding: str = "pull", r
         "at_edge": at_edge,
         "rows": rows,
     }
+
+
+def best_thin_pin(fit: dict) -> pd.Series:
+    """The grid point of a :func:`limitations_fit` result with the smallest RMS among the
+    radii of at most :data:`THIN_PIN_RADIUS` (§2.2's thin pins): ``radius_m``, ``friction``,
+    ``rms_n``, ``rms_fy_n``."""
+    if not isinstance(fit, dict) or not isinstance(fit.get("grid"), pd.DataFrame):
+        raise InvalidInputError(f"fit must be a result of limitations_fit, got {describe(fit)}")
+    grid = fit["grid"]
+    thin = grid[grid.radius_m <= THIN_PIN_RADIUS + 1e-12]
+    if thin.empty:
+        raise InvalidInputError(f"fit has no grid point with a radius of at most {THIN_PIN_RADIUS * 1e3:g} mm")
+    return thin.loc[thin.rms_n.idxmin()]
+
+
 #: How the text names a value of each variation of :data:`ROBUSTNESS` (the value in SI).
 VARIATION_TEXTS = {
     "mass_scale": lambda value: f"all masses ×{value:g}",

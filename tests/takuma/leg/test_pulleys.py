@@ -22,18 +22,7 @@ from repro.takuma.leg.pulleys import (
 )
 from repro.takuma.leg.statics import Routing, forward_force, paper_torques, wire_torques
 from repro.takuma.paper.tables import printed_routings, routing_points
-
-LENGTHS = (0.135, 0.11, 0.1, 0.03)
-angle = st.floats(-2.5, 2.5, allow_nan=False)
-posture = st.tuples(angle, angle, angle).map(np.array)
-offset = st.floats(-0.08, 0.08, allow_nan=False)
-local_point = st.tuples(offset, offset).map(np.array)
-routing_locals = st.tuples(local_point, local_point, local_point, local_point).map(np.array)
-
-
-def _segments_ok(points, minimum=1e-3):
-    return np.all(np.hypot(*np.diff(points, axis=0).T) > minimum)
-
+from tests.takuma.leg.test_statics import LENGTHS, _segments_ok, posture, routing_locals
 
 # ---------------------------------------------------------------- r = 0, μ = 0 is the existing statics
 

@@ -58,6 +58,7 @@ from repro.takuma.studies import (
     LIMIT_RADIUS,
     THIN_PIN_RADIUS,
     VERTICAL_TOLERANCE_DEG,
+    best_thin_pin,
     force_plate_table,
     jump_table,
     limitations_fit,
@@ -542,8 +543,7 @@ def limitations_entry(params=None) -> Entry:
     friction acting as it does while the actuator pulls)."""
     params = parameters_or_default(params)
     pull = limitations_fit(params, "wire", "pull")
-    grid = pull["grid"]
-    thin = float(grid[grid.radius_m <= THIN_PIN_RADIUS + 1e-12].rms_n.min())
+    thin = float(best_thin_pin(pull).rms_n)
     return Entry(
         PAPER,
         "§5, pulley radius and wire–pulley friction as the cause of the force error (beyond the paper)",
