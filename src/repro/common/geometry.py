@@ -8,6 +8,7 @@ on which way along the line the wire runs.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -28,8 +29,8 @@ def cross(a, b) -> float:
     >>> cross((1.0, 0.0), (0.0, 2.0))
     2.0
     """
-    a, b = as_point(a, "a"), as_point(b, "b")
-    return float(a[0] * b[1] - a[1] * b[0])
+    (x1, y1), (x2, y2) = as_point(a, "a").tolist(), as_point(b, "b").tolist()
+    return x1 * y2 - y1 * x2
 
 
 def rotation(angle: float) -> np.ndarray:
@@ -144,9 +145,11 @@ def distance_to_segment(point, start, end) -> float:
     >>> distance_to_segment((3.0, 4.0), (-1.0, 0.0), (0.0, 0.0))
     5.0
     """
-    p, a, b = as_point(point, "point"), as_point(start, "segment start"), as_point(end, "segment end")
-    ab = b - a
-    if float(np.hypot(*ab)) < 1e-15:
-        raise InvalidInputError(f"the segment from {a.tolist()} to {b.tolist()} has zero length: its ends coincide")
-    t = float(np.clip(np.dot(p - a, ab) / np.dot(ab, ab), 0.0, 1.0))
-    return float(np.hypot(*(p - (a + t * ab))))
+    (px, py), (ax, ay) = as_point(point, "point").tolist(), as_point(start, "segment start").tolist()
+    bx, by = as_point(end, "segment end").tolist()
+    # Plain floats: this runs in the construction's inner loops, where numpy's scalar calls dominated.
+    abx, aby = bx - ax, by - ay
+    if math.hypot(abx, aby) < 1e-15:
+        raise InvalidInputError(f"the segment from {[ax, ay]} to {[bx, by]} has zero length: its ends coincide")
+    t = min(max(((px - ax) * abx + (py - ay) * aby) / (abx * abx + aby * aby), 0.0), 1.0)
+    return float(np.hypot(px - (ax + t * abx), py - (ay + t * aby)))  # np.hypot, not math's: the same bits as before

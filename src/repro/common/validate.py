@@ -138,7 +138,17 @@ def as_array(
     # One comparison finds a NaN, an infinity and a value out of range alike (NaN compares
     # false, and the limit is finite even for an unbounded argument).
     limit = min(bound, _LARGEST)
-    if low is None:
+    if array.size <= _FEW_ENTRIES:
+        # A point or a posture: Python's comparisons of its few entries cost a tenth of
+        # numpy's reductions, and this check runs in the construction's inner loops.
+        entries = array.ravel().tolist()
+        if low is None:
+            inside = all(-limit <= v <= limit for v in entries)
+        elif low_open:
+            inside = all(low < v <= limit for v in entries)
+        else:
+            inside = all(low <= v <= limit for v in entries)
+    elif low is None:
         inside = (np.abs(array) <= limit).all()
     else:
         inside = (((array > low) if low_open else (array >= low)) & (array <= limit)).all()
@@ -150,6 +160,10 @@ def as_array(
         interval = f"{'(' if low_open else '['}{low:g}, {bound:g}]"
         raise InvalidInputError(f"{name} must lie in {interval}{unit}, got {describe(array)}")
     return array
+
+
+#: Arrays of at most this many entries are bounds-checked entry by entry (:func:`as_array`).
+_FEW_ENTRIES = 16
 
 
 def _shape_text(shape) -> str:
