@@ -113,10 +113,11 @@ def test_neither_engine_builds_on_the_other(module):
 #: simulations build the printed routings; the studies run them; the report draws
 #: and judges.  Ozawa: the printed numbers, then the theory of tendon-driven
 #: mechanisms, the fingers built with it, the paper's tables, the report.
-#: A floor may hold several parts (a tuple): Takuma's studies and the comparison of
-#: its two engines stand on one floor.
+#: A floor may hold several parts (a tuple): Takuma's studies, the comparison of its two
+#: engines and the design for the jump (the construction refined with simulated jumps)
+#: stand on one floor.
 FLOORS = {
-    "takuma": ("leg", "data", "paper", "sim", ("studies", "engines"), "report"),
+    "takuma": ("leg", "data", "paper", "sim", ("studies", "engines", "jump_design"), "report"),
     "ozawa": ("data", "tdm", "fingers", "paper", "report"),
 }
 

@@ -125,6 +125,44 @@ def test_design_to_jump_round_trip(capsys):
     assert metrics["lifted_off"]
 
 
+def test_design_for_jump_round_trips_through_jump(capsys):
+    """The refined routing of ``design --for-jump``, fed to ``jump --pulleys`` as printed,
+    jumps with the push it reported; the static one too."""
+    request = ("--robot", LONG_LEG, "--magnitude", "4", "--xi", repr(math.pi / 2), "--for-jump")
+    code, out, err = run(capsys, "design", *request, "--json")
+    assert code == 0, err
+    printed = json.loads(out)
+    assert printed["met"] and abs(printed["refined"]["push_deg"] - printed["requested_push_deg"]) <= printed["tolerance_deg"]
+    assert abs(printed["static"]["push_deg"]) > printed["tolerance_deg"]
+    for name in ("static", "refined"):
+        code, jumped, err = run(capsys, "jump", "--robot", LONG_LEG, "--pulleys", json.dumps(printed[name]), "--json")
+        assert code == 0, err
+        assert json.loads(jumped)["push_angle_deg"] == printed[name]["push_deg"]
+    code, text, _ = run(capsys, "design", *request)
+    assert code == 0 and json.dumps(printed["refined"]["pulleys"]) in text and text.rstrip().splitlines()[-1].startswith("met")
+
+
+def test_design_for_jump_not_met_within_its_bound_says_so(capsys):
+    argv = ("design", "--robot", LONG_LEG, "--magnitude", "4", "--xi", repr(math.pi / 2), "--for-jump", "--max-simulations", "1")
+    code, out, err = run(capsys, *argv, "--json")
+    assert code == 1 and err == "" and json.loads(out)["met"] is False and json.loads(out)["simulations"] == 1
+    code, out, _ = run(capsys, *argv)
+    assert code == 1 and "NOT met" in out
+
+
+@pytest.mark.parametrize(
+    ("argv", "message"),
+    [
+        (("--robot", LONG_LEG, "--engine", "mujoco"), "--engine needs --for-jump"),
+        (("--robot", LONG_LEG, "--json", "--tolerance", "1"), "--json, --tolerance need --for-jump"),
+        (("--for-jump",), "--for-jump needs --robot"),
+    ],
+)
+def test_design_for_jump_options_are_refused_out_of_place(capsys, argv, message):
+    code, out, err = run(capsys, "design", "--magnitude", "4", "--xi", "1.5", *argv)
+    assert code == 2 and out == "" and message in err
+
+
 def test_jump_on_the_monopod_file_is_the_paper_monopods_jump(capsys, monopod_file):
     knee, hip = ["-0.01", "0.09"], ["-0.03", "0.23"]
     _, plain, _ = run(capsys, "jump", "--knee", *knee, "--hip", *hip, "--json")

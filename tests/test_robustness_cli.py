@@ -123,7 +123,8 @@ matrix_text = st.lists(st.lists(st.integers(-2, 2), min_size=1, max_size=3), min
 #: Every option of every command, with the number of values it takes.
 OPTIONS = {
     "design": {"--fx": 1, "--fy": 1, "--magnitude": 1, "--xi": 1, "--tension": 1, "--statics": 1, "--p1-along-t1": 1,
-               "--robot": 1, "--free": 1},
+               "--robot": 1, "--free": 1, "--for-jump": 0, "--engine": 1, "--json": 0, "--tolerance": 1,
+               "--max-simulations": 1},
     "force": {"--knee": 2, "--hip": 2, "--tension": 1, "--statics": 1, "--robot": 1, "--pulleys": 1},
     "jump": {"--knee": 2, "--hip": 2, "--tension": 1, "--json": 0, "--gif": 1, "--robot": 1, "--pulleys": 1, "--engine": 1},
     "classify": {"--active": 1, "--passive": 1, "--json": 0},

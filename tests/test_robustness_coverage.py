@@ -229,6 +229,8 @@ FUZZED_ELSEWHERE = {
     "repro.takuma.sim.scene.spin_sense": _SCENE + "test_the_signs_of_push_and_spin_in_words",
     "repro.takuma.sim.scene.sole_turn_deg": _SCENE + "test_the_sole_turn_is_heel_up_from_the_first_frame",
     "repro.takuma.studies.variation_text": _EXPERIMENTS + "test_every_variation_of_the_robustness_study_has_words",
+    **{f"repro.takuma.jump_design.{name}": "tests/takuma/test_jump_design.py::test_bad_input_is_refused_naming_it"
+       for name in ("design_for_jump", "requested_push_deg", "jump_simulator")},
     "repro.takuma.sim.contacts.stepwise_run": _CONTACTS,
     "repro.takuma.sim.contacts.heel_share": _CONTACTS,
 }
@@ -290,6 +292,8 @@ NO_BOUNDARY = {
     "repro.takuma.paper.tables.printed_routings": _NO_ARGUMENTS,
     # ---------------------------------------------------------------- records of results
     "repro.common.display.Table": _RECORD + ": the HTML and text that table and split_table made",
+    "repro.takuma.jump_design.Trial": _RECORD + ": one evaluation of design_for_jump, the request it designed and its push",
+    "repro.takuma.jump_design.JumpDesign": _RECORD + ": the designs, jumps and counts that design_for_jump found",
     "repro.common.display.Matrix": _RECORD + ": the LaTeX that matrices made",
     "repro.ozawa.fingers.mujoco.Run": _RECORD + ": the lists MujocoFinger.run appends to",
     "repro.ozawa.fingers.bullet.Run": _RECORD + ": the lists FingerWorld.run appends to (run checks that it is given a Run)",

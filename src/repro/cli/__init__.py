@@ -59,7 +59,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     """Run the command in ``argv`` (default ``sys.argv[1:]``); returns the exit status,
-    :data:`EXIT_BAD_INPUT` when the input was bad."""
+    :data:`EXIT_BAD_INPUT` when the input was bad, or the command's own (``design --for-jump``:
+    :data:`repro.cli.takuma.EXIT_NOT_MET`)."""
     with warnings.catch_warnings():
         # No warning reaches stderr; a numerical one (an overflow, an invalid value)
         # means the input took a computation out of its range: it ends the command.
@@ -67,11 +68,11 @@ def main(argv: list[str] | None = None) -> int:
         warnings.simplefilter("error", RuntimeWarning)
         try:
             args = build_parser().parse_args(argv)
-            args.run(args)
+            code = args.run(args)  # None, or a status of its own (design --for-jump: not met)
         except ReproError as exc:
             print(f"error: {exc}", file=sys.stderr)
             return EXIT_BAD_INPUT
         except RuntimeWarning as exc:
             print(f"error: the input takes a computation out of its numerical range ({exc})", file=sys.stderr)
             return EXIT_BAD_INPUT
-    return 0
+    return code or 0

@@ -9,13 +9,14 @@ import sys
 
 import numpy as np
 
-from repro.cli.shared import _output_file, _print_json, _quantity, _writing
+from repro.cli.shared import _count, _output_file, _print_json, _quantity, _writing
 from repro.common.datafiles import strict_json
 from repro.common.errors import ReproError
 from repro.common.geometry import distance_to_segment
 from repro.common.validate import MAX_JOINT_ANGLE, as_path
 from repro.takuma.data import takuma_parameters
-from repro.takuma.leg.chain import FRAMES, force_from_polar
+from repro.takuma.jump_design import MAX_SIMULATIONS, TOLERANCE_DEG, design_for_jump
+from repro.takuma.leg.chain import FRAMES, force_from_polar, request_in_link_frame
 from repro.takuma.leg.chain import forward_force as chain_forward_force
 from repro.takuma.leg.construction import MIN_BUILDABLE_SEGMENT, MIN_SEGMENT
 from repro.takuma.leg.construction import design as chain_design
@@ -30,6 +31,9 @@ from repro.takuma.paper.tables import routing_points, table1, table_coordinates
 #: The engines of ``jump --engine``: PyBullet (:mod:`repro.takuma.sim.bullet`, the
 #: book's) and MuJoCo (:mod:`repro.takuma.sim.mujoco`).
 ENGINES = ("pybullet", "mujoco")
+#: Exit status of ``design --for-jump`` when the refined routing's push misses the
+#: request by more than the tolerance (the output says so: ``met`` false).
+EXIT_NOT_MET = 1
 TENSION = _quantity(MIN_WIRE_TENSION, MAX_TENSION, "N")
 TENSION_HELP = (
     f"wire tension [N], in (0, {MAX_TENSION:g}] and at least {MIN_WIRE_TENSION:g}, the force plate's tare "
@@ -140,11 +144,13 @@ def _requested_force(args):
     return float(fx), float(fy)
 
 
-def _design(args) -> None:
+def _design(args) -> int | None:
+    _refuse_jump_options(args)
     force = _requested_force(args)
     if args.robot is not None:
-        _design_robot(args, force)
-        return
+        return _design_robot(args, force)
+    if args.for_jump:
+        raise ReproError("--for-jump needs --robot FILE (the paper's monopod: python -m repro monopod-file --out FILE)")
     if args.free is not None:
         raise ReproError("--free needs --robot FILE (the paper's monopod takes --p1-along-t1)")
     # The paper's monopod is its robot file: one construction, one search (design --robot on
@@ -193,27 +199,81 @@ def _chain_design(chain, force, args, free):
     )
 
 
-def _design_robot(args, force) -> None:
+def _design_robot(args, force) -> int | None:
     if args.p1_along_t1 is not None:
         raise ReproError("with --robot the free distances are given as --free S1 … (N − 2 of them)")
     robot = _load_robot(args.robot)
-    design = _chain_design(robot.chain, force, args, args.free)
-    _print_json(
-        {
-            "robot": robot.name,
-            "statics": design.statics,
-            "fx": float(design.force[0]),
-            "fy": float(design.force[1]),
-            "tension": design.tension,
-            "pulleys": design.pulleys_k.tolist(),
-            "radii_mm": (design.radii * 1e3).tolist(),
-            "moment_arms_mm": (design.arms * 1e3).tolist(),
-            "free": design.free.tolist(),
-            "gaps_mm": (design.gaps() * 1e3).tolist(),
-            "orientations": list(design.orientations),
-            "force_world": (design.chain.foot_rotation() @ design.force).tolist(),
-        }
-    )
+    if args.for_jump:
+        return _design_for_jump(args, robot, force)
+    _print_json({"robot": robot.name, **_design_dict(_chain_design(robot.chain, force, args, args.free))})
+
+
+def _refuse_jump_options(args) -> None:
+    """Refuse the options of ``design --for-jump`` without it."""
+    given = [name for name, value in (("--engine", args.engine), ("--json", args.json or None),
+                                      ("--max-simulations", args.max_simulations), ("--tolerance", args.tolerance))
+             if value is not None]  # fmt: skip
+    if given and not args.for_jump:
+        raise ReproError(f"{', '.join(given)} {'needs' if len(given) == 1 else 'need'} --for-jump "
+                         "(design --robot FILE ... --for-jump)")  # fmt: skip
+
+
+def _design_for_jump(args, robot, force) -> int | None:
+    """``design --robot FILE --for-jump``: the static design, the routing refined with the
+    simulation (:func:`repro.takuma.jump_design.design_for_jump`) and both simulated pushes."""
+    if args.magnitude is not None:
+        polar = (args.magnitude, args.xi)
+    else:  # (Fx, Fy) in Σk = −F (cos ξ, sin ξ)
+        fx, fy = request_in_link_frame(robot.chain, force, args.frame)
+        polar = (math.hypot(fx, fy), math.atan2(-fy, -fx))
+    result = design_for_jump(
+        robot, polar, statics=args.statics, tension=args.tension, free=args.free, min_segment=args.min_segment,
+        engine=args.engine or "pybullet", tolerance_deg=TOLERANCE_DEG if args.tolerance is None else args.tolerance,
+        max_simulations=MAX_SIMULATIONS if args.max_simulations is None else args.max_simulations,
+    )  # fmt: skip
+    printed = {
+        "robot": robot.name,
+        "engine": result.engine,
+        "requested_push_deg": result.requested_push_deg,
+        "tolerance_deg": result.tolerance_deg,
+        "met": result.met,
+        "simulations": result.simulations,
+        "static": {"magnitude": result.request[0], "xi": result.request[1], "push_deg": result.static_push_deg,
+                   **_design_dict(result.static)},
+        "refined": {"magnitude": result.designed_for[0], "xi": result.designed_for[1], "push_deg": result.refined_push_deg,
+                    **_design_dict(result.refined)},
+    }  # fmt: skip
+    if args.json:
+        _print_json(printed)
+        return None if result.met else EXIT_NOT_MET
+    print(f"robot {robot.name}, {result.engine}: requested push {result.requested_push_deg:.2f} deg from vertical "
+          f"(+ towards the toe), tolerance {result.tolerance_deg:g} deg")  # fmt: skip
+    for name in ("static", "refined"):
+        part = printed[name]
+        push = "no lift-off" if part["push_deg"] is None else f"{part['push_deg']:.2f} deg"
+        print(f"{name:8s} designed for F = {part['magnitude']:.4g} N, xi = {part['xi']:.6g} rad "
+              f"({math.degrees(part['xi']):.2f} deg): simulated push {push}")  # fmt: skip
+        print(f"{'':8s} pulleys {json.dumps(part['pulleys'])}")
+    verdict = "met" if result.met else "NOT met: the refined routing is the nearest tried"
+    print(f"{verdict} after {result.simulations} simulated jumps (bound {args.max_simulations or MAX_SIMULATIONS})")
+    return None if result.met else EXIT_NOT_MET
+
+
+def _design_dict(design) -> dict:
+    """What ``design --robot`` prints of a routing (``jump --pulleys`` reads it back)."""
+    return {
+        "statics": design.statics,
+        "fx": float(design.force[0]),
+        "fy": float(design.force[1]),
+        "tension": design.tension,
+        "pulleys": design.pulleys_k.tolist(),
+        "radii_mm": (design.radii * 1e3).tolist(),
+        "moment_arms_mm": (design.arms * 1e3).tolist(),
+        "free": design.free.tolist(),
+        "gaps_mm": (design.gaps() * 1e3).tolist(),
+        "orientations": list(design.orientations),
+        "force_world": (design.chain.foot_rotation() @ design.force).tolist(),
+    }
 
 
 def _force(args) -> None:
@@ -364,7 +424,27 @@ def _add_design_command(commands) -> None:
     design.add_argument("--statics", choices=STATICS, default="wire", help=STATICS_HELP)
     p1_help = f"distance of P1 from P0 along t1 [m], in (0, {MAX_LENGTH:g}] (default: the pulleys nearest their links)"
     design.add_argument("--p1-along-t1", type=DISTANCE, default=None, help=p1_help)
+    _add_jump_design_options(design)
     design.set_defaults(run=_design)
+
+
+def _add_jump_design_options(design) -> None:
+    design.add_argument("--for-jump", action="store_true",
+                        help="with --robot: refine the routing with simulated jumps until the jump's push angle (the "
+                        "ground's impulse from firing to lift-off, deg from vertical, + towards the toe) is within "
+                        "--tolerance of the request's, 90 deg - xi: the static request is pre-compensated (its direction, "
+                        "then its size, varied; free distances, posture and masses kept). Prints the static design, the "
+                        "refined one and both simulated pushes; 'jump --robot FILE --pulleys' with the refined pulleys "
+                        f"reruns its jump. Exit status {EXIT_NOT_MET} when the bound on simulations is reached first "
+                        "(the nearest routing tried is printed)")  # fmt: skip
+    design.add_argument("--engine", choices=ENGINES, default=None,
+                        help="with --for-jump: the simulation, pybullet (default, the book's) or mujoco")  # fmt: skip
+    design.add_argument("--tolerance", type=_quantity(0.0, 90.0, "deg", low_open=True), default=None, metavar="DEG",
+                        help="with --for-jump: largest miss of the push angle [deg], in (0, 90] "
+                        f"(default {TOLERANCE_DEG:g})")  # fmt: skip
+    design.add_argument("--max-simulations", type=_count(1, 1000), default=None, metavar="N",
+                        help=f"with --for-jump: most jumps simulated, in [1, 1000] (default {MAX_SIMULATIONS})")  # fmt: skip
+    design.add_argument("--json", action="store_true", help="with --for-jump: print the result as JSON (default: text)")
 
 
 def add_jump_command(commands) -> None:

@@ -1,0 +1,114 @@
+"""The jump design (repro.takuma.jump_design): the refinement meets its tolerance, reports a
+request it cannot meet as not met within its bound, never steps past a refused direction,
+and simulates the routing as the robot file states it."""
+
+import math
+
+import pytest
+
+from repro.common.datafiles import REPOSITORY
+from repro.common.errors import InfeasibleDesignError, InvalidInputError
+from repro.takuma import jump_design as jd
+from repro.takuma.leg.chain import forward_force
+from repro.takuma.leg.robotfile import load_robot
+from repro.takuma.sim.scene import NO_LIFTOFF, JumpMetrics
+
+ROBOT = load_robot(REPOSITORY / "examples" / "robots" / "long_leg.toml")
+#: A request the construction builds on the long leg over a range of directions (58°–73° at 4 N).
+REQUEST = (4.0, math.radians(66.0))
+
+
+def metrics(push_deg: float) -> JumpMetrics:
+    return JumpMetrics(True, 0.02, 0.05, 0.0, float(push_deg), 0.0, 10.0, 0.0)
+
+
+def leaning(lean_deg: float):
+    """A stand-in engine whose jump leans ``lean_deg`` from the routing's static force (wire statics)."""
+    calls = []
+
+    def simulate(points):
+        wrench = forward_force(ROBOT.chain, points, "wire")
+        calls.append(points)
+        return metrics(jd.requested_push_deg((wrench.fx, wrench.fy)) + lean_deg)
+
+    return simulate, calls
+
+
+def test_the_request_s_push_is_ninety_degrees_less_xi_towards_the_toe():
+    assert jd.requested_push_deg((0.0, -4.0)) == 0.0
+    assert math.isclose(jd.requested_push_deg((-2.0 * math.cos(math.pi / 3), -2.0 * math.sin(math.pi / 3))), 30.0)
+    assert jd.requested_push_deg((1.0, -1.0)) < 0  # the toe pushing forwards: the ground pushes back, towards the heel
+
+
+def test_a_leaning_jump_is_pre_compensated_to_within_the_tolerance():
+    simulate, calls = leaning(-5.0)
+    result = jd.design_for_jump(ROBOT, REQUEST, simulate=simulate)
+    assert math.isclose(result.requested_push_deg, 24.0)
+    assert math.isclose(result.static_push_deg, 19.0)
+    assert result.met and abs(result.refined_push_deg - 24.0) <= jd.TOLERANCE_DEG
+    # The designed direction leans the other way: about 5° less ξ, the size kept.
+    assert result.designed_for[0] == 4.0 and math.degrees(REQUEST[1] - result.designed_for[1]) == pytest.approx(5.0, abs=2.0)
+    assert result.simulations == len(calls) <= jd.MAX_SIMULATIONS
+    assert [t.push_deg for t in result.trials if t.push_deg is not None][-1] == result.refined_push_deg
+    again = jd.design_for_jump(ROBOT, REQUEST, simulate=leaning(-5.0)[0])
+    assert again.trials == result.trials  # deterministic
+
+
+def test_a_static_design_that_already_jumps_right_is_returned_after_one_jump():
+    result = jd.design_for_jump(ROBOT, REQUEST, simulate=leaning(-1.0)[0])
+    assert result.met and result.simulations == 1 and result.refined is result.static
+
+
+def test_a_request_it_cannot_meet_is_reported_as_not_met_within_the_bound():
+    result = jd.design_for_jump(ROBOT, REQUEST, simulate=lambda points: metrics(60.0), max_simulations=7)
+    assert not result.met
+    assert 1 < result.simulations <= 7
+    assert result.refined_push_deg == 60.0 and abs(result.refined_push_deg - result.requested_push_deg) > jd.TOLERANCE_DEG
+    # Every size of MAGNITUDE_FACTORS that the bound leaves room for was tried.
+    assert {t.magnitude for t in result.trials} > {4.0}
+
+
+def test_a_static_design_that_does_not_lift_off_is_refused():
+    with pytest.raises(InfeasibleDesignError, match="does not lift off"):
+        jd.design_for_jump(ROBOT, REQUEST, simulate=lambda points: NO_LIFTOFF)
+
+
+def test_the_direction_search_never_steps_past_a_refused_direction():
+    # From 90° with the push 9° towards the heel the secant asks for 81°; 83° was refused on the way.
+    assert jd._next_direction([(90.0, -9.0)], [83.0], 90.0, -9.0) == pytest.approx(86.5)
+    assert jd._next_direction([(90.0, -9.0)], [], 90.0, -9.0) == pytest.approx(81.0)
+    # A refused try goes halfway back to the last one that jumped; a sign change is bracketed.
+    assert jd._next_direction([(90.0, -9.0)], [81.0], 81.0, None) == pytest.approx(85.5)
+    assert 84.0 < jd._next_direction([(84.0, 4.0), (86.0, -4.0)], [], 86.0, -4.0) < 86.0
+
+
+def test_the_long_leg_s_vertical_jump_is_refined_in_pybullet_and_reruns_as_reported():
+    result = jd.design_for_jump(ROBOT, (4.0, math.pi / 2))
+    assert abs(result.static_push_deg) > jd.TOLERANCE_DEG  # the static design leans towards the heel
+    assert result.met and abs(result.refined_push_deg) <= jd.TOLERANCE_DEG
+    assert result.simulations <= jd.MAX_SIMULATIONS
+    rerun = jd.jump_simulator(ROBOT)(ROBOT.chain.points_from_k(result.refined.pulleys_k.tolist()))
+    assert rerun.push_angle_deg == result.refined_push_deg
+
+
+@pytest.mark.parametrize(
+    ("call", "message"),
+    [
+        (lambda: jd.design_for_jump("robot", REQUEST), "robot must be a Robot"),
+        (lambda: jd.design_for_jump(ROBOT, REQUEST, simulate=len, engine="ode"), "engine must be one of"),
+        (lambda: jd.design_for_jump(ROBOT, (0.0, 1.0), simulate=len), "F must lie"),
+        (lambda: jd.design_for_jump(ROBOT, (1.0,), simulate=len), "polar"),
+        (lambda: jd.design_for_jump(ROBOT, REQUEST, simulate=len, tolerance_deg=0.0), "tolerance_deg"),
+        (lambda: jd.design_for_jump(ROBOT, REQUEST, simulate=len, max_simulations=0), "max_simulations"),
+        (lambda: jd.design_for_jump(ROBOT, REQUEST, simulate=len, magnitudes=(1.25, 1.0)), "magnitudes must start"),
+        (lambda: jd.design_for_jump(ROBOT, REQUEST, simulate=3), "simulate must be"),
+        (lambda: jd.design_for_jump(ROBOT, REQUEST, simulate=len), "simulate must return JumpMetrics"),
+        (lambda: jd.requested_push_deg((0.0, 0.0)), "no push angle"),
+        (lambda: jd.requested_push_deg("x"), "force"),
+        (lambda: jd.jump_simulator(None), "robot must be a Robot"),
+        (lambda: jd.jump_simulator(ROBOT, engine="ode"), "engine must be one of"),
+    ],
+)
+def test_bad_input_is_refused_naming_it(call, message):
+    with pytest.raises(InvalidInputError, match=message):
+        call()
