@@ -231,6 +231,8 @@ FUZZED_ELSEWHERE = {
     "repro.takuma.studies.variation_text": _EXPERIMENTS + "test_every_variation_of_the_robustness_study_has_words",
     **{f"repro.takuma.jump_design.{name}": "tests/takuma/test_jump_design.py::test_bad_input_is_refused_naming_it"
        for name in ("design_for_jump", "requested_push_deg", "jump_simulator")},
+    "repro.takuma.report.jump_figures.figure_push_lean": "tests/takuma/report/test_jump_figures.py::"
+    "test_bad_input_is_refused_naming_it",
     "repro.takuma.sim.contacts.stepwise_run": _CONTACTS,
     "repro.takuma.sim.contacts.heel_share": _CONTACTS,
 }

@@ -14,7 +14,7 @@ from matplotlib.figure import Figure
 
 from repro.common.errors import InvalidInputError
 from repro.common.plotting import FORCE_COLOUR, LINK_COLOUR, TEXT_WIDTH_IN, WIRE_COLOUR, gif_frame, save_gif, subplots
-from repro.common.validate import as_bounded, as_path, describe
+from repro.common.validate import as_array, as_bounded, as_path, describe
 from repro.takuma.data import parameters_or_default
 from repro.takuma.leg.body import MAX_LINK_MASS, BodyParameters, heel_length, pulley_locals
 from repro.takuma.leg.model import MonopodParameters
@@ -268,3 +268,35 @@ def jump_gif(trajectory, path, title: str = "", routing=None, params: MonopodPar
         fig.tight_layout()
         images.append(gif_frame(fig))
     save_gif(images, path, 80)
+
+
+#: The columns of :func:`figure_push_lean`'s ``turned_deg``: the trunk's pitch, then each joint.
+TURNED = ("trunk pitch", "hip", "knee", "ankle")
+
+
+def figure_push_lean(time_s, lean, turned_deg, design_lean: float, friction: float) -> Figure:
+    """The first milliseconds of a jump, step by step: top, the lean of the ground's force
+    ``lean`` = |Fx| / Fy (the tangent of its angle from vertical) against the design's lean
+    ``design_lean`` and the toe's friction coefficient ``friction``; bottom, how far the trunk
+    and each joint have turned since firing (``turned_deg``, one row a step, columns
+    :data:`TURNED`, deg).  ``time_s``: the steps' times from firing (s)."""
+    time = as_array(time_s, (None,), "time_s", 10.0, " s")
+    if time.size < 2 or np.any(np.diff(time) <= 0):
+        raise InvalidInputError(f"time_s must hold two or more increasing times, got {describe(time_s)}")
+    lean = as_array(lean, time.shape, "lean", 1e6)
+    turned = as_array(turned_deg, (time.size, len(TURNED)), "turned_deg", 360.0, " deg")
+    design_lean = as_bounded(design_lean, "design_lean", 0.0, 1e6)
+    friction = as_bounded(friction, "friction", 0.0, 1e3)
+    fig, (lean_ax, turn_ax) = subplots(2, 1, figsize=(TEXT_WIDTH_IN, 5.0), sharex=True, layout="constrained")
+    ms = time * 1e3
+    lean_ax.plot(ms, lean, color="black", label="the ground's force, simulated")
+    lean_ax.axhline(design_lean, color="tab:blue", ls="--", label="the design's lean")
+    lean_ax.axhline(friction, color="tab:red", ls=":", label=f"friction coefficient {friction:.1f}")
+    lean_ax.set_ylabel("lean of the push, |Fx| / Fy")
+    lean_ax.legend(loc="upper left", fontsize=9)
+    for column, name in enumerate(TURNED):
+        turn_ax.plot(ms, turned[:, column], label=name)
+    turn_ax.set_xlabel("time from firing [ms]")
+    turn_ax.set_ylabel("turned since firing [°]")
+    turn_ax.legend(loc="upper left", fontsize=9)
+    return fig
