@@ -256,3 +256,15 @@ def test_a_robot_file_value_beyond_a_float_is_one_line_naming_file_and_key(capsy
     code, out, err = run(capsys, command[0], "--robot", str(path), *command[1:])
     assert code == 2 and not out
     assert err.startswith(f"error: {path}: ") and message in err and err.count("\n") == 1 and len(err) < 300, err
+
+
+def test_readme_and_help_state_the_jump_design_s_defaults(capsys):
+    from repro.takuma.jump_design import MAGNITUDE_FACTORS, MAX_SIMULATIONS, TOLERANCE_DEG
+
+    readme = " ".join((REPOSITORY / "README.md").read_text().split())
+    sizes = ", ".join(f"{f:g}" for f in MAGNITUDE_FACTORS[1:-1]) + f" and {MAGNITUDE_FACTORS[-1]:g} × F"
+    assert sizes in readme and f"(default {TOLERANCE_DEG:g}°)" in readme and f"(default {MAX_SIMULATIONS};" in readme
+    with pytest.raises(SystemExit):
+        main(["design", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert f"(default {TOLERANCE_DEG:g})" in text and f"(default {MAX_SIMULATIONS})" in text and "--for-jump" in text
