@@ -3,6 +3,7 @@ request it cannot meet as not met within its bound, never steps past a refused d
 and simulates the routing as the robot file states it."""
 
 import math
+from collections import Counter
 
 import pytest
 
@@ -22,14 +23,15 @@ def metrics(push_deg: float) -> JumpMetrics:
     return JumpMetrics(True, 0.02, 0.05, 0.0, float(push_deg), 0.0, 10.0, 0.0)
 
 
-def leaning(lean_deg: float):
-    """A stand-in engine whose jump leans ``lean_deg`` from the routing's static force (wire statics)."""
+def leaning(lean_deg: float, gain: float = 1.0):
+    """A stand-in engine whose jump pushes ``gain`` times the push of the routing's static force
+    (wire statics), leaned by ``lean_deg``."""
     calls = []
 
     def simulate(points):
         wrench = forward_force(ROBOT.chain, points, "wire")
         calls.append(points)
-        return metrics(jd.requested_push_deg((wrench.fx, wrench.fy)) + lean_deg)
+        return metrics(gain * jd.requested_push_deg((wrench.fx, wrench.fy)) + lean_deg)
 
     return simulate, calls
 
@@ -41,16 +43,17 @@ def test_the_request_s_push_is_ninety_degrees_less_xi_towards_the_toe():
 
 
 def test_a_leaning_jump_is_pre_compensated_to_within_the_tolerance():
-    simulate, calls = leaning(-5.0)
+    simulate, calls = leaning(-2.6, 0.9)  # 24° asked for: 19° from the static design
     result = jd.design_for_jump(ROBOT, REQUEST, simulate=simulate)
     assert math.isclose(result.requested_push_deg, 24.0)
     assert math.isclose(result.static_push_deg, 19.0)
     assert result.met and abs(result.refined_push_deg - 24.0) <= jd.TOLERANCE_DEG
-    # The designed direction leans the other way: about 5° less ξ, the size kept.
-    assert result.designed_for[0] == 4.0 and math.degrees(REQUEST[1] - result.designed_for[1]) == pytest.approx(5.0, abs=2.0)
-    assert result.simulations == len(calls) <= jd.MAX_SIMULATIONS
+    # The designed direction leans the other way: 5° less ξ (the first step's), the size kept.
+    assert result.designed_for[0] == 4.0 and math.degrees(REQUEST[1] - result.designed_for[1]) == pytest.approx(5.0)
+    # That step lands within the tolerance (23.5°), and the search stops there.
+    assert result.simulations == len(calls) == 2
     assert [t.push_deg for t in result.trials if t.push_deg is not None][-1] == result.refined_push_deg
-    again = jd.design_for_jump(ROBOT, REQUEST, simulate=leaning(-5.0)[0])
+    again = jd.design_for_jump(ROBOT, REQUEST, simulate=leaning(-2.6, 0.9)[0])
     assert again.trials == result.trials  # deterministic
 
 
@@ -60,12 +63,15 @@ def test_a_static_design_that_already_jumps_right_is_returned_after_one_jump():
 
 
 def test_a_request_it_cannot_meet_is_reported_as_not_met_within_the_bound():
-    result = jd.design_for_jump(ROBOT, REQUEST, simulate=lambda points: metrics(60.0), max_simulations=7)
+    bound = 2 * len(jd.MAGNITUDE_FACTORS)
+    result = jd.design_for_jump(ROBOT, REQUEST, simulate=lambda points: metrics(60.0), max_simulations=bound)
     assert not result.met
-    assert 1 < result.simulations <= 7
+    assert 1 < result.simulations <= bound
     assert result.refined_push_deg == 60.0 and abs(result.refined_push_deg - result.requested_push_deg) > jd.TOLERANCE_DEG
-    # Every size of MAGNITUDE_FACTORS that the bound leaves room for was tried.
-    assert {t.magnitude for t in result.trials} > {4.0}
+    # Every size of MAGNITUDE_FACTORS was tried (the construction refuses some of them), none with
+    # more than its share of the jumps.
+    assert sorted({t.magnitude for t in result.trials}) == sorted(4.0 * f for f in jd.MAGNITUDE_FACTORS)
+    assert max(Counter(t.magnitude for t in result.trials if t.push_deg is not None).values()) <= 2
 
 
 def test_a_static_design_that_does_not_lift_off_is_refused():

@@ -169,12 +169,11 @@ def jump_simulator(robot: Robot, *, engine: str = "pybullet", tension: float | N
 
 
 class _Runs:
-    """The evaluations of one refinement: design, then simulate, each (F', ξ') once, at most
-    ``limit`` simulations."""
+    """The evaluations of one refinement: design, then simulate, each (F', ξ') once."""
 
-    def __init__(self, robot, options, simulate, target, tolerance, limit):
+    def __init__(self, robot, options, simulate, target, tolerance):
         self.robot, self.options, self.simulate = robot, options, simulate
-        self.target, self.tolerance, self.limit = target, tolerance, limit
+        self.target, self.tolerance = target, tolerance
         self.done: dict[tuple, tuple] = {}
         self.trials: list[Trial] = []
         self.simulations = 0
@@ -186,7 +185,8 @@ class _Runs:
 
     def __call__(self, magnitude: float, xi_deg: float, built: ChainDesign | None = None):
         """(design, metrics, error) at (F', ξ' in deg) (``built``: its design, made already);
-        design None when refused; None when the bound on simulations is reached."""
+        design, metrics and error None when the construction refuses it, error None when the
+        jump does not lift off."""
         key = (magnitude, xi_deg)
         if key in self.done:
             return self.done[key]
@@ -197,8 +197,6 @@ class _Runs:
             result = (None, None, None)
             self.trials.append(Trial(magnitude, math.radians(xi_deg), None, f"{type(exc).__name__}: {exc}"))
         else:
-            if self.simulations >= self.limit:
-                return None
             self.simulations += 1
             points = self.robot.chain.points_from_k(built.pulleys_k)  # as the robot file states the routing
             metrics = self.simulate(points)
@@ -256,10 +254,7 @@ def _direction_search(runs: _Runs, magnitude: float, start: float, stop: int) ->
     for _ in range(TRIES_PER_SIMULATION * max(1, stop - runs.simulations + 1)):
         if (magnitude, x) not in runs.done and runs.simulations >= stop:
             return
-        result = runs(magnitude, x)
-        if result is None:
-            return
-        error = result[2]
+        error = runs(magnitude, x)[2]
         if error is None:
             refused.append(x)
         elif abs(error) <= runs.tolerance:
@@ -324,22 +319,22 @@ def design_for_jump(
     options = {"statics": statics, "tension": tension, "free": free, "min_segment": min_segment}
     static = design(robot.chain, polar=(magnitude, xi), **options)  # the request's own refusal, if any
     target = requested_push_deg(force_from_polar(magnitude, xi))
-    runs = _Runs(robot, options, simulate, target, tolerance, limit)
+    runs = _Runs(robot, options, simulate, target, tolerance)
     xi_deg = math.degrees(xi)
     first = runs(magnitude, xi_deg, static)
     if first[2] is None:
         raise InfeasibleDesignError(f"the static design for F = {magnitude:g} N, xi = {xi:g} rad does not lift off "
                                     f"in {engine}: there is no jump to refine")  # fmt: skip
-    share = max(1, limit // len(factors))
+    share, spent = max(1, limit // len(factors)), 0  # each size's share of the jumps, the static one included
     for factor in factors:
         if runs.met(runs.best()) or runs.simulations >= limit:
             break
-        size, stop = factor * magnitude, min(limit, runs.simulations + share)
+        size, stop = factor * magnitude, min(limit, spent + share)
         for start in dict.fromkeys((xi_deg, runs.best()[1])):  # the request's direction, else the best so far
-            result = runs(size, start)
-            if result is None or result[0] is not None:  # the bound reached, or a routing to start from
+            if runs(size, start)[0] is not None:  # a routing to start from (simulated: at most one a size)
                 _direction_search(runs, size, start, stop)
                 break
+        spent = runs.simulations
     best = runs.best()
     refined, refined_metrics, _ = runs.done[best]
     return JumpDesign(
