@@ -25,7 +25,7 @@ request's.  What is varied, in this order:
    design, then the secant of the last two runs, clipped to :data:`MAX_STEP_DEG`;
    regula falsi inside the narrowest bracket once the error changes sign; a direction the
    construction refuses, or whose jump does not lift off, sends the next try halfway back
-   to the last one that jumped);
+   to the last one that jumped, and no later step goes past it: halfway to it instead);
 2. only if that fails, the designed size: the same search at F' = m·F for each factor m
    of ``magnitudes`` in turn (default :data:`MAGNITUDE_FACTORS`), each started at the
    requested direction and, if the construction refuses it there, at the best ξ' so far.
@@ -33,8 +33,8 @@ request's.  What is varied, in this order:
 The free distances are the construction's (its default search for the pulleys nearest
 their links at every ξ', or the caller's ``free``, held); the posture and the trunk's
 centre of mass are the robot file's and never changed.  Each evaluation is one design and
-one simulated jump; :data:`MAX_SIMULATIONS` bounds the jumps (each search gets an equal
-share), and a request not met within the bound is returned with ``met`` false and the
+one simulated jump; :data:`MAX_SIMULATIONS` bounds the jumps (each size gets an equal
+share, the static design's jump included), and a request not met within the bound is returned with ``met`` false and the
 best routing tried (the smallest error), never as met.  Everything is deterministic: the
 same robot and request give the same tries in the same order.  PyBullet jumps restore the
 settled world that :func:`repro.takuma.sim.bullet.simulate_jump` keeps between jumps of

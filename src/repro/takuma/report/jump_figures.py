@@ -276,7 +276,7 @@ TURNED = ("trunk pitch", "hip", "knee", "ankle")
 
 def figure_push_lean(time_s, lean, turned_deg, design_lean: float, friction: float) -> Figure:
     """The first milliseconds of a jump, step by step: top, the lean of the ground's force
-    ``lean`` = |Fx| / Fy (the tangent of its angle from vertical) against the design's lean
+    ``lean`` (``|Fx| / Fy``, the tangent of its angle from vertical) against the design's lean
     ``design_lean`` and the toe's friction coefficient ``friction``; bottom, how far the trunk
     and each joint have turned since firing (``turned_deg``, one row a step, columns
     :data:`TURNED`, deg).  ``time_s``: the steps' times from firing (s)."""
