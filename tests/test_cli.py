@@ -106,7 +106,7 @@ def test_atlas_json(capsys):
     assert {(r["joints"], r["tendons"], r["universe"]) for r in rows} == {
         (1, 2, "all"), (1, 2, "admissible"), (2, 3, "all"), (2, 3, "admissible"), (2, 4, "all"), (2, 4, "admissible"),
     }  # fmt: skip
-    assert all(set(r["counts"]) == {"non-drivable", "CF", "CS", "CP", "UF", "US", "UP"} for r in rows)
+    assert all(set(r["counts"]) == {"nontendon-drivable", "CF", "CS", "CP", "UF", "US", "UP"} for r in rows)
 
 
 def test_atlas_refuses_large_sizes(capsys):

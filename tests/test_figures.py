@@ -126,7 +126,7 @@ def test_a_routing_schematic_has_a_legend_and_marks_a_crossing():
 
 
 def test_the_atlas_marks_empty_classes_on_a_log_axis():
-    counts = {"non-drivable": 18235874688, "CF": 6, "CS": 0, "CP": 2, "UF": 0, "US": 0, "UP": 4}
+    counts = {"nontendon-drivable": 18235874688, "CF": 6, "CS": 0, "CP": 2, "UF": 0, "US": 0, "UP": 4}
     rows = [{"joints": 1, "tendons": 2, "universe": universe, "counts": counts} for universe in ("all", "admissible")]
     fig = figure_atlas(rows)
     check_readable(fig)

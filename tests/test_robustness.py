@@ -485,6 +485,7 @@ PUBLIC.update({
                                                                       jacobians, max_size=2), bad_scalar), decimals, texts]),
     "display.listing": (display.listing, [st.one_of(st.lists(texts, max_size=3), st.lists(st.integers(), max_size=2), texts,
                                                     bad_scalar)]),
+    "display.count_of": (display.count_of, [integer(-1, 6), integer(-1, 6), st.one_of(st.text(max_size=3), st.none())]),
     "display.power_of_ten": (display.power_of_ten, [st.one_of(near(4e-4, 1e6), st.just(0.0), bad_scalar)]),
     "takuma.data.printed_jump": (takuma_data.printed_jump, [st.one_of(st.sampled_from(["successful", "failed"]), texts,
                                                                        bad_scalar)]),

@@ -13,6 +13,7 @@ from html import escape
 import pandas as pd
 
 from repro import bridge
+from repro.common.display import count_of
 from repro.common.errors import InvalidInputError
 from repro.common.status import (
     AS_EXTRACTED,
@@ -136,7 +137,7 @@ def bottom_line(frame: pd.DataFrame, paper: str) -> str:
         count = f"{len(rows)} result" + ("s" if len(rows) > 1 else "")
         return f"<b>{escape(paper)}</b>: {count} beyond the papers, each with the check that validates it."
     held = judged[judged.status == REPRODUCED]
-    parts = [f"<b>{escape(paper)}</b>: {len(held)} of the {len(judged)} claims recomputed hold"]
+    parts = [f"<b>{escape(paper)}</b>: {count_of(len(held), len(judged), 'claims')} recomputed hold"]
     hit = judged[judged.status == CONTRADICTED]
     if not hit.empty:
         named = " and ".join(f'<a href="{r.link}">{escape(r.item)}</a>' for r in hit.itertuples())

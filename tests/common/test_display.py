@@ -139,6 +139,19 @@ def test_prose_helpers_word_what_a_sentence_glues():
         listing([])
 
 
+def test_a_count_equal_to_its_total_reads_all_and_zero_reads_none():
+    from repro.common.display import count_of
+
+    assert count_of(3, 5, "rows") == "3 of 5 rows"
+    assert count_of(3, 3, "printed hip pulleys") == "all three printed hip pulleys"
+    assert count_of(23, 23, "rows") == "all 23 rows" and count_of(2, 2, "rows") == "both rows"
+    assert count_of(0, 5, "rows") == "none of the five rows" and count_of(0, 2) == "neither of the two"
+    assert count_of(1, 1, "rows") == "1 of 1 rows"  # no "all" of a single thing
+    for args, name in (((4, 3), "count"), ((1, 0), "total"), ((1.0, 3), "count"), ((1, 3, 5), "noun")):
+        with pytest.raises(InvalidInputError, match=name):
+            count_of(*args)
+
+
 def test_cell_text_writes_lists_as_tuples_and_never_a_negative_zero():
     assert display.cell_text([0.12345, -0.0001]) == "(0.123, 0)"
     assert display.cell_text([[1, 2], [3.25]], 1) == "(1, 2); (3.2)"

@@ -318,6 +318,32 @@ def listing(items, last: str = " and ") -> str:
     return items[0] if len(items) == 1 else ", ".join(items[:-1]) + last + items[-1]
 
 
+#: The counts the text writes in words (zero to twelve); larger ones stay digits.
+NUMBER_WORDS = ("no", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten", "eleven", "twelve")
+
+
+def count_of(count, total, noun: str = "") -> str:
+    """How many of ``total`` things, as a sentence says it: ``3 of 5 rows``; all of
+    them as ``all five rows`` (``both rows`` of two), none as ``none of the five rows``
+    (``noun`` plural, or empty: ``all five``, ``none of the five``).
+
+    >>> count_of(3, 5, "rows"), count_of(3, 3, "rows"), count_of(0, 3), count_of(2, 2, "rows")
+    ('3 of 5 rows', 'all three rows', 'none of the three', 'both rows')
+    """
+    total = as_count(total, "total", 1, 10**12)
+    count = as_count(count, "count", 0, total)
+    if not isinstance(noun, str):
+        raise InvalidInputError(f"noun must be a text, got {describe(noun)}")
+    total_text = NUMBER_WORDS[total] if total < len(NUMBER_WORDS) else f"{total:,}"
+    if count == total and total > 1:
+        words = "both" if total == 2 else f"all {total_text}"
+    elif count == 0:
+        words = "neither of the two" if total == 2 else f"none of the {total_text}"
+    else:
+        words = f"{count} of {total}"
+    return f"{words} {noun}".strip()
+
+
 _SUPERSCRIPTS = str.maketrans("-0123456789", "⁻⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 

@@ -36,7 +36,7 @@ def test_the_class_entry_classifies_the_printed_matrices_and_an_altered_one_chan
 
 def test_table_iv_and_table_v_have_nothing_to_reproduce():
     assert status.classification_entry().status == vocabulary.NOTHING_TO_REPRODUCE
-    assert "23 of 23" in status.classification_entry().finding  # the labels follow their own printed columns
+    assert "all 23 rows" in status.classification_entry().finding  # the labels follow their own printed columns
     assert status.table5_entry().status == vocabulary.NOTHING_TO_REPRODUCE
 
 

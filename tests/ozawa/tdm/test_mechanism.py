@@ -73,7 +73,7 @@ def test_separable_by_partition_not_by_shared_rays():
 
 @pytest.mark.parametrize(
     "rows, expected",
-    [([[1], [1]], "non-drivable"), ([[0, 0]], "UP"), ([[1, 0]], "non-drivable"), ([[1], [-1]], "CF")],
+    [([[1], [1]], "nontendon-drivable"), ([[0, 0]], "UP"), ([[1, 0]], "nontendon-drivable"), ([[1], [-1]], "CF")],
 )
 def test_degenerate_cases(rows, expected):
     assert Mechanism.from_lists(rows).classification == expected
@@ -86,7 +86,7 @@ def test_table_iv():
     assert classify_ranks(True, 1, 1, 2) == "UF"
     assert classify_ranks(True, 2, 1, 3) == "US"
     assert classify_ranks(True, 1, 0, 2) == "UP"
-    assert classify_ranks(False, 2, 2, 2) == "non-drivable"
+    assert classify_ranks(False, 2, 2, 2) == "nontendon-drivable"
 
 
 @pytest.mark.parametrize(

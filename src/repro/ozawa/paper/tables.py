@@ -34,7 +34,7 @@ from repro.ozawa.tdm.mechanism import Mechanism, classify_ranks, positive_bias_f
 #: The most edits :func:`reconstruct` searches (the book uses 2).
 MAX_EDITS = 3
 
-LABEL_CLASSES = {"N": "non-drivable", "CF": "CF", "CS": "CS", "CP": "CP", "UF": "UF", "US": "US", "UP": "UP"}
+LABEL_CLASSES = {"N": "nontendon-drivable", "CF": "CF", "CS": "CS", "CP": "CP", "UF": "UF", "US": "US", "UP": "UP"}
 
 #: Entries a pulley-routed Jacobian with unified radii can have (Example 3.1).
 ENTRY_VALUES = (-1.0, 0.0, 1.0)
@@ -134,7 +134,7 @@ def problems(candidate: Candidate, row) -> Iterator[str]:
     listed = label_class(row.mechanism)
     if klass != listed:
         yield f"class {klass}, the label says {listed}"
-    if candidate.bias is None and found is not None and listed != "non-drivable":
+    if candidate.bias is None and found is not None and listed != "nontendon-drivable":
         yield f"f_b listed as none, but {_vector_text(found)} is one"
 
 

@@ -23,7 +23,7 @@ def figure_decision_tree() -> Figure:
     boxes = {
         "start": (0.5, 0.93, "tendon transmission\n($J_a$, $J_e$)"),
         "bias": (0.5, 0.72, "positive bias force?\n$J_j^T f = 0$, $f > 0$"),
-        "none": (0.13, 0.52, "non-tendon-\ndrivable"),
+        "none": (0.13, 0.52, "nontendon-\ndrivable"),
         "rank": (0.62, 0.52, "rank $J_j$ = N ?"),
         "C": (0.27, 0.31, "controllable (C-TDM)\nrank $J_a$ = ?"),
         "U": (0.77, 0.31, "uncontrollable (U-TDM)\nrank $J_a$ = ?"),
@@ -55,7 +55,7 @@ def figure_decision_tree() -> Figure:
 def figure_atlas(rows) -> Figure:
     """How many labelled (Jacobian, active set) pairs of each size fall in each class,
     on a logarithmic axis so that the rare classes (UF, US, UP) stay visible beside
-    the billions of non-drivable ones; a class with no pair is marked 0 on the axis.
+    the billions of nontendon-drivable ones; a class with no pair is marked 0 on the axis.
     One panel per universe of :func:`repro.ozawa.tdm.atlas.atlas`."""
     from matplotlib.ticker import FuncFormatter, LogLocator, NullFormatter
 
@@ -151,11 +151,11 @@ def figure_example_mechanisms(columns: int = 5) -> Figure:
         routing, count = _routed(active, passive)
         draw_routing(ax, routing, active=count, labels=False)
         klass = label_class(label)
-        ax.set_title(f"{label}{'*' if rebuilt else ''}" + ("" if klass == "non-drivable" else f"  ({klass})"), fontsize=9)
+        ax.set_title(f"{label}{'*' if rebuilt else ''}" + ("" if klass == "nontendon-drivable" else f"  ({klass})"), fontsize=9)
     for ax in flat[len(mechanisms) :]:
         ax.axis("off")
     fig.legend(handles=handles, loc="lower center", ncol=2, fontsize=9, frameon=False)
-    fig.suptitle("Tables I–III (Figs. 2–4) drawn from their Jacobians (N: non-drivable)", fontsize=10)
+    fig.suptitle("Tables I–III (Figs. 2–4) drawn from their Jacobians (N: nontendon-drivable)", fontsize=10)
     fig.tight_layout(rect=(0, key / height, 1, 1))
     return fig
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import pandas as pd
 
+from repro.common.display import count_of
 from repro.common.status import (
     AS_EXTRACTED,
     BEYOND,
@@ -134,7 +135,8 @@ def finger_grasp_entry() -> Entry:
         PAPER,
         "The grippers closing on a cylinder (beyond the paper)",
         BEYOND,
-        f"{touching} of {len(grasp)} grippers touch the cylinder with every phalanx in PyBullet; the order of the contacts "
+        f"{count_of(touching, len(grasp), 'grippers')} touch the cylinder with every phalanx in PyBullet; "
+        "the order of the contacts "
         "is shown, not judged",
         "fingers",
         "ozawa-gripper-sim",
@@ -182,11 +184,12 @@ def audit_entry(table: pd.DataFrame | None = None) -> Entry:
         PAPER,
         "Tables I–III, the example mechanisms",
         AS_EXTRACTED if len(damaged) else REPRODUCED,
-        f"{int(table.printed_consistent.sum())} of {len(table)} rows as extracted agree with their own listed N, f_b, ranks "
+        f"{count_of(int(table.printed_consistent.sum()), len(table), 'rows')} as extracted agree with their own "
+        f"listed N, f_b, ranks "
         f"and class; the other {len(damaged)} are damaged (the extraction warns that it garbled these matrices); each is "
         f"given a reconstruction, a hypothesis: the search looks for the fewest edits, up to "
-        f"{int(damaged.edits.max())}, that fit the row's own properties and the text, and for {unique} of the "
-        f"{len(damaged)} a single matrix fits",
+        f"{int(damaged.edits.max())}, that fit the row's own properties and the text, and for "
+        f"{count_of(unique, len(damaged))} a single matrix fits",
         "tdm_classification",
         "ozawa-audit",
         EXTRACTION_DAMAGE if len(damaged) else "",
@@ -210,9 +213,10 @@ def printed_classes_entry(table: pd.DataFrame | None = None, classes: pd.DataFra
         "Ex. 3.1 and Tables I–III, the class of each printed matrix",
         status,
         f"classified from its own matrix (ranks and a linear-programme bias force, over the active/passive splits the "
-        f"extraction leaves open), {int(classes.agrees.sum())} of {len(classes)} printed mechanisms are of their label's class"
+        "extraction leaves open), "
+        f"{count_of(int(classes.agrees.sum()), len(classes), 'printed mechanisms')} are of their label's class"
         + (f"; not {listed}" if listed else "")
-        + (f", {len(set(wrong.mechanism) & damaged)} of them rows the audit finds damaged" if listed else ""),
+        + (f"; {count_of(len(set(wrong.mechanism) & damaged), len(wrong))} are rows the audit finds damaged" if listed else ""),
         "tdm_classification",
         "ozawa-tables",
         {REPRODUCED: "", AS_EXTRACTED: EXTRACTION_DAMAGE}.get(status, NOT_IDENTIFIED),
@@ -234,7 +238,8 @@ def classification_entry() -> Entry:
         "Table IV and Fig. 5, the six classes",
         NOTHING_TO_REPRODUCE,
         "Table IV defines the classes by the ranks of J_j and J_a (Defs. 3.3–3.4) and Fig. 5 draws that rule as a tree "
-        f"(missing from the extraction, redrawn); the labels of {labelled} of {len(printed)} rows of Tables I–III follow "
+        f"(missing from the extraction, redrawn); the labels of {count_of(labelled, len(printed), 'rows')} "
+        "of Tables I–III follow "
         "from the rule applied to their own printed f_b, rank and N columns; the classifier's invariance under "
         "Theorem 3.1 is property-tested",
         "tdm_classification",
@@ -351,7 +356,7 @@ def constraint_entries(table: pd.DataFrame | None = None) -> list[Entry]:
                 PAPER,
                 f"{r.statement.split(':')[0]}: ({r.mechanism}) {r.statement.split(': ', 1)[1]} (left out of its reconstruction)",
                 INCONSISTENT if failed else NOT_RECOMPUTABLE,
-                f"{r.outcome}: {r.satisfying} of the {r.fitting} matrices that fit the damaged row's own properties and the "
+                f"{r.outcome}: {count_of(r.satisfying, r.fitting, 'matrices')} that fit the damaged row's own properties and the "
                 f"rest of the text satisfy it"
                 + ("" if failed else f" ({'; '.join(_matrix_words(m) for m in r.matrices)}); missing: the undamaged printed "
                    "matrix"),

@@ -14,8 +14,8 @@ Conventions the paper leaves open, as settled here:
 * an all-zero Jacobian (every tendon idle) has a positive bias force, ``rank J_j
   = 0 < N``, and satisfies both "rank J_a = rank J_j" (UF) and "rank J_a = 0"
   (UP) of Def. 3.4: it is classed **UP**, since no actuator can move anything;
-* a single tendon is a TDM only if its row is zero (then UP), otherwise it is not
-  tendon-drivable (it can pull its joints one way only).
+* a single tendon is a TDM only if its row is zero (then UP), otherwise it is
+  nontendon-drivable (it can pull its joints one way only).
 """
 
 from __future__ import annotations
@@ -36,7 +36,7 @@ RANK_TOLERANCE = 1e-10
 BIAS_TOLERANCE = 1e-9
 
 #: Every class :attr:`Mechanism.classification` can take (Table IV).
-CLASSES = ("non-drivable", "CF", "CS", "CP", "UF", "US", "UP")
+CLASSES = ("nontendon-drivable", "CF", "CS", "CP", "UF", "US", "UP")
 
 #: Largest tendon count for which sub-bias forces and separations are computed
 #: (every support and every partition is tried: 2^L and Bell(L) of them).
@@ -198,7 +198,7 @@ def classify_ranks_unchecked(has_bias: bool, rank_j: int, rank_a: int, joints: i
     """:func:`classify_ranks` of arguments already checked (the atlas's inner loop, which
     classifies millions of rank tuples that its own entry has checked)."""
     if not has_bias:
-        return "non-drivable"
+        return "nontendon-drivable"
     if rank_j == joints:
         if rank_a == joints:
             return "CF"

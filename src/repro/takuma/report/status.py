@@ -16,6 +16,7 @@ from dataclasses import replace
 import numpy as np
 import pandas as pd
 
+from repro.common.display import count_of
 from repro.common.errors import InvalidInputError
 from repro.common.status import (
     BEYOND,
@@ -192,7 +193,7 @@ def table1_entry(params=None) -> Entry:
         return Entry(PAPER, "Table 1, radii of C1–C3", REPRODUCED, "all cells match to 0.1 mm", "geometric_design",
                      "takuma-table1")  # fmt: skip
     finding = (
-        f"{matched} of {printed.size} cells follow from Takuma Eq. (5) with the stated T = {params.tension:g} N; "
+        f"{count_of(matched, printed.size, 'cells')} follow from Takuma Eq. (5) with the stated T = {params.tension:g} N; "
         f"all {printed.size} with {', or '.join(telling) or 'none of the hypotheses tried'}"
         + (f" (also with {', '.join(idle)}, which fits any table: {TABLE1_SLOPES} free lengths for {TABLE1_SLOPES} "
            "slopes)" if idle else "")
@@ -255,10 +256,11 @@ def table2_pulleys_entry(params=None) -> Entry:
         PAPER,
         "Table 2, pulley positions",
         INCONSISTENT if off else REPRODUCED,
-        f"t1 passes through the rounding box of {hips} of {len(rows)} printed hip pulleys; searched over where P1 sits "
-        f"in that box, {off} of {len(rows)} printed knee pulleys stay outside their box ({span}, box norm), although "
+        f"t1 passes through the rounding box of {count_of(hips, len(rows), 'printed hip pulleys')}; searched over where "
+        f"P1 sits in that box, {count_of(off, len(rows), 'printed knee pulleys')} stay outside their box "
+        f"({span}, box norm), although "
         "§3.3 says the positions were calculated by the construction for these forces; "
-        f"with Table 1's T = {table1_t:.2f} N, {off_t} of {len(rows)} stay outside ({span_t})",
+        f"with Table 1's T = {table1_t:.2f} N, {count_of(off_t, len(rows))} stay outside ({span_t})",
         "experiments",
         "takuma-construction-gaps",
         "" if not off else (UNSTATED_PARAMETER if not off_t else NOT_IDENTIFIED),
@@ -282,8 +284,8 @@ def table3_pulleys_entry(params=None) -> Entry:
         "Table 3, pulley positions",
         status,
         "; ".join(
-            f"with Fx {words[sign]}, t1 passes through the box of {verdicts[sign][1]} of {len(rows)} hip pulleys and "
-            f"{verdicts[sign][0]} of {len(rows)} knee pulleys stay outside theirs ({verdicts[sign][2]})"
+            f"with Fx {words[sign]}, t1 passes through the box of {count_of(verdicts[sign][1], len(rows), 'hip pulleys')} "
+            f"and {count_of(verdicts[sign][0], len(rows), 'knee pulleys')} stay outside theirs ({verdicts[sign][2]})"
             for sign in (1, -1)
         )
         + ("; missing: which sign Table 3's Fx has" if status == NOT_RECOMPUTABLE else ""),
@@ -322,7 +324,7 @@ def design_forces_entry(params=None) -> Entry:
         REPRODUCED if outside.empty else INCONSISTENT,
         f"read as §2.4 states, the printed routings give under Takuma Eq. (2) an Fy within "
         f"{rms(paper.fy_n, paper.desired_fy_n):.2f} N RMS of the desired one, and the desired Fy lies within the range "
-        f"of the 1 cm rounding in {len(paper) - len(outside)} of {len(paper)} rows (a weak test: that range is "
+        f"of the 1 cm rounding in {count_of(len(paper) - len(outside), len(paper), 'rows')} (a weak test: that range is "
         f"{width.min():.1f}–{width.max():.1f} N wide)"
         + (f"; {where}; neither Table 1's T = {table1_t:.2f} N nor another reading of the positions brings "
            f"{'it' if len(outside) == 1 else 'them'} in" if not outside.empty and not rescued else "")
@@ -371,10 +373,11 @@ def direction_entry(params=None) -> Entry:
         PAPER,
         "Tables 2–3, direction of the force (Fx, ξ)",
         status,
-        f"under Takuma Eq. (2), Table 3's desired Fx lies within the range of the 1 cm rounding in {plus} of {len(three)} "
-        f"rows read as the toe's push along +Xk (at the printed positions {opposite} of {len(three)} have the opposite "
-        f"sign) and in {minus} of {len(three)} read as the ground's reaction; Table 2's Fx = 0 lies in it in "
-        f"{int(two.plus.sum())} of {len(two)}; the range is {width.min():.1f}–{width.max():.1f} N wide, more than "
+        f"under Takuma Eq. (2), Table 3's desired Fx lies within the range of the 1 cm rounding in "
+        f"{count_of(plus, len(three), 'rows')} "
+        f"read as the toe's push along +Xk (at the printed positions {count_of(opposite, len(three))} have the "
+        f"opposite sign) and in {count_of(minus, len(three))} read as the ground's reaction; Table 2's Fx = 0 lies in it in "
+        f"{count_of(int(two.plus.sum()), len(two))}; the range is {width.min():.1f}–{width.max():.1f} N wide, more than "
         f"any desired Fx ({frame.desired_fx_n.abs().max():g} N)"
         + ("; missing: which sign Table 3's Fx has, and positions finer than 1 cm" if status == NOT_RECOMPUTABLE else ""),
         "experiments",
@@ -398,7 +401,7 @@ def relative_errors_entry(params=None) -> Entry:
         PAPER,
         "Tables 2–3, relative-error columns",
         REPRODUCED if agree == len(pairs) else INCONSISTENT,
-        f"{agree} of {len(pairs)} printed relative errors follow from the printed desired and measured forces to 0.1 %",
+        f"{count_of(agree, len(pairs), 'printed relative errors')} follow from the printed desired and measured forces to 0.1 %",
         "experiments",
         "takuma-forces",
         "" if agree == len(pairs) else NOT_IDENTIFIED,
@@ -446,7 +449,8 @@ def xi_entry(params=None) -> Entry:
         PAPER,
         "Table 3, ξ column",
         INCONSISTENT if inconsistent else REPRODUCED,
-        f"the printed formula ξ = tan⁻¹(Fx/Fy) gives {as_printed} of the rows; ξ = atan2(−Fy, Fx) gives {xi_matched}: "
+        f"the printed formula ξ = tan⁻¹(Fx/Fy) gives {count_of(as_printed, rows, 'rows')}; ξ = atan2(−Fy, Fx) gives "
+        f"{count_of(xi_matched, rows)}: "
         "the printed ratio is inverted and its sign dropped, which also contradicts §2.3's Fy = F sin ξ with F ≥ 0 "
         "(every Fy is negative)",
         "experiments",
