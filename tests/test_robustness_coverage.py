@@ -193,6 +193,10 @@ FUZZED_ELSEWHERE = {
     "repro.takuma.studies.best_thin_pin": _EXPERIMENTS + "test_the_best_thin_pin_is_the_grid_s_best_within_the_thin_radius",
     "repro.takuma.report.limitations.figure_limitations": "tests/takuma/report/test_limitations.py::"
     "test_bad_fits_are_refused_naming_them",
+    "repro.takuma.report.rig_figures.figure_rig_traces": "tests/takuma/report/test_rig_figures.py::"
+    "test_bad_rig_traces_input_is_refused_naming_it",
+    "repro.takuma.report.rig_figures.figure_knee_travel": "tests/takuma/report/test_rig_figures.py::"
+    "test_bad_knee_travel_input_is_refused_naming_it",
     "repro.takuma.engines.Tolerances": _ENGINES,
     "repro.takuma.engines.sliding_ratio": _ENGINES,
     "repro.takuma.engines.deepest_sinking": _ENGINES,
