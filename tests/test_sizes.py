@@ -1,7 +1,8 @@
 """Modules and functions a reader can hold: at most :data:`MAX_MODULE_LINES` lines a
 module and :data:`MAX_FUNCTION_LINES` a function of ``src/repro``, and chapters that
 are thin: at most :data:`MAX_NOTEBOOK_FUNCTIONS` function definitions in all the
-book's code cells, since a chapter's logic belongs in the tested library.  The ones over
+book's code cells, since a chapter's logic belongs in the tested library, and at most
+:data:`MAX_VISIBLE_INPUTS` code inputs shown to the reader.  The modules and functions over
 today are listed with their size now (argument checks at every public boundary
 included), as a ceiling: each may shrink, none may grow,
 and an entry no longer needed must be struck (the test says so), so the list only
@@ -23,6 +24,12 @@ MAX_FUNCTION_LINES = 60
 #: the chapters together: a notebook sets up, calls and formats; what it computes is a
 #: documented, tested function of ``repro``.
 MAX_NOTEBOOK_FUNCTIONS = 10
+#: Code inputs a reader sees without a toggle, in all the chapters together: only the
+#: calls that show the method (a cell that builds and formats a table is tagged
+#: ``hide-input``; a ``verbatim`` cell shows a file, not code).
+MAX_VISIBLE_INPUTS = 30
+#: Tags that keep a code cell's input out of the reader's way.
+HIDDEN_INPUT_TAGS = {"hide-input", "remove-input", "remove-cell", "verbatim"}
 
 #: Modules over the limit: path → (lines now, what would split it).
 LONG_MODULES = {
@@ -100,6 +107,19 @@ def test_the_chapters_define_few_functions():
     defined = {path.name: names for path in chapters if (names := notebook_functions(path))}
     count = sum(map(len, defined.values()))
     assert count <= MAX_NOTEBOOK_FUNCTIONS, f"{count} functions in the chapters, at most {MAX_NOTEBOOK_FUNCTIONS}: {defined}"
+
+
+def visible_inputs(path: Path) -> list[int]:
+    """The indexes of the code cells of a chapter whose input the reader sees."""
+    cells = json.loads(path.read_text())["cells"]
+    return [index for index, cell in enumerate(cells) if cell["cell_type"] == "code"
+            and not HIDDEN_INPUT_TAGS & set(cell.get("metadata", {}).get("tags", []))]  # fmt: skip
+
+
+def test_the_chapters_show_only_the_code_of_their_method():
+    shown = {path.name: cells for path in sorted(BOOK.glob("*.ipynb")) if (cells := visible_inputs(path))}
+    count = sum(map(len, shown.values()))
+    assert count <= MAX_VISIBLE_INPUTS, f"{count} visible code inputs, at most {MAX_VISIBLE_INPUTS}: {shown}"
 
 
 def test_the_count_sees_every_definition_of_a_code_cell_and_nothing_else(tmp_path):
