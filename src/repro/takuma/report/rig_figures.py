@@ -102,8 +102,9 @@ def figure_knee_travel(printed_mm, baseline, grid, one_at_a_time) -> Figure:
     """The knee's travel from firing to lift-off (mm) and its direction from vertical
     (deg, + towards the toe), one panel per routing of Fig. 7: the book's robot, the
     one-at-a-time variations, the grid of robots, and Fig. 7 as read (the printed
-    travel within :data:`KNEE_PATH_TOLERANCE`, upward within :data:`VERTICAL_DEG`
-    for the designed routing, sideways beyond :data:`HORIZONTAL_DEG` for the other).
+    travel within ``KNEE_PATH_TOLERANCE``, upward within ``VERTICAL_DEG`` for the
+    designed routing, sideways beyond ``HORIZONTAL_DEG`` for the other, the bounds of
+    :mod:`repro.takuma.sim.knee_travel`).
 
     ``printed_mm`` maps each of :data:`KNEE_ROUTINGS` to its printed travel (mm);
     ``baseline`` maps each to the book's robot's ``(travel_mm, direction_deg)``;
