@@ -9,7 +9,7 @@ JOBS ?= 2
 SOURCES := $(shell find src data -type f \( -name '*.py' -o -name '*.csv' \) 2>/dev/null)
 FIGURES_STAMP := .cache/figures.stamp
 
-.PHONY: setup figures notebooks book render render-committed browser check-book determinism test lint bench clean
+.PHONY: setup figures notebooks book render render-committed browser check-book pdf determinism test lint bench clean
 
 setup: $(STAMP)
 
@@ -64,6 +64,12 @@ browser:
 # Open every page in headless Chromium.
 check-book: $(STAMP) browser
 	$(PY) scripts/check_book.py
+
+# The whole book as one PDF (not in CI): after `make book` has filled the execution
+# cache, the one-page HTML build printed by headless Chromium (scripts/book_pdf.py).
+pdf: book browser
+	$(VENV)/bin/jupyter-book build book --builder singlehtml
+	$(PY) scripts/book_pdf.py
 
 # After `make book`: the outputs of its executions equal the committed ones, images included.
 determinism: $(STAMP)
