@@ -143,7 +143,13 @@ def test_jump_on_the_monopod_file_is_the_paper_monopods_jump(capsys, monopod_fil
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["jump", "--robot", TOE_LEG, "--pulleys", "[[0,0.2],[0,0.1],[0,0.02]]"], "jump simulates a chain of 3 joints"),
+        (["jump", "--robot", TOE_LEG, "--pulleys", "[[0,0.2],[0,0.1],[0,0.02]]"],
+         "key 'links[i].mass': the simulation needs a mass for every link"),  # fmt: skip
+        (["plate", "--robot", TOE_LEG, "--pulleys", "[[0,0.2],[0,0.1],[0,0.02]]"],
+         "key 'links[i].mass': the simulation needs a mass for every link"),  # fmt: skip
+        (["plate", "--robot", LONG_LEG, "--pulleys", "[[-0.2, 0.2], [0, 0.1]]"], "more than its bracket's reach"),
+        (["plate", "--knee", "0", "0.1", "--hip", "0", "0.2", "--mount", "glued"], "invalid choice"),
+        (["plate"], "plate needs --knee and --hip"),
         (["force", "--robot", LONG_LEG, "--pulleys", "[[0, 0.2]]"], "--pulleys must hold 2 [x, y] pairs"),
         (["force", "--robot", LONG_LEG, "--pulleys", "[[0, 0.2], [0, 5]]"], "beyond ±1 m"),
         (["force", "--robot", LONG_LEG, "--pulleys", '{"tension": 3}'], "the output of design"),

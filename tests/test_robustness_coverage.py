@@ -175,7 +175,7 @@ FUZZED_ELSEWHERE = {
     + "test_a_path_that_cannot_be_written_is_refused_naming_the_argument",
     "repro.takuma.sim.scene.Settings": _SIMULATION + "test_settings_fields_are_bounded",
     "repro.takuma.sim.scene.wire_tension": _SIMULATION + "test_wire_tension_refuses_what_is_not_a_state",
-    "repro.takuma.sim.bullet.pulley_forces": _SIMULATION + "test_pulley_forces_refuse_bad_points_and_tension",
+    "repro.takuma.sim.scene.pulley_forces": _SIMULATION + "test_pulley_forces_refuse_bad_points_and_tension",
     "repro.takuma.sim.bullet.Monopod": _WRONG_OBJECTS,
     "repro.takuma.sim.bullet.simulate_jump": _WRONG_OBJECTS,
     "repro.takuma.sim.bullet.plate_runs": _WRONG_OBJECTS,

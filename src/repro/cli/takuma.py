@@ -1,5 +1,5 @@
 """The commands of Takuma 2020 (``table1``, ``monopod-file``, ``design``, ``force``,
-``jump``) and their options, with the bounds of the library stated in ``--help``."""
+``jump``, ``plate``) and their options, with the bounds of the library stated in ``--help``."""
 
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ from repro.common.errors import ReproError
 from repro.common.geometry import distance_to_segment
 from repro.common.validate import MAX_JOINT_ANGLE, as_path
 from repro.takuma.data import takuma_parameters
-from repro.takuma.leg.chain import FRAMES, force_from_polar
+from repro.takuma.leg.chain import FRAMES, MAX_CHAIN_JOINTS, force_from_polar
 from repro.takuma.leg.chain import forward_force as chain_forward_force
 from repro.takuma.leg.construction import MIN_BUILDABLE_SEGMENT, MIN_SEGMENT
 from repro.takuma.leg.construction import design as chain_design
@@ -24,6 +24,7 @@ from repro.takuma.leg.model import MAX_LENGTH, MAX_TENSION, MAX_TOE_FORCE, check
 from repro.takuma.leg.model import MIN_TENSION as MIN_WIRE_TENSION
 from repro.takuma.leg.statics import STATICS, forward_force
 from repro.takuma.paper.tables import routing_points, table1, table_coordinates
+from repro.takuma.sim.scene import MOUNTS
 
 #: The option types of the monopod's physical inputs, with the bounds of the library
 #: (:mod:`repro.takuma.leg.model`): the same numbers refuse them here and there.
@@ -75,29 +76,41 @@ def _jump_inputs(args):
     if args.robot is None:
         _refuse_with_robot_only(args)
         if args.knee is None or args.hip is None:
-            raise ReproError("jump needs --knee and --hip (or --robot FILE with --pulleys)")
+            raise ReproError(f"{args.command} needs --knee and --hip (or --robot FILE with --pulleys)")
         params = takuma_parameters()
         points = routing_points(params, args.knee, args.hip)
         check_on_links(points, joint_positions(params.jump_posture, params.lengths)[:3])
         return params, None, points, params.tension_or_own(args.tension)
-    from repro.takuma.leg.body import JOINT_LIMITS
-
-    robot, pulleys, tension, _ = _robot_routing(args, "jump")
-    chain = robot.chain
-    if chain.joints != 3:
-        raise ReproError(
-            f"jump simulates a chain of 3 joints (the monopod model of repro.takuma.sim.bullet); {robot.path} has {chain.joints}"
-        )
-    if chain.toe != (0.0, -chain.lengths[-1]) or chain.pn_k[0] >= 0:
-        raise ReproError(f"{robot.path}: jump needs the toe at the tip of the last link ([toe] left out) and the wire's end "
-                         "pn behind it on the sole (pn[0] < 0): the simulated foot is a sole from the toe to pn")  # fmt: skip
-    for k, (angle, (low, high)) in enumerate(zip(chain.posture, JOINT_LIMITS), start=1):
-        if not low <= angle <= high:
-            raise ReproError(f"{robot.path}: posture.design θ{k} = {angle:g} rad lies outside the simulated joint's "
-                             f"limits [{low:g}, {high:g}] rad (repro.takuma.leg.body.JOINT_LIMITS)")  # fmt: skip
-    points = chain.points_from_k(pulleys)
+    robot, pulleys, tension, _ = _robot_routing(args, args.command)
+    leg = robot.linkage()  # refuses a file the simulation cannot build, naming file and key
+    points = robot.chain.points_from_k(pulleys)
     _check_reaches(robot, points)
-    return robot.monopod_parameters(), robot.body_parameters(), points, tension
+    return leg, None, points, tension
+
+
+def _plate(args) -> None:
+    """The virtual force plate (trunk clamped, the foot on the plate: ``--mount``) in ``--engine``,
+    beside the toe force the wire statics predicts for the routing."""
+    params, body, points, tension = _jump_inputs(args)
+    if args.robot is not None:
+        static = chain_forward_force(_load_robot(args.robot).chain, points, "wire", tension)
+    else:
+        static = forward_force(points, params.jump_posture, params.lengths, tension, "wire")
+    if args.engine == "mujoco":  # imported here, as in _simulate
+        from repro.takuma.sim.mujoco import force_plate
+    else:
+        from repro.takuma.sim.bullet import force_plate
+    from repro.takuma.sim.scene import Actuator
+
+    extra = {} if body is None else {"body": body}
+    fx, fy = force_plate(params, points, mount=args.mount, actuator=Actuator(tension=tension), **extra)
+    result = {"engine": args.engine, "mount": args.mount, "tension": tension, "fx": fx, "fy": fy,
+              "static_fx": static.fx, "static_fy": static.fy}  # fmt: skip
+    if args.json:
+        _print_json(result)
+    else:
+        for key, value in result.items():
+            print(f"{key:22s} {value if isinstance(value, str) else f'{value:.4g}'}")
 
 
 def _simulate(params, body, points, tension: float, engine: str = "pybullet"):
@@ -368,12 +381,12 @@ def _add_design_command(commands) -> None:
 
 
 def add_jump_command(commands) -> None:
-    """Add ``jump`` to the sub-parsers ``commands`` of :func:`repro.cli.build_parser`."""
+    """Add ``jump`` and ``plate`` (the simulations) to the sub-parsers ``commands`` of :func:`repro.cli.build_parser`."""
     jump = commands.add_parser("jump", help="simulate a jump of a routing in PyBullet or MuJoCo")
     jump.add_argument("--knee", type=POSITION, nargs=2, default=None, metavar=("XK", "YK"),
                       help=f"{POSITION_HELP}; each pulley within 50 mm of its link")  # fmt: skip
     jump.add_argument("--hip", type=POSITION, nargs=2, default=None, metavar=("XH", "YH"), help=POSITION_HELP)
-    jump.add_argument("--robot", default=None, metavar="FILE", help=f"{ROBOT_HELP}; 3 joints (the simulated monopod)")
+    jump.add_argument("--robot", default=None, metavar="FILE", help=f"{ROBOT_HELP}; N = 2 to {MAX_CHAIN_JOINTS} joints")
     jump.add_argument("--pulleys", default=None, metavar="JSON", help=PULLEYS_HELP)
     jump.add_argument("--tension", type=TENSION, default=None, help=TENSION_HELP)
     jump.add_argument("--engine", choices=ENGINES, default="pybullet",
@@ -381,3 +394,16 @@ def add_jump_command(commands) -> None:
     jump.add_argument("--json", action="store_true", help="print the metrics as JSON")
     jump.add_argument("--gif", default=None, metavar="PATH", help="also write an animation (a .gif in an existing folder)")
     jump.set_defaults(run=_jump)
+
+    plate = commands.add_parser("plate", help="the virtual force plate under a routing, in PyBullet or MuJoCo (JSON)")
+    plate.add_argument("--knee", type=POSITION, nargs=2, default=None, metavar=("XK", "YK"),
+                       help=f"{POSITION_HELP}; each pulley within 50 mm of its link")  # fmt: skip
+    plate.add_argument("--hip", type=POSITION, nargs=2, default=None, metavar=("XH", "YH"), help=POSITION_HELP)
+    plate.add_argument("--robot", default=None, metavar="FILE", help=f"{ROBOT_HELP}; N = 2 to {MAX_CHAIN_JOINTS} joints")
+    plate.add_argument("--pulleys", default=None, metavar="JSON", help=PULLEYS_HELP)
+    plate.add_argument("--tension", type=TENSION, default=None, help=TENSION_HELP)
+    plate.add_argument("--engine", choices=ENGINES, default="pybullet", help="pybullet (the book's engine) or mujoco")
+    plate.add_argument("--mount", choices=MOUNTS, default="welded",
+                       help="welded (default): the foot bolted to the plate; resting: standing on it")  # fmt: skip
+    plate.add_argument("--json", action="store_true", help="print the reading as JSON")
+    plate.set_defaults(run=_plate)

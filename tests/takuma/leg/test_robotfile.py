@@ -221,3 +221,85 @@ def test_a_parsed_robot_with_values_beyond_a_float_is_refused_naming_the_key(cha
     change(data)
     with pytest.raises(DataFileError, match=re.escape(message)):
         robot_from_dict(data)
+
+
+# The simulation's keys: links[i].com and links[i].inertia, [posture] limits, and what the
+# simulated leg needs of the file (Robot.linkage).
+@pytest.mark.parametrize(
+    "old, new, message",
+    [
+        ("mass = 0.015\n", "mass = 0.015\ncom = [0.0]\n", "key 'links[1].com': must be a list of 2 numbers in m"),
+        ("mass = 0.015\n", "mass = 0.015\ncom = [0.0, 2.0]\n", "key 'links[1].com[1]': 2.0 m is outside [-1, 1] m"),
+        ("mass = 0.015\n", 'mass = 0.015\ncom = [0.0, "a"]\n', "key 'links[1].com[1]': must be a number in m"),
+        ("mass = 0.015\n", "mass = 0.015\ninertia = 0.0\n", "key 'links[1].inertia': 0.0 kg·m² is outside (0, 10]"),
+        ("mass = 0.015\n", "mass = 0.015\ninertia = 11.0\n", "key 'links[1].inertia': 11.0 kg·m² is outside (0, 10]"),
+        ("mass = 0.015\n", "mass = 0.015\ninertia = true\n", "key 'links[1].inertia': must be a number in kg·m²"),
+        ("design = [1.07, -1.1, 2.16]", "design = [1.07, -1.1, 2.16]\nlimits = [[0, 2], [-2, 0]]",
+         "key 'posture.limits': must be a list of 3 [low, high] pairs in rad"),  # fmt: skip
+        ("design = [1.07, -1.1, 2.16]", "design = [1.07, -1.1, 2.16]\nlimits = [[0, 2], [0, -2], [0, 3]]",
+         "key 'posture.limits[1]': low must be below high"),  # fmt: skip
+        ("design = [1.07, -1.1, 2.16]", "design = [1.07, -1.1, 2.16]\nlimits = [[0, 2], [-2, 0], [0, 2]]",
+         "key 'posture.limits[2]': the design posture's θ3 = 2.16 rad lies outside [0, 2] rad"),  # fmt: skip
+        ("design = [1.07, -1.1, 2.16]", "design = [1.07, -1.1, 2.16]\nlimits = [[0, 2], [-2, 0], [0, 70]]",
+         "key 'posture.limits[2][1]': 70 rad is outside [-6.28319, 6.28319] rad"),  # fmt: skip
+    ],
+)
+def test_the_simulation_keys_are_refused_naming_file_and_key(tmp_path, old, new, message):
+    path = _broken(tmp_path, old, new)
+    with pytest.raises(DataFileError) as error:
+        load_robot(path)
+    assert str(error.value).startswith(str(path))
+    assert message in str(error.value)
+
+
+def test_a_centre_of_mass_or_inertia_needs_the_links_mass(tmp_path):
+    text = re.sub(r"mass = [0-9.]+\n", "", monopod_toml()).replace('length = 0.11\n', 'length = 0.11\ncom = [0.0, -0.05]\n')
+    path = tmp_path / "com_without_mass.toml"
+    path.write_text(text)
+    with pytest.raises(DataFileError, match=re.escape("key 'links[1].com': needs the link's mass (links[1].mass)")):
+        load_robot(path)
+
+
+@pytest.mark.parametrize(
+    "old, new, message",
+    [
+        ("mass = 0.015\n", "", "key 'links'"),  # masses for some links only: refused on load
+        ("pn = [-0.06, 0.0]", "pn = [0.01, 0.0]", "key 'wire.pn': the simulated sole runs from the toe back to pn"),
+        ("[wire]", "[toe]\npoint = [0.0, -0.02]\n\n[wire]", "key 'toe.point': the simulated toe is the last link's tip"),
+        ("design = [1.07, -1.1, 2.16]", "design = [1.07, 0.2, 2.16]",
+         "key 'posture.design': θ2 = 0.2 rad lies outside the simulated joint's limits [-2.6, 0] rad"),  # fmt: skip
+        ("link_width = 0.02", "link_width = 0.04", "key 'contact.link_width': at the design posture the bar of link"),
+        ("mass = 0.08\n", "mass = 0.001\n", "key 'links[0].com': no centre of mass on the base's axis puts the body's "
+         "centre of mass over the toe (it would sit"),  # fmt: skip
+    ],
+)
+def test_what_the_simulation_cannot_build_is_refused_naming_file_and_key(tmp_path, old, new, message):
+    path = _broken(tmp_path, old, new)
+    with pytest.raises(ReproError) as error:
+        load_robot(path).linkage()
+    assert str(error.value).startswith(str(path)) and message in str(error.value)
+
+
+def test_stated_limits_replace_the_monopods(tmp_path):
+    path = _broken(tmp_path, "design = [1.07, -1.1, 2.16]", "design = [1.07, -1.1, 2.16]\nlimits = [[-1, 2], [-2, 1], [0, 3]]")
+    assert load_robot(path).linkage().limits == ((-1.0, 2.0), (-2.0, 1.0), (0.0, 3.0))
+
+
+def test_a_file_without_the_new_keys_is_the_monopod_it_always_was(tmp_path):
+    """Format 1 files without com, inertia or limits: the linkage is the monopod's, bit for bit."""
+    from repro.takuma.leg.body import monopod_linkage
+
+    robot = load_robot(write_monopod_file(tmp_path / "monopod.toml"))
+    assert robot.coms is None and robot.inertias is None and robot.limits is None
+    assert robot.linkage() == monopod_linkage(takuma_parameters(), BodyParameters())
+
+
+def test_stated_centres_of_mass_and_inertias_replace_the_defaults_link_by_link():
+    default = load_robot(REPOSITORY / "examples" / "robots" / "four_joint_leg.toml").linkage()
+    stated = load_robot(REPOSITORY / "examples" / "robots" / "five_joint_leg.toml").linkage()
+    assert stated.coms[0] == (0.0, -0.068) and stated.inertias[0] == 2.0e-4 and stated.inertias[-1] == 1.0e-5
+    # The thigh states nothing: a uniform bar at its middle.
+    assert stated.coms[1] == (0.0, -0.13 / 2) and stated.inertias[1] == 0.018 * (0.13**2 + 0.012**2) / 12.0
+    assert stated.limits[3] == (-0.2, 1.2)
+    # Four joints, no limits stated: the design posture ± the default margin.
+    assert default.limits == tuple((a - 1.0, a + 1.0) for a in (1.0, -1.0, 1.8, 0.5))

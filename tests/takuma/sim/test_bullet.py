@@ -13,8 +13,8 @@ from repro.takuma.leg.design import construct
 from repro.takuma.leg.model import joint_positions
 from repro.takuma.leg.statics import Routing, wire_torques
 from repro.takuma.paper.tables import routing_points
-from repro.takuma.sim.bullet import Monopod, pulley_forces, simulate_jump
-from repro.takuma.sim.scene import Actuator, Settings, metrics, wire_tension
+from repro.takuma.sim.bullet import Monopod, simulate_jump
+from repro.takuma.sim.scene import Actuator, Settings, metrics, pulley_forces, wire_tension
 
 LENGTHS = (0.135, 0.11, 0.1, 0.03)
 angle = st.floats(-2.5, 2.5, allow_nan=False)

@@ -19,6 +19,7 @@ import numpy as np
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
 from repro.common.validate import MAX_SCALAR, as_bounded, as_points, as_posture, describe
+from repro.takuma.leg.linkage import MAX_FRICTION, MAX_LINK_MASS, Linkage, build, linkage_urdf
 from repro.takuma.leg.model import (
     FOOT,
     MAX_LENGTH,
@@ -30,20 +31,6 @@ from repro.takuma.leg.model import (
     sigma0_to_sigma_k,
     to_link,
 )
-
-#: Joint limits (rad) of hip, knee and ankle.  The knee cannot over-extend past
-#: straight (0); the others leave the push-off free and stop the leg folding
-#: through itself on landing.
-JOINT_LIMITS = ((-0.6, 2.4), (-2.6, 0.0), (0.4, 2.9))
-
-#: Largest mass of one link (kg).  The robot weighs 113 g and its cylinder pulls
-#: at most 20 N, which holds up 2 kg against gravity: a link of more than 10 kg is
-#: no robot that actuator drives.
-MAX_LINK_MASS = 10.0
-
-#: Largest ground friction coefficient: real pairs of materials stay below about 2
-#: (rubber on a clean, dry bench reaches 1–2; the robustness study goes to 2).
-MAX_FRICTION = 10.0
 
 
 @dataclass(frozen=True)
@@ -155,23 +142,24 @@ def trunk_com_distance(params: MonopodParameters, body: BodyParameters) -> float
     return float(distance)
 
 
-def _inertia_yy(mass: float, length: float, width: float) -> float:
-    return mass * (length**2 + width**2) / 12.0
-
-
 def pulley_locals(params: MonopodParameters, points_0, theta) -> np.ndarray:
     """Body-frame coordinates of P0…P3 (4×2, model x, y) for points given in Σ0 at ``theta``."""
     points_0, theta = as_points(points_0, 4, "routing points"), as_posture(theta)
     return np.array([to_link(p, link, theta, params.lengths) for p, link in zip(points_0, (TRUNK, THIGH, SHANK, FOOT))])
 
 
-def _xyz(point) -> str:
-    """Model (x, y) in a body frame → URDF 'x y z' (y becomes z)."""
-    return f"{point[0]:.12g} 0 {point[1]:.12g}"
+def monopod_linkage(params: MonopodParameters, body: BodyParameters) -> Linkage:
+    """Takuma's monopod (``params``) with ``body`` as the :class:`~repro.takuma.leg.linkage.Linkage`
+    that :func:`urdf` and the engines build: its links' lengths, masses, the centres of mass of
+    :func:`link_coms` at :func:`trunk_com_distance`, bars of ``link_width`` and
+    :data:`JOINT_LIMITS`."""
+    _check_objects(params, body, body_given=True)
+    return build(params.lengths, params.jump_posture, params.tension, heel_length(params), body.masses,
+                 link_width=body.link_width, sole_thickness=body.sole_thickness, friction=body.friction)  # fmt: skip
 
 
 def urdf(params: MonopodParameters, body: BodyParameters, *, planar_base: bool = True) -> str:
-    """The URDF of the monopod.
+    """The URDF of the monopod (:func:`~repro.takuma.leg.linkage.linkage_urdf` of :func:`monopod_linkage`).
 
     With ``planar_base`` the trunk hangs from the world through prismatic x, prismatic
     z and a pitch joint (PyBullet has no planar joint); without it the trunk is the
@@ -180,52 +168,4 @@ def urdf(params: MonopodParameters, body: BodyParameters, *, planar_base: bool =
     _check_objects(params, body, body_given=True)
     if not isinstance(planar_base, (bool, np.bool_)):
         raise InvalidInputError(f"planar_base must be true or false, got {describe(planar_base)}")
-    l1, l2, l3, l4 = params.lengths
-    w = body.link_width
-    heel = heel_length(params)
-    coms = link_coms(params, trunk_com_distance(params, body))
-    lengths = (l1, l2, l3, heel)
-    names = ("trunk", "thigh", "shank", "foot")
-    links = []
-    for name, mass, com, length in zip(names, body.masses, coms, lengths):
-        inertia = _inertia_yy(mass, length, w)
-        # Trunk, thigh and shank: bars along their axes, so that a fall hits the ground.
-        collision = (
-            f'<collision><origin xyz="{_xyz((0.0, -length / 2.0))}"/>'
-            f'<geometry><box size="{w / 2:.12g} {w:.12g} {length:.12g}"/></geometry></collision>'
-        )
-        if name == "foot":
-            # The sole: from the toe (y = -l4) to the heel, its top face on the Yk = 0 line
-            # (Yk is the foot frame's +x), so the box lies on the -x side.
-            centre = (-body.sole_thickness / 2.0, -l4 + heel / 2.0)
-            collision = (
-                f'<collision><origin xyz="{_xyz(centre)}"/>'
-                f'<geometry><box size="{body.sole_thickness:.12g} {w:.12g} {heel:.12g}"/></geometry></collision>'
-            )
-        links.append(
-            f'<link name="{name}"><inertial><origin xyz="{_xyz(com)}"/><mass value="{mass:.12g}"/>'
-            f'<inertia ixx="{inertia:.12g}" iyy="{inertia:.12g}" izz="{inertia:.12g}" ixy="0" ixz="0" iyz="0"/>'
-            f"</inertial>{collision}</link>"
-        )
-    joints = []
-    for (parent, child), offset, (low, high) in zip(
-        (("trunk", "thigh"), ("thigh", "shank"), ("shank", "foot")), ((0, -l1), (0, -l2), (0, -l3)), JOINT_LIMITS
-    ):
-        joints.append(
-            f'<joint name="{child}_joint" type="revolute"><parent link="{parent}"/><child link="{child}"/>'
-            f'<origin xyz="{_xyz(offset)}"/><axis xyz="0 -1 0"/>'
-            f'<limit lower="{low}" upper="{high}" effort="0" velocity="1000"/></joint>'
-        )
-    base = ""
-    if planar_base:
-        tiny = '<inertial><mass value="1e-6"/><inertia ixx="1e-10" iyy="1e-10" izz="1e-10" ixy="0" ixz="0" iyz="0"/></inertial>'
-        base = (
-            f'<link name="world"/><link name="slider_x">{tiny}</link><link name="slider_z">{tiny}</link>'
-            '<joint name="x" type="prismatic"><parent link="world"/><child link="slider_x"/><axis xyz="1 0 0"/>'
-            '<limit lower="-10" upper="10" effort="0" velocity="1000"/></joint>'
-            '<joint name="z" type="prismatic"><parent link="slider_x"/><child link="slider_z"/><axis xyz="0 0 1"/>'
-            '<limit lower="-10" upper="10" effort="0" velocity="1000"/></joint>'
-            '<joint name="pitch" type="continuous"><parent link="slider_z"/><child link="trunk"/><axis xyz="0 -1 0"/>'
-            '<limit effort="0" velocity="1000"/></joint>'
-        )
-    return f'<?xml version="1.0"?><robot name="monopod">{base}{"".join(links)}{"".join(joints)}</robot>'
+    return linkage_urdf(monopod_linkage(params, body), planar_base=planar_base)

@@ -11,11 +11,14 @@ description files*); in short::
     [posture]
     design = [1.0, -1.2, 2.0]       # rad, θ1…θN: the posture the routing is designed at
     reference = [0.0, 0.0, 1.57]    # rad, optional: the posture at which points are stated
+    limits = [[-0.6, 2.4], [-2.6, 0.0], [0.4, 2.9]]  # rad, optional: the simulated joints' limits
 
     [[links]]                       # N + 1 tables, from the base (which carries P0) to the last link
     name = "trunk"
     length = 0.135                  # m: base: Σ0 origin to J1; others: joint to joint (last: to its tip)
     mass = 0.08                     # kg, optional (needed by `jump`)
+    com = [0.0, -0.05]              # m, optional (needs mass): the centre of mass in the link's body frame
+    inertia = 4.6e-5                # kg·m², optional (needs mass): the moment about the centre of mass
 
     [[pulleys]]                     # N − 1 tables, P1…P_{N−1}
     link = "thigh"                  # the link that carries it: P_i on link i
@@ -34,6 +37,15 @@ description files*); in short::
     link_width = 0.02               # m
     sole_thickness = 0.004          # m
     friction = 1.0
+
+The simulation's defaults for what a file leaves out (:func:`repro.takuma.leg.linkage.build`):
+a link's ``com`` at the middle of its axis, the last link's at the middle of its sole (from
+the toe back to ``pn``), the base's on its axis where it puts the whole-body centre of mass
+over the toe at the design posture; a link's ``inertia`` that of a uniform bar of its length
+(the last link: of its sole) and of ``link_width``, m (l² + w²) / 12; the joint ``limits``
+those of the monopod (:data:`repro.takuma.leg.linkage.JOINT_LIMITS`) for three joints, else
+the design posture ± :data:`repro.takuma.leg.linkage.DEFAULT_LIMIT_MARGIN`.  A file without
+these keys is simulated exactly as before they existed.
 
 A file that breaks these rules raises :class:`~repro.common.errors.DataFileError`
 naming the file, the key and what is wrong.  Only a regular file of at most
@@ -57,6 +69,7 @@ from repro.common.errors import DataFileError, ReproError
 from repro.common.validate import MAX_JOINT_ANGLE, as_path, describe
 from repro.takuma.leg.body import MAX_FRICTION, MAX_LINK_MASS, BodyParameters
 from repro.takuma.leg.chain import MAX_CHAIN_JOINTS, Chain
+from repro.takuma.leg.linkage import JOINT_LIMITS, MAX_LINK_INERTIA, Linkage, build
 from repro.takuma.leg.model import MAX_LENGTH, MAX_TENSION, MonopodParameters
 
 #: The file format this module reads and writes.
@@ -75,8 +88,8 @@ KEYS = {
         "toe": False,
         "contact": False,
     },  # fmt: skip
-    "posture": {"design": True, "reference": False},
-    "links": {"name": True, "length": True, "mass": False},
+    "posture": {"design": True, "reference": False, "limits": False},
+    "links": {"name": True, "length": True, "mass": False, "com": False, "inertia": False},
     "pulleys": {"link": True, "reach": True},
     "wire": {"p0": True, "pn": True, "joint_radius": False, "in_link_plane": False},
     "toe": {"point": True},
@@ -87,8 +100,10 @@ KEYS = {
 @dataclass(frozen=True)
 class Robot:
     """A robot read from a description file: the chain, the link masses (kg, or None
-    when the file gives none) and the contact geometry (defaults of
-    :class:`~repro.takuma.leg.body.BodyParameters` for keys left out)."""
+    when the file gives none), the contact geometry (defaults of
+    :class:`~repro.takuma.leg.body.BodyParameters` for keys left out), and what the file
+    states of the links' centres of mass (m, body frame), inertias (kg·m²) and the joints'
+    limits (rad): None where it states nothing."""
 
     path: str
     name: str
@@ -97,6 +112,9 @@ class Robot:
     link_width: float
     sole_thickness: float
     friction: float
+    coms: tuple[tuple[float, float] | None, ...] | None = None
+    inertias: tuple[float | None, ...] | None = None
+    limits: tuple[tuple[float, float], ...] | None = None
 
     def monopod_parameters(self) -> MonopodParameters:
         """The chain as :class:`~repro.takuma.leg.model.MonopodParameters` (three joints only)."""
@@ -111,6 +129,40 @@ class Robot:
             raise ReproError(f"{self.path}: the simulation needs a mass for every link (key links[i].mass)")
         trunk, thigh, shank, foot = self.masses
         return BodyParameters(trunk, thigh, shank, foot, self.link_width, self.sole_thickness, self.friction)
+
+    def linkage(self) -> Linkage:
+        """The simulated leg (:func:`repro.takuma.leg.linkage.build`), any N; raises
+        :class:`~repro.common.errors.ReproError` naming the file and the key when the file
+        does not describe a leg the simulation can build (README, *Robot description files*)."""
+        chain, path = self.chain, self.path
+        if self.masses is None:
+            _fail(path, "links[i].mass", "the simulation needs a mass for every link")
+        if chain.toe != (0.0, -chain.lengths[-1]):
+            _fail(path, "toe.point", f"the simulated toe is the last link's tip [0, {-chain.lengths[-1]:g}] m (leave "
+                  f"[toe] out), got {list(chain.toe)} m")  # fmt: skip
+        if chain.pn_k[0] >= 0:
+            _fail(path, "wire.pn", f"the simulated sole runs from the toe back to pn: pn[0] must be < 0 m, got "
+                  f"{chain.pn_k[0]:g} m")  # fmt: skip
+        limits = self.limits
+        if limits is None and chain.joints == 3:
+            limits = JOINT_LIMITS  # the default of three joints; other legs' contain their posture
+            for k, (angle, (low, high)) in enumerate(zip(chain.posture, JOINT_LIMITS), start=1):
+                if not low <= angle <= high:
+                    _fail(path, "posture.design", f"θ{k} = {angle:g} rad lies outside the simulated joint's limits "
+                          f"[{low:g}, {high:g}] rad (the monopod's, repro.takuma.leg.linkage.JOINT_LIMITS, the "
+                          "default of three joints): state [posture] limits")  # fmt: skip
+        try:
+            leg = build(chain.lengths, chain.posture, chain.tension, -chain.pn_k[0], self.masses, coms=self.coms,
+                        inertias=self.inertias, limits=limits, link_width=self.link_width,
+                        sole_thickness=self.sole_thickness, friction=self.friction)  # fmt: skip
+        except ReproError as exc:
+            _fail(path, "links[0].com" if "base" in str(exc) else "links", str(exc))
+        clearance, link = leg.ground_clearance()
+        if clearance <= 0.0:
+            _fail(path, "contact.link_width", f"at the design posture the bar of link {link} ({chain.names[link]!r}, "
+                  f"{self.link_width / 2:g} m across) reaches {-clearance:.4g} m below the ground, which would hold the "
+                  "robot up: give a narrower link_width or a thicker sole_thickness")  # fmt: skip
+        return leg
 
 
 def _fail(path, key: str, message: str):
@@ -202,24 +254,14 @@ def robot_from_dict(data: dict, path="<robot>") -> Robot:
     if not isinstance(links, list) or not 3 <= len(links) <= MAX_CHAIN_JOINTS + 1:
         _fail(path, "links", f"must be 3 to {MAX_CHAIN_JOINTS + 1} [[links]] tables (N ≥ 2 joints), got "
               f"{len(links) if isinstance(links, list) else type(links).__name__}")  # fmt: skip
-    names, lengths, masses = [], [], []
-    for i, link in enumerate(links):
-        where = f"links[{i}]"
-        _check_keys(path, link, "links", where)
-        names.append(_text(path, link["name"], f"{where}.name"))
-        lengths.append(_number(path, link["length"], f"{where}.length", 0.0, MAX_LENGTH, "m", low_open=True))
-        if "mass" in link:
-            masses.append(_number(path, link["mass"], f"{where}.mass", 0.0, MAX_LINK_MASS, "kg", low_open=True))
-    if len(set(names)) != len(names):
-        _fail(path, "links", f"link names must differ, got {names}")
-    if masses and len(masses) != len(links):
-        _fail(path, "links", "give a mass for every link or for none")
+    names, lengths, masses, coms, inertias = _links(path, links)
     n = len(links) - 1
     _check_keys(path, data["posture"], "posture", "posture")
     design = _numbers(path, data["posture"]["design"], "posture.design", n, -MAX_JOINT_ANGLE, MAX_JOINT_ANGLE, "rad")
     reference = data["posture"].get("reference")
     if reference is not None:
         reference = _numbers(path, reference, "posture.reference", n, -MAX_JOINT_ANGLE, MAX_JOINT_ANGLE, "rad")
+    limits = _limits(path, data["posture"]["limits"], design) if "limits" in data["posture"] else None
     pulleys = data.get("pulleys", [])
     if not isinstance(pulleys, list) or len(pulleys) != n - 1:
         _fail(path, "pulleys", f"a chain of {n} joints needs {n - 1} [[pulleys]] tables (P1…P{n - 1}), got "
@@ -260,7 +302,53 @@ def robot_from_dict(data: dict, path="<robot>") -> Robot:
                       joint_radius=joint_radius, wire_in_link_plane=in_plane, names=tuple(names))  # fmt: skip
     except ReproError as exc:
         raise DataFileError(f"{path}: {exc}") from exc
-    return Robot(str(path), name, chain, tuple(masses) if masses else None, width, sole, friction)
+    stated = masses and (any(c is not None for c in coms) or any(i is not None for i in inertias))
+    return Robot(str(path), name, chain, tuple(masses) if masses else None, width, sole, friction,
+                 tuple(coms) if stated else None, tuple(inertias) if stated else None, limits)  # fmt: skip
+
+
+def _links(path, links) -> tuple[list, list, list, list, list]:
+    """The ``[[links]]`` tables' names, lengths, masses (none or all), centres of mass and
+    inertias (None where a link states none; either needs the link's mass)."""
+    names, lengths, masses, coms, inertias = [], [], [], [], []
+    for i, link in enumerate(links):
+        where = f"links[{i}]"
+        _check_keys(path, link, "links", where)
+        names.append(_text(path, link["name"], f"{where}.name"))
+        lengths.append(_number(path, link["length"], f"{where}.length", 0.0, MAX_LENGTH, "m", low_open=True))
+        if "mass" in link:
+            masses.append(_number(path, link["mass"], f"{where}.mass", 0.0, MAX_LINK_MASS, "kg", low_open=True))
+        for key in ("com", "inertia"):
+            if key in link and "mass" not in link:
+                _fail(path, f"{where}.{key}", f"needs the link's mass ({where}.mass)")
+        com = link.get("com")
+        coms.append(None if com is None else _numbers(path, com, f"{where}.com", 2, -MAX_LENGTH, MAX_LENGTH, "m"))
+        inertia = link.get("inertia")
+        inertias.append(None if inertia is None else _number(path, inertia, f"{where}.inertia", 0.0, MAX_LINK_INERTIA,
+                                                             "kg·m²", low_open=True))  # fmt: skip
+    if len(set(names)) != len(names):
+        _fail(path, "links", f"link names must differ, got {names}")
+    if masses and len(masses) != len(links):
+        _fail(path, "links", "give a mass for every link or for none")
+    return names, lengths, masses, coms, inertias
+
+
+def _limits(path, value, design) -> tuple[tuple[float, float], ...]:
+    """``[posture] limits``: one [low, high] pair (rad) per joint, low < high, the design
+    posture within them."""
+    n = len(design)
+    if not isinstance(value, list) or len(value) != n:
+        _fail(path, "posture.limits", f"must be a list of {n} [low, high] pairs in rad, got {describe(value)}")
+    limits = []
+    for k, (pair, angle) in enumerate(zip(value, design)):
+        where = f"posture.limits[{k}]"
+        low, high = _numbers(path, pair, where, 2, -MAX_JOINT_ANGLE, MAX_JOINT_ANGLE, "rad")
+        if not low < high:
+            _fail(path, where, f"low must be below high, got [{low:g}, {high:g}] rad")
+        if not low <= angle <= high:
+            _fail(path, where, f"the design posture's θ{k + 1} = {angle:g} rad lies outside [{low:g}, {high:g}] rad")
+        limits.append((low, high))
+    return tuple(limits)
 
 
 def toml_value(value) -> str:

@@ -72,7 +72,7 @@ def ground_reaction(trajectory, total_mass: float | None = None) -> np.ndarray:
     is the contact force of the step from k − 1 to k.  Otherwise the reaction is
     rebuilt from Newton's second law for the centre of mass, F = M (Δv / Δt) + M g ẑ,
     the wire's forces being internal (they sum to zero,
-    :func:`repro.takuma.sim.bullet.pulley_forces`), with g the simulation's
+    :func:`repro.takuma.sim.scene.pulley_forces`), with g the simulation's
     ``GRAVITY`` (the default of :class:`repro.takuma.sim.scene.Settings`) and ``total_mass`` (default: the mass of
     :class:`repro.takuma.leg.body.BodyParameters`).  On the paper's routings that rebuild
     differs from the contacts by up to 0.58 N before the apex (more at a landing); the

@@ -1,19 +1,20 @@
 """Vertical jumps and the virtual force plate in PyBullet, with the wire as a real tendon.
 
-Every step, the positions of the four wire points follow from the simulated
-posture, the tension from the wire's length and the cylinder's state
-(:func:`~repro.takuma.sim.scene.wire_tension`), and the tension acts on the robot in one of two ways
-(``Settings.wire``).  The reference, ``"points"``: forces at P0 (trunk), P1
-(thigh), P2 (shank) and P3 (foot) along the wire's straight segments
-(:func:`pulley_forces`).  Those forces are equal and opposite along each segment,
-so they put no net force or moment on the robot; their generalised forces are the
-first-principles torques ``T ρ`` of the static model (tests check both).
-``"torques"`` applies those generalised forces directly, as joint torques on hip,
-knee and ankle, in one call per step; the tests show that whole jumps of the two
-agree to round-off.  The chapters' single jumps use the reference, the sweeps of
-:mod:`repro.takuma.studies` the torques.
+The monopod (trunk, thigh, shank, foot), or any leg of N ≥ 2 joints
+(:class:`~repro.takuma.leg.linkage.Linkage`).  Every step, the positions of the wire
+points P0…PN follow from the simulated posture, the tension from the wire's length and
+the cylinder's state (:func:`~repro.takuma.sim.scene.wire_tension`), and the tension
+acts on the robot in one of two ways (``Settings.wire``).  The reference, ``"points"``:
+forces at P0 (trunk), P1 (thigh), P2 (shank), P3 (foot) … along the wire's straight
+segments (:func:`~repro.takuma.sim.scene.pulley_forces`).  Those forces are equal and opposite along each
+segment, so they put no net force or moment on the robot; their generalised forces are
+the first-principles torques ``T ρ`` of the static model (tests check both).
+``"torques"`` applies those generalised forces directly, as joint torques, in one call
+per step; the tests show that whole jumps of the two agree to round-off.  The
+chapters' single jumps use the reference, the sweeps of :mod:`repro.takuma.studies`
+the torques.
 
-Sequence (§2.4): the three boards hold the joints at the jumping posture while
+Sequence (§2.4): the boards hold the joints at the jumping posture while
 the robot settles on the ground under gravity (``settle_time``); at t = 0 the
 air is supplied and the boards are released together; the run then lasts
 ``duration``.
@@ -29,8 +30,9 @@ from repro.common.bullet import World, configure, free_link, load_urdf, pybullet
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
 from repro.common.validate import MAX_SCALAR, as_array, as_bounded, as_points, describe
-from repro.takuma.leg.body import BodyParameters, heel_length, pulley_locals, urdf
-from repro.takuma.leg.model import MonopodParameters, toe_position
+from repro.takuma.leg.body import BodyParameters
+from repro.takuma.leg.linkage import Linkage, linkage_urdf
+from repro.takuma.leg.model import MonopodParameters
 from repro.takuma.sim.scene import (
     Actuator,
     JumpMetrics,
@@ -38,79 +40,53 @@ from repro.takuma.sim.scene import (
     Trajectory,
     check_monopod_objects,
     cylinder_tension,
+    leg_of,
     metrics_of_series,
     plate_reading,
     plate_settings,
     run_plate,
+    segment_forces,
 )
 from repro.takuma.sim.worlds import return_world, take_world
 
-# Link indices in the URDF with the planar base: slider_x 0, slider_z 1, then:
+# Link indices in the URDF with the planar base: slider_x 0, slider_z 1, then the leg's
+# links (the monopod's trunk, thigh, shank and foot; a leg of N joints has 2 … N + 2):
 TRUNK_LINK, THIGH_LINK, SHANK_LINK, FOOT_LINK = 2, 3, 4, 5
 LEG_LINKS = (TRUNK_LINK, THIGH_LINK, SHANK_LINK, FOOT_LINK)
 BASE_JOINTS = (0, 1, 2)
 LEG_JOINTS = (3, 4, 5)
 
-def pulley_forces(points, tension: float) -> tuple[list, float]:
-    """Forces (world x, z) of the wire on P0…P3 and the wire's length.
-
-    ``points`` is a sequence of four (x, z) pairs.  Each straight segment pulls its
-    two ends towards each other with ``tension``; the result on P0 is −T e1, on Pi
-    T (ei − ei+1), on P3 T e3 (ei the unit vector from Pi to Pi−1).
-    """
-    points = [tuple(map(float, p)) for p in as_points(points, 4, "points")]
-    tension = as_bounded(tension, "tension", 0.0, MAX_SCALAR, " N")
-    return _segment_forces(points, tension)
-
-
-def _segment_forces(points, tension: float) -> tuple[list, float]:
-    """:func:`pulley_forces` without the checks, for the simulation loop."""
-    (x0, z0), (x1, z1), (x2, z2), (x3, z3) = points
-    d1x, d1z = x0 - x1, z0 - z1
-    d2x, d2z = x1 - x2, z1 - z2
-    d3x, d3z = x2 - x3, z2 - z3
-    n1, n2, n3 = math.hypot(d1x, d1z), math.hypot(d2x, d2z), math.hypot(d3x, d3z)
-    if min(n1, n2, n3) < 1e-9:
-        raise InvalidInputError("two consecutive wire points coincide: the wire has no direction there")
-    e1x, e1z = d1x / n1, d1z / n1
-    e2x, e2z = d2x / n2, d2z / n2
-    e3x, e3z = d3x / n3, d3z / n3
-    forces = [
-        (-tension * e1x, -tension * e1z),
-        (tension * (e1x - e2x), tension * (e1z - e2z)),
-        (tension * (e2x - e3x), tension * (e2z - e3z)),
-        (tension * e3x, tension * e3z),
-    ]
-    return forces, n1 + n2 + n3
-
-
 def _arguments(params, routing_points, body, actuator, settings, clamped) -> dict:
-    """:class:`Monopod`'s arguments, checked, with their defaults, and the pulleys in
-    their links' frames (``locals``)."""
+    """:class:`Monopod`'s arguments, checked, with their defaults, the simulated leg
+    (``leg``, :func:`~repro.takuma.sim.scene.leg_of`) and the pulleys in their links'
+    frames (``locals``)."""
     check_monopod_objects(params, body=body, actuator=actuator, settings=settings, clamped=clamped)
-    points = as_points(routing_points, 4, "routing points")
-    theta = np.asarray(params.jump_posture, dtype=float)
+    leg = leg_of(params, body)
+    points = as_points(routing_points, leg.joints + 1, "routing points")
     return {
         "params": params,
-        "body": BodyParameters() if body is None else body,
+        "body": BodyParameters() if body is None and not isinstance(params, Linkage) else body,
+        "leg": leg,
         "actuator": Actuator(tension=params.tension) if actuator is None else actuator,
         "settings": Settings() if settings is None else settings,
         "clamped": bool(clamped),
-        "locals": [tuple(map(float, p)) for p in pulley_locals(params, points, theta)],
+        "locals": [tuple(map(float, p)) for p in leg.points_on_links(points)],
     }
 
 
 class Monopod(World):
     """A PyBullet world with the monopod standing at the jumping posture.
 
-    ``routing_points`` are P0…P3 in Σ0 at the jumping posture (for instance from
-    :func:`repro.takuma.paper.tables.routing_points`).  ``clamped`` holds the trunk still, as
-    the force measurement of the paper's Fig. 5 does.
+    ``params`` is the monopod's :class:`~repro.takuma.leg.model.MonopodParameters` (with
+    ``body``), or any leg of N ≥ 2 joints as a :class:`~repro.takuma.leg.linkage.Linkage`
+    (``body`` then None).  ``routing_points`` are P0…PN in Σ0 at the jumping posture (for
+    the monopod, for instance, from :func:`repro.takuma.paper.tables.routing_points`).
+    ``clamped`` holds the trunk still, as the force measurement of the paper's Fig. 5 does.
     """
 
     def __init__(
         self,
-        params: MonopodParameters,
+        params: MonopodParameters | Linkage,
         routing_points,
         *,
         body: BodyParameters | None = None,
@@ -120,7 +96,10 @@ class Monopod(World):
     ):
         for name, value in _arguments(params, routing_points, body, actuator, settings, clamped).items():
             setattr(self, name, value)
-        theta = np.asarray(params.jump_posture, dtype=float)
+        n = self.leg.joints
+        self.leg_links, self.leg_joints, self.foot_link = tuple(range(2, n + 3)), tuple(range(3, n + 3)), n + 2
+        self.braced: tuple[int, ...] = ()  # leg joints the boards keep holding after firing (brace_for_plate)
+        theta = np.asarray(self.leg.posture, dtype=float)
         self.client, self.ground = take_world()
         self.robot = None
         self.weld = None
@@ -142,18 +121,18 @@ class Monopod(World):
     def _build(self, theta) -> None:
         c = self.client
         configure(c, self.settings.timestep, self.settings.solver_iterations, -self.settings.gravity)
-        pybullet.changeDynamics(self.ground, -1, lateralFriction=self.body.friction, restitution=0.0, physicsClientId=c)
+        pybullet.changeDynamics(self.ground, -1, lateralFriction=self.leg.friction, restitution=0.0, physicsClientId=c)
         self.robot = load_urdf(self._urdf(), c)
         for link in range(pybullet.getNumJoints(self.robot, physicsClientId=c)):
             free_link(self.robot, link, c, 1.0)  # 1.0: the ground's coefficient is the pair's
-        self.masses = [pybullet.getDynamicsInfo(self.robot, link, physicsClientId=c)[0] for link in LEG_LINKS]
+        self.masses = [pybullet.getDynamicsInfo(self.robot, link, physicsClientId=c)[0] for link in self.leg_links]
         self.total_mass = float(sum(self.masses))
-        self.inertias = [pybullet.getDynamicsInfo(self.robot, link, physicsClientId=c)[2][1] for link in LEG_LINKS]
+        self.inertias = [pybullet.getDynamicsInfo(self.robot, link, physicsClientId=c)[2][1] for link in self.leg_links]
         # Initial pose: foot flat, sole on the ground, toe at x = 0.
         phi_foot = float(np.sum(theta))
         pitch = math.pi / 2 - phi_foot
-        toe_0 = toe_position(theta, self.params.lengths)
-        top = np.array([0.0, self.body.sole_thickness + self.settings.start_height]) - rotation(pitch) @ toe_0
+        toe_0 = self.leg.toe()
+        top = np.array([0.0, self.leg.sole_thickness + self.settings.start_height]) - rotation(pitch) @ toe_0
         self.initial = (float(top[0]), float(top[1]), pitch, *map(float, theta))
         for joint, value in enumerate(self.initial):
             pybullet.resetJointState(self.robot, joint, value, 0.0, physicsClientId=c)
@@ -161,7 +140,7 @@ class Monopod(World):
 
     def _urdf(self) -> str:
         """The robot's URDF (a subclass may load a variant)."""
-        return urdf(self.params, self.body)
+        return linkage_urdf(self.leg)
 
     def _hold(self, joints, on: bool) -> None:
         for joint in joints:
@@ -190,15 +169,34 @@ class Monopod(World):
     def weld_foot(self) -> int:
         """Fix the foot to the world where it stands (a foot bolted to a load cell);
         returns the constraint, whose force :meth:`weld_force` reads."""
-        state = pybullet.getLinkState(self.robot, FOOT_LINK, computeForwardKinematics=1, physicsClientId=self.client)
+        state = pybullet.getLinkState(self.robot, self.foot_link, computeForwardKinematics=1, physicsClientId=self.client)
         # The parent pivot (0, 0, 0) is in the foot's centre-of-mass frame, so the world
         # point it is held at is that frame's (state[0], state[1]), not the link frame's
         # (state[4], state[5]): these coincide on Takuma's foot only.
+        if self.leg.joints == 2:
+            # Two joints and a weld's three constraints would leave the plate's force
+            # undetermined: the toe is pinned instead (free to turn), as the statics has it.
+            toe = (0.0, 0.0, -self.leg.lengths[-1])
+            com = pybullet.getDynamicsInfo(self.robot, self.foot_link, physicsClientId=self.client)[3]
+            local = [toe[i] - com[i] for i in range(3)]
+            world = pybullet.multiplyTransforms(state[0], state[1], local, (0, 0, 0, 1))[0]
+            self.weld = pybullet.createConstraint(
+                self.robot, self.foot_link, -1, -1, pybullet.JOINT_POINT2POINT, [0, 0, 0], local, world,
+                physicsClientId=self.client,
+            )  # fmt: skip
+            return self.weld
         self.weld = pybullet.createConstraint(
-            self.robot, FOOT_LINK, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0], [0, 0, 0], state[0],
+            self.robot, self.foot_link, -1, -1, pybullet.JOINT_FIXED, [0, 0, 0], [0, 0, 0], state[0],
             childFrameOrientation=state[1], physicsClientId=self.client,
         )  # fmt: skip
         return self.weld
+
+    def brace_for_plate(self) -> None:
+        """Keep the boards on joints 4…N after firing, for the force plate of a leg of N ≥ 4
+        joints: with the trunk clamped and the foot held, such a leg would otherwise be a
+        mechanism of N − 3 degrees of freedom that its own weight folds (three joints, and
+        the pinned two of :meth:`weld_foot`, leave none); nothing for N ≤ 3."""
+        self.braced = self.leg_joints[3:]
 
     def plate_probe(self, mount: str):
         """What reads the force plate on a foot mounted so (:data:`~repro.takuma.sim.scene.MOUNTS`): the weld's
@@ -208,6 +206,10 @@ class Monopod(World):
     def weld_force(self) -> tuple[float, float]:
         """World (x, z) components of the force the weld carries."""
         force = pybullet.getConstraintState(self.weld, physicsClientId=self.client)
+        if self.leg.joints == 2:
+            # PyBullet reports a point constraint's force with the sign opposite to a fixed
+            # one's (the tests read both against the statics).
+            return -float(force[0]), -float(force[2])
         return float(force[0]), float(force[2])
 
     def run(self, *, record: bool = True, probe=None) -> Trajectory:
@@ -224,7 +226,7 @@ class Monopod(World):
             raise InvalidInputError("this Monopod is closed: its world went back to the pool")
         if self.clamped:
             self._hold(BASE_JOINTS, True)
-        self._hold(LEG_JOINTS, True)
+        self._hold(self.leg_joints, True)
         for _ in range(int(round(self.settings.settle_time / self.settings.timestep))):
             pybullet.stepSimulation(physicsClientId=self.client)
 
@@ -256,7 +258,7 @@ class Monopod(World):
     def _record(self, trajectory: Trajectory, record: bool, probe) -> list | None:
         """Release the boards and run ``duration``; the log of joint states and tensions
         (None if not ``record``), the probe's readings in ``trajectory.ground_force``."""
-        self._hold(LEG_JOINTS, False)
+        self._hold([joint for joint in self.leg_joints if joint not in self.braced], False)
         log: list | None = [] if record else None
         self._steps(trajectory, int(round(self.settings.duration / self.settings.timestep)), log, probe)
         return log
@@ -266,8 +268,8 @@ class Monopod(World):
         joint coordinates, its tension (:func:`~repro.takuma.sim.scene.wire_tension`), and the tension applied
         as ``Settings.wire`` says.
 
-        ``"points"``, the reference: P0…P3 on the simulated links and the tension as
-        four point forces (:func:`pulley_forces`).  The points follow from the six joint
+        ``"points"``, the reference: P0…PN on the simulated links and the tension as
+        N + 1 point forces (:func:`~repro.takuma.sim.scene.pulley_forces`).  The points follow from the joint
         coordinates (base x, z, pitch and the leg's joints), which PyBullet keeps in
         double precision; the link poses that ``getLinkStates`` reports are rounded to
         single precision (errors of about 1e-8 m and 1e-7 rad here), which would put
@@ -275,22 +277,20 @@ class Monopod(World):
         forces are applied: it refreshes the link poses from which
         ``applyExternalForce`` takes the lever arms.
 
-        ``"torques"``: the same wire as its generalised force, the torques on hip, knee
-        and ankle from the three leg joint angles, in one call.  The wire's forces are
-        internal (each segment pulls its two ends towards each other along one line),
-        so their generalised force J^T f on the base coordinates (x, z, pitch) is their
-        net force and net moment, zero.  On leg joint i (hip 1, knee 2, ankle 3) it is
-        the moment about the joint of the forces on the links beyond it, which is that
-        of segment i's pull T e_i on P_i alone (e_i the unit vector from P_i to P_(i−1);
-        each later segment pulls both its ends, on links beyond the joint, along one
-        line): T (P_i − J_i) × e_i, the torques ``T ρ`` of
-        :func:`repro.takuma.leg.statics.wire_torques`.  Segment i joins P_(i−1) on link i−1
-        to P_i on link i, so in link i's frame, with its origin at J_i, it depends on
-        joint i alone: P_i is fixed there and P_(i−1) is the point u_i = P_(i−1) − J_i of
-        link i−1's frame turned by −q_i.  The tests compare whole jumps of the two.
+        ``"torques"``: the same wire as its generalised force, the torques on the leg's
+        joints from their angles, in one call.  The wire's forces are internal, so their
+        generalised force on the base coordinates (x, z, pitch) is zero.  On leg joint i
+        (the monopod's hip 1, knee 2, ankle 3) it is the moment of segment i's pull
+        T e_i on P_i alone (e_i the unit vector from P_i to P_(i−1); each later segment
+        pulls both its ends, beyond the joint, along one line): T (P_i − J_i) × e_i, the
+        torques ``T ρ`` of :func:`repro.takuma.leg.statics.wire_torques`.  In link i's
+        frame, with its origin at J_i, P_i is fixed and P_(i−1) is the point
+        u_i = P_(i−1) − J_i of link i−1's frame turned by −q_i.  The tests compare whole
+        jumps of the two.
 
-        One loop serves both models (a branch costs a few tens of nanoseconds; the
-        step, about 20 µs).  The tension of an actuator without pressure rise or speed
+        One loop serves both models and every N, with the operations of the monopod's
+        loop in their order (its jumps are bit for bit those of before N was general).
+        The tension of an actuator without pressure rise or speed
         limit, the book's, is :func:`~repro.takuma.sim.scene.wire_tension`'s arithmetic written out in the loop
         (the same operations in the same order: the tests compare whole jumps with an
         actuator that takes the general path).
@@ -299,49 +299,50 @@ class Monopod(World):
         step, joint_states, link_states = pybullet.stepSimulation, pybullet.getJointStates, pybullet.getLinkStates
         apply_force, world = pybullet.applyExternalForce, pybullet.WORLD_FRAME
         set_torques, torque_control = pybullet.setJointMotorControlArray, pybullet.TORQUE_CONTROL
+        cos, sin, hypot = math.cos, math.sin, math.hypot
         point_forces = self.settings.wire == "points"
-        l1, l2, l3 = self.params.lengths[:3]
-        (p0x, p0z), (p1x, p1z), (p2x, p2z), (p3x, p3z) = self.locals
+        n, links = self.leg.joints, self.leg_links
+        lengths = self.leg.lengths[:n]
+        p = self.locals
         # u_i: P_(i−1) from joint i, in link i−1's frame (joint i lies a link length down its −y axis).
-        u1x, u1z, u2x, u2z, u3x, u3z = p0x, p0z + l1, p1x, p1z + l2, p2x, p2z + l3
-        joints = list(LEG_JOINTS)
+        u = [(p[i][0], p[i][1] + lengths[i]) for i in range(n)]
+        arms = list(zip(u, p[1:]))
+        joints = list(self.leg_joints)
         # The point forces need the base's coordinates, and so does a recorded run.
-        read = list(BASE_JOINTS + LEG_JOINTS) if point_forces or log is not None else joints
+        read = list(BASE_JOINTS + self.leg_joints) if point_forces or log is not None else joints
+        first = len(read) - n  # where the leg's joints start in ``read``
         plain = actuator.rise_time == 0.0 and actuator.free_speed == math.inf
         full, stroke, taper, stiffness = actuator.tension, actuator.stroke, actuator.end_taper, actuator.stop_stiffness
         rest_length = previous_length = None
         for k in range(steps + 1):
             states = joint_states(robot, read, c)
             if point_forces:
-                (x, _, _, _), (z, _, _, _), (pitch, _, _, _), (q1, _, _, _), (q2, _, _, _), (q3, _, _, _) = states
                 # World poses of the link frames: the trunk's at (x, z), each next one a link
                 # length down the previous one's axis (−y of the body frame).
-                tc, ts = math.cos(pitch), math.sin(pitch)
-                hc, hs = math.cos(pitch + q1), math.sin(pitch + q1)
-                kc, ks = math.cos(pitch + q1 + q2), math.sin(pitch + q1 + q2)
-                ac, as_ = math.cos(pitch + q1 + q2 + q3), math.sin(pitch + q1 + q2 + q3)
-                hx, hz = x + ts * l1, z - tc * l1
-                kx, kz = hx + hs * l2, hz - hc * l2
-                ax, az = kx + ks * l3, kz - kc * l3
-                points = (
-                    (x + tc * p0x - ts * p0z, z + ts * p0x + tc * p0z),
-                    (hx + hc * p1x - hs * p1z, hz + hs * p1x + hc * p1z),
-                    (kx + kc * p2x - ks * p2z, kz + ks * p2x + kc * p2z),
-                    (ax + ac * p3x - as_ * p3z, az + as_ * p3x + ac * p3z),
-                )
-                forces, length = _segment_forces(points, 1.0)
-                link_states(robot, LEG_LINKS, computeForwardKinematics=1, physicsClientId=c)
+                ox, oz, angle = states[0][0], states[1][0], states[2][0]
+                ca, sa = cos(angle), sin(angle)
+                px, pz = p[0]
+                points = [(ox + ca * px - sa * pz, oz + sa * px + ca * pz)]
+                for i in range(n):
+                    ox, oz = ox + sa * lengths[i], oz - ca * lengths[i]
+                    angle = angle + states[3 + i][0]
+                    ca, sa = cos(angle), sin(angle)
+                    px, pz = p[i + 1]
+                    points.append((ox + ca * px - sa * pz, oz + sa * px + ca * pz))
+                forces, length = segment_forces(points, 1.0)
+                link_states(robot, links, computeForwardKinematics=1, physicsClientId=c)
             else:
-                (q1, _, _, _), (q2, _, _, _), (q3, _, _, _) = states[-3:]
-                c1, s1, c2, s2, c3, s3 = math.cos(q1), math.sin(q1), math.cos(q2), math.sin(q2), math.cos(q3), math.sin(q3)
-                # d_i = P_(i−1) − P_i in link i's frame.
-                d1x, d1z = c1 * u1x + s1 * u1z - p1x, c1 * u1z - s1 * u1x - p1z
-                d2x, d2z = c2 * u2x + s2 * u2z - p2x, c2 * u2z - s2 * u2x - p2z
-                d3x, d3z = c3 * u3x + s3 * u3z - p3x, c3 * u3z - s3 * u3x - p3z
-                n1, n2, n3 = math.hypot(d1x, d1z), math.hypot(d2x, d2z), math.hypot(d3x, d3z)
-                if n1 < 1e-9 or n2 < 1e-9 or n3 < 1e-9:
-                    raise InvalidInputError("two consecutive wire points coincide: the wire has no direction there")
-                length = n1 + n2 + n3
+                # d_i = P_(i−1) − P_i in link i's frame; its cross product with P_i and its norm.
+                length, crosses = 0.0, []
+                for i, ((ux, uz), (px, pz)) in enumerate(arms):
+                    q = states[first + i][0]
+                    cq, sq = cos(q), sin(q)
+                    dx, dz = cq * ux + sq * uz - px, cq * uz - sq * ux - pz
+                    norm = hypot(dx, dz)
+                    if norm < 1e-9:
+                        raise InvalidInputError("two consecutive wire points coincide: the wire has no direction there")
+                    length += norm
+                    crosses.append((px * dz - pz * dx, norm))
             if rest_length is None:
                 rest_length = previous_length = length
             if plain:
@@ -363,17 +364,13 @@ class Monopod(World):
                 break
             if tension > 0.0:
                 if point_forces:
-                    for link, point, (fx, fz) in zip(LEG_LINKS, points, forces):
+                    for link, point, (fx, fz) in zip(links, points, forces):
                         apply_force(
                             robot, link, (tension * fx, 0.0, tension * fz), (point[0], 0.0, point[1]), world,
                             physicsClientId=c,
                         )  # fmt: skip
                 else:
-                    torques = (
-                        tension * (p1x * d1z - p1z * d1x) / n1,
-                        tension * (p2x * d2z - p2z * d2x) / n2,
-                        tension * (p3x * d3z - p3z * d3x) / n3,
-                    )
+                    torques = [tension * cross / norm for cross, norm in crosses]
                     set_torques(robot, joints, torque_control, forces=torques, physicsClientId=c)
             step(physicsClientId=c)
 
@@ -389,23 +386,24 @@ class Monopod(World):
         at its body-frame point c_i as PyBullet loaded it, moving with the frame's origin
         and ω_i × (C_i − O_i).
         """
-        # Each step's six joint states: (position, velocity, reactions, motor torque).
-        q = np.array([(j0[0], j1[0], j2[0], j3[0], j4[0], j5[0]) for (j0, j1, j2, j3, j4, j5), _ in log])
-        qd = np.array([(j0[1], j1[1], j2[1], j3[1], j4[1], j5[1]) for (j0, j1, j2, j3, j4, j5), _ in log])
+        # Each step's joint states: (position, velocity, reactions, motor torque).
+        q = np.array([[joint[0] for joint in states] for states, _ in log])
+        qd = np.array([[joint[1] for joint in states] for states, _ in log])
+        n = self.leg.joints
         phi = q[:, 2:3] + np.concatenate((np.zeros((len(q), 1)), np.cumsum(q[:, 3:], axis=1)), axis=1)
         omega = qd[:, 2:3] + np.concatenate((np.zeros((len(q), 1)), np.cumsum(qd[:, 3:], axis=1)), axis=1)
         cos, sin = np.cos(phi), np.sin(phi)
-        origin = np.zeros((len(q), 4, 2))
-        origin_velocity = np.zeros((len(q), 4, 2))
+        origin = np.zeros((len(q), n + 1, 2))
+        origin_velocity = np.zeros((len(q), n + 1, 2))
         origin[:, 0] = q[:, :2]
         origin_velocity[:, 0] = qd[:, :2]
-        for link, length in enumerate(self.params.lengths[:3]):
+        for link, length in enumerate(self.leg.lengths[:n]):
             step = np.stack((sin[:, link] * length, -cos[:, link] * length), axis=1)
             origin[:, link + 1] = origin[:, link] + step
             turning = omega[:, link : link + 1] * np.stack((-step[:, 1], step[:, 0]), axis=1)
             origin_velocity[:, link + 1] = origin_velocity[:, link] + turning
         # The links' centres of mass as loaded (body frame, URDF x, z = model x, y).
-        info = [pybullet.getDynamicsInfo(self.robot, link, physicsClientId=self.client)[3] for link in LEG_LINKS]
+        info = [pybullet.getDynamicsInfo(self.robot, link, physicsClientId=self.client)[3] for link in self.leg_links]
         coms = np.array([(position[0], position[2]) for position in info])
         arm = np.stack((cos * coms[:, 0] - sin * coms[:, 1], sin * coms[:, 0] + cos * coms[:, 1]), axis=2)
         centre = origin + arm
@@ -419,11 +417,11 @@ class Monopod(World):
         inertia = inertias.sum() + np.einsum("l,sl->s", masses, (r**2).sum(axis=2))
         # Lowest point of the sole: its toe or heel corner, ``thickness`` below Yk = 0
         # (the foot frame's -x side).
-        l4, heel = self.params.lengths[3], heel_length(self.params)
-        ankle, foot_cos, foot_sin = origin[:, 3], cos[:, 3], sin[:, 3]
+        l4, heel = self.leg.lengths[n], self.leg.heel
+        ankle, foot_cos, foot_sin = origin[:, n], cos[:, n], sin[:, n]
         toe = ankle + np.stack((foot_sin * l4, -foot_cos * l4), axis=1)
         heel_z = ankle[:, 1] + foot_cos * (heel - l4)
-        sole = np.minimum(toe[:, 1], heel_z) - foot_sin * self.body.sole_thickness
+        sole = np.minimum(toe[:, 1], heel_z) - foot_sin * self.leg.sole_thickness
         chain = np.concatenate((origin, toe[:, None, :]), axis=1)
         return {
             "time": np.arange(len(q)) * self.settings.timestep, "com": com, "com_velocity": com_velocity,
@@ -558,7 +556,7 @@ def plate_runs(params: MonopodParameters, routing_points, *, mount: str = "welde
     change; ``"resting"``: the foot stands on the plate, held only by contact and
     friction, and may tip.
     """
-    settings = plate_settings(kwargs)
+    settings = plate_settings(kwargs, params)
     kwargs.pop("settings", None)
     return run_plate(Monopod, params, routing_points, mount, settings, **kwargs)
 
@@ -568,7 +566,7 @@ def force_plate(
 ) -> tuple[float, float]:
     """The virtual force plate's reading (:func:`plate_runs`, :func:`~repro.takuma.sim.scene.plate_reading`), over
     the last ``average_over`` s of the runs."""
-    settings = plate_settings(kwargs)
+    settings = plate_settings(kwargs, params)
     as_bounded(average_over, "average_over", 0.0, settings.duration, " s (the run's duration)", low_open=True)
     return plate_reading(*plate_runs(params, routing_points, mount=mount, **kwargs), average_over, settings)
 
@@ -580,7 +578,7 @@ def force_trace(
     the moment the air is supplied) every ``sample_every`` s, and the force (Fx, Fy)
     the toe exerts at each (N, the paper's convention, the zero reading subtracted
     step by step)."""
-    settings = plate_settings(kwargs)
+    settings = plate_settings(kwargs, params)
     sample_every = as_bounded(sample_every, "sample_every", 0.0, settings.duration, " s (the run's duration)", low_open=True)
     loaded, zero = plate_runs(params, routing_points, mount=mount, **kwargs)
     time = np.asarray(loaded.time)

@@ -57,8 +57,9 @@ import numpy as np
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
 from repro.common.validate import as_bounded, as_count, as_points, as_vector
-from repro.takuma.leg.body import JOINT_LIMITS, BodyParameters, heel_length, link_coms, pulley_locals, trunk_com_distance
-from repro.takuma.leg.model import MonopodParameters, toe_position
+from repro.takuma.leg.body import BodyParameters
+from repro.takuma.leg.linkage import Linkage
+from repro.takuma.leg.model import MonopodParameters
 from repro.takuma.sim import scene
 from repro.takuma.sim.scene import MOUNTS, Actuator, JumpMetrics, Settings, Trajectory, metrics, wire_tension
 
@@ -93,7 +94,8 @@ RESTING_PLATE_SETTINGS = Settings(duration=1.0, timestep=DEFAULT_SETTINGS.timest
 #: statics; with this one by 1e-5 rad.
 EQUALITY_SOLIMP = 'solimp="0.9999 0.9999 0.001"'
 
-#: Body names of the MJCF model, proximal to distal.
+#: Body names of the monopod's MJCF model, proximal to distal (a leg of N ≠ 3 joints:
+#: :attr:`~repro.takuma.leg.linkage.Linkage.link_names`).
 BODIES = ("trunk", "thigh", "shank", "foot")
 
 #: Joint names: the planar base, then hip, knee and ankle.
@@ -118,50 +120,40 @@ def _xyz(point) -> str:
 
 
 def mjcf(
-    params: MonopodParameters,
+    params: MonopodParameters | Linkage,
     routing_points,
     *,
     body: BodyParameters | None = None,
     settings: Settings | None = None,
 ) -> str:
-    """The MJCF text of the monopod with the wire through ``routing_points``
-    (P0…P3 in Σ0 at the jumping posture, e.g. :func:`repro.takuma.paper.tables.routing_points`).
+    """The MJCF text of the monopod, or of any leg of N ≥ 2 joints given as a
+    :class:`~repro.takuma.leg.linkage.Linkage`, with the wire through ``routing_points``
+    (P0…PN in Σ0 at the jumping posture, e.g. :func:`repro.takuma.paper.tables.routing_points`).
 
     Every joint is at zero in the model's reference configuration; the jumping pose
     is set by :class:`MujocoMonopod`.  The model holds disabled equality constraints:
-    ``hold_<joint>`` for each of the six joints (the boards, and the clamp of the force
-    plate) and ``plate`` (the foot welded to the world).
+    ``hold_<joint>`` for each joint (the boards, and the clamp of the force plate) and
+    ``plate`` (the foot welded to the world; for two joints the toe pinned to it).
     """
     scene.check_monopod_objects(params, body=body, settings=settings)
-    body = BodyParameters() if body is None else body
+    leg = scene.leg_of(params, body)
     settings = DEFAULT_SETTINGS if settings is None else settings
-    theta = np.asarray(params.jump_posture, dtype=float)
-    sites = pulley_locals(params, as_points(routing_points, 4, "routing points"), theta)
-    l1, l2, l3, l4 = params.lengths
-    w = body.link_width
-    heel = heel_length(params)
-    coms = link_coms(params, trunk_com_distance(params, body))
+    n = leg.joints
+    sites = leg.points_on_links(as_points(routing_points, n + 1, "routing points"))
+    names, joints = leg.link_names, leg.joint_names
     solref = f'solref="{_f(SOLREF_STEPS * settings.timestep)} 1"'
-    mu = _f(body.friction)
+    mu = _f(leg.friction)
 
-    def inertial(index: int, length: float) -> str:
-        mass = float(body.masses[index])
-        inertia = mass * (length**2 + w**2) / 12.0
-        return f'<inertial pos="{_xyz(coms[index])}" mass="{_f(mass)}" diaginertia="{_f(inertia)} {_f(inertia)} {_f(inertia)}"/>'
-
-    def bar(length: float) -> str:
-        # URDF box size "w/2 w length" (full extents) → MJCF half-sizes.
-        return f'<geom type="box" pos="{_xyz((0.0, -length / 2.0))}" size="{_f(w / 4)} {_f(w / 2)} {_f(length / 2)}"/>'
-
-    def hinge(name: str, limits) -> str:
-        return f'<joint name="{name}" type="hinge" axis="0 -1 0" range="{_f(limits[0])} {_f(limits[1])}"/>'
-
-    sole = (
-        f'<geom type="box" pos="{_xyz((-body.sole_thickness / 2.0, -l4 + heel / 2.0))}" '
-        f'size="{_f(body.sole_thickness / 2)} {_f(w / 2)} {_f(heel / 2)}"/>'
-    )
     site = [f'<site name="p{i}" pos="{_xyz(point)}"/>' for i, point in enumerate(sites)]
-    holds = "".join(f'<joint name="hold_{name}" joint1="{name}" active="false"/>' for name in (*BASE_JOINTS, *LEG_JOINTS))
+    holds = "".join(f'<joint name="hold_{name}" joint1="{name}" active="false"/>' for name in (*BASE_JOINTS, *joints))
+    chain = "".join(
+        f'<body name="{names[i]}" pos="{_xyz((0.0, -leg.lengths[i - 1]))}"><joint name="{joints[i - 1]}" type="hinge" '
+        f'axis="0 -1 0" range="{_f(leg.limits[i - 1][0])} {_f(leg.limits[i - 1][1])}"/>{_link(leg, i)}{site[i]}'
+        for i in range(1, n + 1)
+    )
+    # Two joints: the toe pinned (a weld would over-constrain the clamped leg, weld_foot).
+    plate = (f'<connect name="plate" body1="{names[n]}" anchor="{_xyz((0.0, -leg.lengths[n]))}" active="false"/>'
+             if n == 2 else f'<weld name="plate" body1="{names[n]}" active="false"/>')  # fmt: skip
     return (
         '<mujoco model="monopod">'
         '<compiler angle="radian" autolimits="true"/>'
@@ -170,18 +162,32 @@ def mjcf(
         f'<joint damping="0" armature="0" solreflimit="{solref[8:-1]}"/><equality {solref} {EQUALITY_SOLIMP}/></default>'
         "<worldbody>"
         f'<geom name="ground" type="plane" size="0 0 1" contype="1" conaffinity="2"/>'
-        '<body name="trunk">'
+        f'<body name="{names[0]}">'
         '<joint name="x" type="slide" axis="1 0 0"/><joint name="z" type="slide" axis="0 0 1"/>'
         '<joint name="pitch" type="hinge" axis="0 -1 0"/>'
-        f"{inertial(0, l1)}{bar(l1)}{site[0]}"
-        f'<body name="thigh" pos="{_xyz((0.0, -l1))}">{hinge("hip", JOINT_LIMITS[0])}{inertial(1, l2)}{bar(l2)}{site[1]}'
-        f'<body name="shank" pos="{_xyz((0.0, -l2))}">{hinge("knee", JOINT_LIMITS[1])}{inertial(2, l3)}{bar(l3)}{site[2]}'
-        f'<body name="foot" pos="{_xyz((0.0, -l3))}">{hinge("ankle", JOINT_LIMITS[2])}{inertial(3, heel)}{sole}{site[3]}'
-        "</body></body></body></body></worldbody>"
-        '<tendon><spatial name="wire">' + "".join(f'<site site="p{i}"/>' for i in range(4)) + "</spatial></tendon>"
+        f"{_link(leg, 0)}{site[0]}{chain}"
+        + "</body>" * (n + 1)
+        + "</worldbody>"
+        '<tendon><spatial name="wire">' + "".join(f'<site site="p{i}"/>' for i in range(n + 1)) + "</spatial></tendon>"
         '<actuator><motor name="cylinder" tendon="wire" gear="-1"/></actuator>'
-        f'<equality>{holds}<weld name="plate" body1="foot" active="false"/></equality>'
+        f"<equality>{holds}{plate}</equality>"
         "</mujoco>"
+    )
+
+
+def _link(leg: Linkage, i: int) -> str:
+    """Link ``i``'s inertial and collision geom in the MJCF: a bar along its axis, the last
+    link's sole (the URDF's boxes, :func:`repro.takuma.leg.linkage.linkage_urdf`)."""
+    w, mass, inertia = leg.link_width, _f(leg.masses[i]), _f(leg.inertias[i])
+    inertial = f'<inertial pos="{_xyz(leg.coms[i])}" mass="{mass}" diaginertia="{inertia} {inertia} {inertia}"/>'
+    if i < leg.joints:
+        # URDF box size "w/2 w length" (full extents) → MJCF half-sizes.
+        length = leg.lengths[i]
+        return inertial + f'<geom type="box" pos="{_xyz((0.0, -length / 2.0))}" size="{_f(w / 4)} {_f(w / 2)} {_f(length / 2)}"/>'
+    heel, thickness = leg.heel, leg.sole_thickness
+    return inertial + (
+        f'<geom type="box" pos="{_xyz((-thickness / 2.0, -leg.lengths[i] + heel / 2.0))}" '
+        f'size="{_f(thickness / 2)} {_f(w / 2)} {_f(heel / 2)}"/>'
     )
 
 
@@ -194,7 +200,7 @@ class MujocoMonopod:
 
     def __init__(
         self,
-        params: MonopodParameters,
+        params: MonopodParameters | Linkage,
         routing_points,
         *,
         body: BodyParameters | None = None,
@@ -203,33 +209,35 @@ class MujocoMonopod:
         clamped: bool = False,
     ):
         scene.check_monopod_objects(params, body=body, actuator=actuator, settings=settings, clamped=clamped)
-        points = as_points(routing_points, 4, "routing points")
+        self.leg = scene.leg_of(params, body)
+        n = self.leg.joints
+        points = as_points(routing_points, n + 1, "routing points")
         self.params = params
-        self.body = BodyParameters() if body is None else body
+        self.body = BodyParameters() if body is None and not isinstance(params, Linkage) else body
+        self.leg_joints = self.leg.joint_names
+        self.braced: tuple[str, ...] = ()  # joints the boards keep holding after firing (brace_for_plate)
         self.actuator = Actuator(tension=params.tension) if actuator is None else actuator
         self.settings = DEFAULT_SETTINGS if settings is None else settings
         self.clamped = clamped
-        self.model = mujoco.MjModel.from_xml_string(mjcf(params, points, body=self.body, settings=self.settings))
+        self.model = mujoco.MjModel.from_xml_string(mjcf(self.leg, points, settings=self.settings))
         self.data = mujoco.MjData(self.model)
         m = self.model
-        self.body_ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name) for name in BODIES]
+        self.body_ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, name) for name in self.leg.link_names]
         self.masses = [float(m.body_mass[i]) for i in self.body_ids]
         self.total_mass = float(sum(self.masses))
         self.inertias = [float(m.body_inertia[i][1]) for i in self.body_ids]
         self.holds = {
-            name: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, f"hold_{name}") for name in (*BASE_JOINTS, *LEG_JOINTS)
+            name: mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, f"hold_{name}") for name in (*BASE_JOINTS, *self.leg_joints)
         }
         self.plate = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_EQUALITY, "plate")
         # Initial pose: foot flat, sole on the ground, toe at x = 0 (as the PyBullet model).
-        theta = np.asarray(params.jump_posture, dtype=float)
+        theta = np.asarray(self.leg.posture, dtype=float)
         pitch = math.pi / 2 - float(np.sum(theta))
-        top = np.array([0.0, self.body.sole_thickness + self.settings.start_height]) - rotation(pitch) @ toe_position(
-            theta, params.lengths
-        )
+        top = np.array([0.0, self.leg.sole_thickness + self.settings.start_height]) - rotation(pitch) @ self.leg.toe()
         self.initial = np.array([top[0], top[1], pitch, *theta])
         self.data.qpos[:] = self.initial
         self.data.qvel[:] = 0.0
-        for name, value in zip((*BASE_JOINTS, *LEG_JOINTS), self.initial):
+        for name, value in zip((*BASE_JOINTS, *self.leg_joints), self.initial):
             # A joint equality without joint2 holds joint1 at polycoef[0].
             m.eq_data[self.holds[name], 0] = value
         mujoco.mj_forward(m, self.data)
@@ -238,10 +246,23 @@ class MujocoMonopod:
         for name in names:
             self.data.eq_active[self.holds[name]] = on
 
+    def brace_for_plate(self) -> None:
+        """Keep the boards on joints 4…N after firing, for the force plate of a leg of N ≥ 4
+        joints (as :meth:`repro.takuma.sim.bullet.Monopod.brace_for_plate`); nothing for N ≤ 3."""
+        self.braced = self.leg_joints[3:]
+
     def weld_foot(self) -> None:
-        """Weld the foot to the world where it stands (a foot bolted to a load cell)."""
+        """Weld the foot to the world where it stands (a foot bolted to a load cell); for a
+        leg of two joints, pin its toe there instead (free to turn)."""
         m, d = self.model, self.data
-        foot = self.body_ids[3]
+        foot = self.body_ids[-1]
+        if self.leg.joints == 2:
+            # The connect's anchors: the toe in the foot's frame (from the MJCF) and in the world.
+            toe = np.array([0.0, 0.0, -self.leg.lengths[-1]])
+            m.eq_data[self.plate, 3:6] = d.xpos[foot] + d.xmat[foot].reshape(3, 3) @ toe
+            d.eq_active[self.plate] = 1
+            mujoco.mj_forward(m, d)
+            return
         # The weld's relative pose: the world frame seen from the foot's frame, so that the
         # constraint is satisfied at the present pose.
         rotation_t = d.xmat[foot].reshape(3, 3).T
@@ -295,9 +316,10 @@ class MujocoMonopod:
         return float(total[0]), float(total[2])
 
     def set_coordinates(self, coordinates) -> None:
-        """Put the robot at ``coordinates`` (x m, z m, pitch, hip, knee, ankle rad), at rest,
-        and compute what depends on the posture (MuJoCo's ``mj_forward``)."""
-        self.data.qpos[:] = as_vector(coordinates, 6, "coordinates")
+        """Put the robot at ``coordinates`` (x m, z m, pitch, then the N joint angles rad: the
+        monopod's hip, knee, ankle), at rest, and compute what depends on the posture (MuJoCo's
+        ``mj_forward``)."""
+        self.data.qpos[:] = as_vector(coordinates, 3 + self.leg.joints, "coordinates")
         self.data.qvel[:] = 0.0
         mujoco.mj_forward(self.model, self.data)
 
@@ -338,7 +360,7 @@ class MujocoMonopod:
 
     def foot_x(self) -> float:
         """World x (m) of the foot's frame at the present state."""
-        return float(self.data.xpos[self.body_ids[3]][0])
+        return float(self.data.xpos[self.body_ids[-1]][0])
 
     def set_options(self, **options) -> None:
         """Set MuJoCo's solver options (:data:`OPTIONS`: ``cone`` ``"pyramidal"`` or
@@ -396,11 +418,11 @@ class MujocoMonopod:
         dt = settings.timestep
         if self.clamped:
             self._hold(BASE_JOINTS, True)
-        self._hold(LEG_JOINTS, True)
+        self._hold(self.leg_joints, True)
         d.ctrl[0] = 0.0
         for _ in range(int(round(settings.settle_time / dt))):
             mujoco.mj_step(m, d)
-        self._hold(LEG_JOINTS, False)
+        self._hold([name for name in self.leg_joints if name not in self.braced], False)
         # A probe reads constraint forces, which only mj_step2 computes: step k records the
         # reading of the step from k - 1 to k (as PyBullet's contacts read before step k).
         reading = probe() if probe is not None else None
@@ -444,22 +466,22 @@ class MujocoMonopod:
             rot = d.xmat[index]
             # xmat is row-major: column 0 (entries 0, 3, 6) is the body's x axis in the world.
             frames.append((float(d.xpos[index][0]), float(d.xpos[index][2]), float(rot[0]), float(rot[6])))
-        (tx, tz, _, _), (hx, hz, _, _), (kx, kz, _, _), (ax, az, ac, as_) = frames
+        ax, az, ac, as_ = frames[-1]
         trajectory.angular_momentum.append(momentum)
         trajectory.inertia.append(inertia)
         trajectory.time.append(time)
         trajectory.com.append((float(com[0]), float(com[2])))
         trajectory.com_velocity.append((float(velocity[0]), float(velocity[2])))
-        trajectory.knee.append((kx, kz))
-        l4, heel = self.params.lengths[3], heel_length(self.params)
+        trajectory.knee.append(frames[2][:2])
+        l4, heel = self.leg.lengths[-1], self.leg.heel
         toe_x, toe_z = ax + as_ * l4, az - ac * l4
         heel_z = az + ac * (heel - l4)
-        trajectory.sole_height.append(min(toe_z, heel_z) - as_ * self.body.sole_thickness)
+        trajectory.sole_height.append(min(toe_z, heel_z) - as_ * self.leg.sole_thickness)
         trajectory.tension.append(tension)
         if reading is not None:
             trajectory.ground_force.append(reading)
         if k % self.settings.frame_every == 0:
-            trajectory.frames.append(((tx, tz), (hx, hz), (kx, kz), (ax, az), (toe_x, toe_z)))
+            trajectory.frames.append((*(frame[:2] for frame in frames), (toe_x, toe_z)))
             trajectory.frame_times.append(time)
 
 

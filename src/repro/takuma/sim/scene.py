@@ -18,8 +18,9 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from repro.common.errors import InvalidInputError
-from repro.common.validate import MAX_COORDINATE, MAX_SCALAR, MAX_STIFFNESS, as_array, as_bounded, as_count, describe
-from repro.takuma.leg.body import BodyParameters
+from repro.common.validate import MAX_COORDINATE, MAX_SCALAR, MAX_STIFFNESS, as_array, as_bounded, as_count, as_points, describe
+from repro.takuma.leg.body import BodyParameters, monopod_linkage
+from repro.takuma.leg.linkage import Linkage
 from repro.takuma.leg.model import MIN_TENSION, MonopodParameters
 from repro.takuma.leg.statics import check_tension
 
@@ -177,6 +178,38 @@ def cylinder_tension(length: float, rest_length: float, rod_speed: float, time: 
     return force
 
 
+def pulley_forces(points, tension: float) -> tuple[list, float]:
+    """Forces (world x, z) of the wire on P0…PN and the wire's length (the engines' wire as
+    point forces, :mod:`repro.takuma.sim.bullet`).
+
+    ``points`` is a sequence of N + 1 ≥ 3 (x, z) pairs (four for the monopod).  Each
+    straight segment pulls its two ends towards each other with ``tension``; the result on
+    P0 is −T e1, on Pi T (ei − ei+1), on PN T eN (ei the unit vector from Pi to Pi−1).
+    """
+    count = len(points) if isinstance(points, (list, tuple, np.ndarray)) else 4
+    points = [tuple(map(float, p)) for p in as_points(points, max(3, count), "points")]
+    tension = as_bounded(tension, "tension", 0.0, MAX_SCALAR, " N")
+    return segment_forces(points, tension)
+
+
+def segment_forces(points, tension: float) -> tuple[list, float]:
+    """:func:`pulley_forces` without the checks, for the simulation loop."""
+    units, length, shortest = [], 0.0, math.inf
+    for (xa, za), (xb, zb) in zip(points, points[1:]):
+        dx, dz = xa - xb, za - zb
+        norm = math.hypot(dx, dz)
+        shortest = min(shortest, norm)
+        length += norm
+        units.append((dx / norm if norm else 0.0, dz / norm if norm else 0.0))
+    if shortest < 1e-9:
+        raise InvalidInputError("two consecutive wire points coincide: the wire has no direction there")
+    forces = [(-tension * units[0][0], -tension * units[0][1])]
+    for (ax, az), (bx, bz) in zip(units, units[1:]):
+        forces.append((tension * (ax - bx), tension * (az - bz)))
+    forces.append((tension * units[-1][0], tension * units[-1][1]))
+    return forces, length
+
+
 @dataclass
 class Trajectory:
     """What a run records: times (s), whole-body centre of mass (x, z) and velocity,
@@ -198,17 +231,35 @@ class Trajectory:
 def check_monopod_objects(params, *, body=None, actuator=None, settings=None, clamped=False) -> None:
     """Refuse an object argument of a monopod world of the wrong type, naming it: those of
     :class:`~repro.takuma.sim.bullet.Monopod`, which :class:`repro.takuma.sim.mujoco.MujocoMonopod` shares
-    (``None`` is the default of all but ``params``)."""
+    (``None`` is the default of all but ``params``; ``params`` a
+    :class:`~repro.takuma.leg.model.MonopodParameters` or a
+    :class:`~repro.takuma.leg.linkage.Linkage`, which carries its body: ``body`` None)."""
+    linkage = isinstance(params, Linkage)
+    if linkage and body is not None:
+        raise InvalidInputError(f"a Linkage carries its own mass properties: body must be None, got {describe(body)}")
     for name, value, kind in (
         ("params", params, MonopodParameters),
         ("body", body, BodyParameters),
         ("actuator", actuator, Actuator),
         ("settings", settings, Settings),
     ):
+        if name == "params" and linkage:
+            continue
         if value is not None and not isinstance(value, kind) or (value is None and name == "params"):
             raise InvalidInputError(f"{name} must be a {kind.__name__}, got {describe(value)}")
     if not isinstance(clamped, (bool, np.bool_)):
         raise InvalidInputError(f"clamped must be true or false, got {describe(clamped)}")
+
+
+def leg_of(params, body=None) -> Linkage:
+    """The simulated leg of a world's ``params`` and ``body`` (checked as
+    :func:`check_monopod_objects`): a :class:`~repro.takuma.leg.linkage.Linkage` itself, or the
+    monopod's (:func:`repro.takuma.leg.body.monopod_linkage`, ``body`` by default
+    :class:`~repro.takuma.leg.body.BodyParameters`)."""
+    check_monopod_objects(params, body=body)
+    if isinstance(params, Linkage):
+        return params
+    return monopod_linkage(params, BodyParameters() if body is None else body)
 
 
 #: Height (m) the sole must clear for the robot to count as airborne.
@@ -356,9 +407,21 @@ def metrics_of_series(series: dict[str, np.ndarray], total_mass: float) -> JumpM
 MOUNTS = ("welded", "resting")
 
 
-def plate_settings(kwargs: dict) -> Settings:
-    """The settings of a force-plate run: ``kwargs["settings"]``, or a 1 s run."""
-    settings = kwargs.get("settings") or Settings(duration=1.0)
+#: Contact-solver iterations of a PyBullet force plate of a leg of N ≥ 4 joints (by
+#: default): its boards on joints 4…N (``brace_for_plate``) and the weld converge slowly
+#: under PyBullet's iterative solver, which at 50 iterations a step reads a designed
+#: 4-joint leg's 4 N as 2.5 N, at 500 as 3.99 N and at 1000 within 0.03 % (MuJoCo's, at
+#: its default, within 0.02 %).
+BRACED_PLATE_ITERATIONS = 1000
+
+
+def plate_settings(kwargs: dict, params=None) -> Settings:
+    """The settings of a PyBullet force-plate run: ``kwargs["settings"]``, or a 1 s run (with
+    :data:`BRACED_PLATE_ITERATIONS` for a :class:`~repro.takuma.leg.linkage.Linkage` of N ≥ 4
+    joints, ``params``)."""
+    braced = isinstance(params, Linkage) and params.joints >= 4
+    default = Settings(duration=1.0, solver_iterations=BRACED_PLATE_ITERATIONS) if braced else Settings(duration=1.0)
+    settings = kwargs.get("settings") or default
     if not isinstance(settings, Settings):
         raise InvalidInputError(f"settings must be a Settings, got {describe(settings)}")
     return settings
@@ -386,6 +449,7 @@ def run_plate(
     runs = []
     for used in (actuator, replace(actuator, tension=MIN_TENSION)):
         with world(params, routing_points, clamped=True, settings=settings, actuator=used, **kwargs) as robot:
+            robot.brace_for_plate()
             if mount == "welded":
                 robot.weld_foot()
             runs.append(robot.run(probe=robot.plate_probe(mount)))
