@@ -2,6 +2,8 @@
 through the printed text, the paper's monopod unchanged without --robot, and the
 refusals."""
 
+import contextlib
+import io
 import json
 import math
 
@@ -224,3 +226,41 @@ def test_a_robot_file_value_beyond_a_float_is_one_line_naming_file_and_key(capsy
     code, out, err = run(capsys, command[0], "--robot", str(path), *command[1:])
     assert code == 2 and not out
     assert err.startswith(f"error: {path}: ") and message in err and err.count("\n") == 1 and len(err) < 300, err
+
+
+#: The example legs of two and five joints with the vertical push their routings are designed for.
+N_JOINT_LEGS = {2: ("two_joint_leg.toml", "5"), 5: ("five_joint_leg.toml", "4")}
+
+
+@pytest.fixture(scope="module")
+def n_joint_designs():
+    """The text design --robot prints for each leg of N_JOINT_LEGS (one search each)."""
+    printed = {}
+    for n, (name, force) in N_JOINT_LEGS.items():
+        path = str(REPOSITORY / "examples" / "robots" / name)
+        with contextlib.redirect_stdout(io.StringIO()) as out:
+            assert main(["design", "--robot", path, "--magnitude", force, "--xi", repr(math.pi / 2)]) == 0
+        printed[n] = (path, out.getvalue())
+    return printed
+
+
+@pytest.mark.parametrize("engine", ["pybullet", "mujoco"])
+@pytest.mark.parametrize("n", N_JOINT_LEGS)
+def test_design_to_jump_round_trip_of_legs_of_two_and_five_joints(capsys, n_joint_designs, n, engine):
+    path, out = n_joint_designs[n]
+    code, jumped, err = run(capsys, "jump", "--robot", path, "--pulleys", out, "--engine", engine, "--json")
+    assert code == 0, err
+    assert json.loads(jumped)["lifted_off"]
+
+
+@pytest.mark.parametrize("engine", ["pybullet", "mujoco"])
+def test_plate_reads_the_design_of_a_leg_of_two_joints(capsys, n_joint_designs, engine):
+    """The plate command: the welded plate's reading beside the statics' force (within the
+    1 % of tests/takuma/sim/test_legs.py), for the routing design --robot printed."""
+    path, out = n_joint_designs[2]
+    code, read, err = run(capsys, "plate", "--robot", path, "--pulleys", out, "--engine", engine, "--json")
+    assert code == 0, err
+    reading = json.loads(read)
+    assert set(reading) == {"engine", "mount", "tension", "fx", "fy", "static_fx", "static_fy"}
+    assert reading["mount"] == "welded" and reading["engine"] == engine and abs(reading["static_fy"] + 5.0) < 1e-9
+    assert math.hypot(reading["fx"] - reading["static_fx"], reading["fy"] - reading["static_fy"]) < 0.05

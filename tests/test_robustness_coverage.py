@@ -110,6 +110,7 @@ _CONTACTS = "tests/takuma/sim/test_contacts.py::test_the_heel_share_is_the_load_
 _ROBOTFILE = "tests/takuma/leg/test_robotfile.py::"
 _INVENTORY = "tests/test_inventory.py::test_the_loader_refuses_a_bad_row_naming_file_line_and_column"
 _SIMULATION = "tests/takuma/sim/test_bullet.py::"
+_LINKAGE = "tests/takuma/leg/test_linkage.py::test_bad_input_is_refused_naming_it"
 _STATUS = "tests/test_status.py::"
 _CLI_FUZZ = "tests/test_robustness_cli.py::test_every_command_line_keeps_the_promise"
 _CORRUPTED_FILES = _DATA + "test_a_corrupted_file_loads_correctly_or_is_refused_naming_it"
@@ -176,6 +177,9 @@ FUZZED_ELSEWHERE = {
     "repro.takuma.sim.scene.Settings": _SIMULATION + "test_settings_fields_are_bounded",
     "repro.takuma.sim.scene.wire_tension": _SIMULATION + "test_wire_tension_refuses_what_is_not_a_state",
     "repro.takuma.sim.scene.pulley_forces": _SIMULATION + "test_pulley_forces_refuse_bad_points_and_tension",
+    **{name: _LINKAGE for name in ("repro.takuma.leg.linkage.Linkage", "repro.takuma.leg.linkage.build",
+                                   "repro.takuma.leg.linkage.linkage_urdf", "repro.takuma.leg.body.monopod_linkage",
+                                   "repro.takuma.sim.scene.leg_of")},
     "repro.takuma.sim.bullet.Monopod": _WRONG_OBJECTS,
     "repro.takuma.sim.bullet.simulate_jump": _WRONG_OBJECTS,
     "repro.takuma.sim.bullet.plate_runs": _WRONG_OBJECTS,
@@ -385,6 +389,8 @@ NO_BOUNDARY = {
     "arguments; called only by construct",
     "repro.takuma.report.figures.draw_design": "plotting function whose inputs are an axis, a Design of construct and the "
     "MonopodParameters it was made with, besides a labels flag read for its truth",
+    "repro.takuma.sim.scene.segment_forces": "called only by the PyBullet step loop, on points it computed from the "
+    "engine's state; pulley_forces is the checked entry",
     "repro.takuma.sim.scene.cylinder_tension": "called only by the step loops of both engines, with the engine's own state; "
     "wire_tension is the checked entry",
     "repro.takuma.sim.scene.metrics_of_series": "called only by repro.takuma.sim.bullet._jump, on series it has just checked "

@@ -18,7 +18,7 @@ which fills in the defaults of what is not stated:
 
 * centres of mass: the intermediate links' at their middles, the last link's at the
   middle of its sole, the base's on its axis where it puts the whole-body centre of
-  mass over the toe at the jumping posture (§3.1, :func:`base_com_distance`);
+  mass over the toe at the jumping posture (§3.1);
 * inertias about the centre of mass: each link a uniform bar of its length (the last
   link: of its sole) and of ``link_width``, m (l² + w²) / 12;
 * joint limits: the monopod's :data:`JOINT_LIMITS` for three
@@ -142,7 +142,7 @@ class Linkage:
         n = self.joints
         points_0 = as_points(points_0, n + 1, "routing points")
         phi = np.concatenate(([0.0], np.cumsum(self.posture)))
-        origins = np.vstack((np.zeros(2), joint_positions(self.posture, self.lengths)[:n]))
+        origins = np.vstack((np.zeros(2), _joint_positions(self.posture, self.lengths)[:n]))
         return np.array([rotation(-phi[i]) @ (points_0[i] - origins[i]) for i in range(n + 1)])
 
     def ground_clearance(self) -> tuple[float, int]:
@@ -151,7 +151,7 @@ class Linkage:
         posture, the sole flat on the ground, and the link it belongs to.  A bar at or below
         the ground would hold the robot up and read on the force plate."""
         n = self.joints
-        ends = np.vstack((np.zeros(2), joint_positions(self.posture, self.lengths)[:n]))
+        ends = np.vstack((np.zeros(2), _joint_positions(self.posture, self.lengths)[:n]))
         ends_k = np.array([_to_k(point, self.posture, self.lengths) for point in ends])
         lowest, link = np.inf, 0
         for i in range(n):
@@ -165,10 +165,10 @@ class Linkage:
 
     def toe(self) -> np.ndarray:
         """The toe (the last link's tip) in Σ0 at the jumping posture."""
-        return joint_positions(self.posture, self.lengths)[-1]
+        return _joint_positions(self.posture, self.lengths)[-1]
 
 
-def joint_positions(theta, lengths) -> np.ndarray:
+def _joint_positions(theta, lengths) -> np.ndarray:
     """J1…JN and the tip of the last link in Σ0 at ``theta`` (rows), for ``lengths`` l0…lN
     (:func:`repro.takuma.leg.model.joint_positions` for any N, with its operations)."""
     theta = np.asarray(theta, dtype=float)
@@ -183,10 +183,10 @@ def _to_k(point, theta, lengths) -> np.ndarray:
     """A Σ0 point in Σk (:func:`repro.takuma.leg.model.sigma0_to_sigma_k` for any N)."""
     phi = float(np.sum(theta))
     rot = np.array([[np.sin(phi), np.cos(phi)], [-np.cos(phi), np.sin(phi)]])
-    return (point - joint_positions(theta, lengths)[-1]) @ rot
+    return (point - _joint_positions(theta, lengths)[-1]) @ rot
 
 
-def default_coms(lengths, heel: float, base_distance: float) -> list[list[float]]:
+def _default_coms(lengths, heel: float, base_distance: float) -> list[list[float]]:
     """The default centres of mass (body frames): the base's ``base_distance`` up its axis
     from J1, the intermediate links' at their middles, the last link's at the middle of
     its sole (:func:`repro.takuma.leg.body.link_coms` for any N)."""
@@ -195,14 +195,14 @@ def default_coms(lengths, heel: float, base_distance: float) -> list[list[float]
     return [[0.0, -lengths[0] + base_distance], *middle, [0.0, -lengths[-1] + (heel / 2.0)]]
 
 
-def base_com_distance(lengths, posture, masses, coms) -> float:
+def _base_com_distance(lengths, posture, masses, coms) -> float:
     """Distance from J1 up the base's axis of the base's centre of mass that puts the
     whole-body centre of mass over the toe at ``posture`` (§3.1), the other links' centres
     of mass at ``coms`` (the base's entry is ignored).  Raises when none on the base does
     (:func:`repro.takuma.leg.body.trunk_com_distance` for any N)."""
     theta = np.asarray(posture, dtype=float)
     n = len(theta)
-    joints = joint_positions(theta, lengths)
+    joints = _joint_positions(theta, lengths)
     phi = np.concatenate(([0.0], np.cumsum(theta)))
     origins = np.vstack(([0.0, 0.0], joints[:n]))
 
@@ -230,18 +230,30 @@ def build(lengths, posture, tension: float, heel: float, masses, *, coms=None, i
     """A :class:`Linkage` with the defaults of the module's docstring for every centre of
     mass, inertia or limits left ``None`` (``coms`` and ``inertias`` may also hold
     ``None`` entries: those links take the default)."""
+    posture = as_array(posture, None, "posture", MAX_JOINT_ANGLE, " rad")
+    n = posture.size
+    if posture.ndim != 1 or not MIN_JOINTS <= n <= MAX_JOINTS:
+        raise InvalidInputError(f"posture must hold {MIN_JOINTS} to {MAX_JOINTS} joint angles, got shape {posture.shape}")
+    lengths = as_array(lengths, (n + 1,), "lengths", MAX_LENGTH, " m", low=0.0, low_open=True)
+    masses = as_array(masses, (n + 1,), "masses", MAX_LINK_MASS, " kg", low=0.0, low_open=True)
+    as_bounded(heel, "heel", 0.0, MAX_LENGTH, " m", low_open=True)
+    as_bounded(link_width, "link_width", 0.0, MAX_LENGTH, " m", low_open=True)
     lengths, posture = tuple(map(float, lengths)), tuple(map(float, posture))
-    n = len(posture)
-    if len(lengths) != n + 1 or len(masses) != n + 1:
-        raise InvalidInputError(f"a leg of {n} joints needs {n + 1} link lengths and masses, got {len(lengths)} "
-                                f"and {len(masses)}")  # fmt: skip
     coms = [None] * (n + 1) if coms is None else list(coms)
     inertias = [None] * (n + 1) if inertias is None else list(inertias)
+    if len(coms) != n + 1 or len(inertias) != n + 1:
+        raise InvalidInputError(f"coms and inertias must have {n + 1} entries (None: the default), got "
+                                f"{len(coms)} and {len(inertias)}")  # fmt: skip
+    coms = [None if c is None else as_array(c, (2,), f"coms[{i}]", MAX_LENGTH, " m") for i, c in enumerate(coms)]
+    inertias = [None if v is None else as_bounded(v, f"inertias[{i}]", 0.0, MAX_LINK_INERTIA, " kg·m²", low_open=True)
+                for i, v in enumerate(inertias)]  # fmt: skip
+    if limits is not None:
+        limits = as_array(limits, (n, 2), "limits", MAX_JOINT_ANGLE, " rad").tolist()
     # The defaults of the links other than the base do not depend on the base's.
-    placed = default_coms(lengths, heel, 0.0)
+    placed = _default_coms(lengths, heel, 0.0)
     placed = [placed[i] if coms[i] is None else list(map(float, coms[i])) for i in range(n + 1)]
     if coms[0] is None:
-        placed[0] = default_coms(lengths, heel, base_com_distance(lengths, posture, masses, placed))[0]
+        placed[0] = _default_coms(lengths, heel, _base_com_distance(lengths, posture, masses, placed))[0]
     bars = (*lengths[:-1], heel)  # each link a bar of its length, the last one of its sole
     inertias = [m * (length**2 + link_width**2) / 12.0 if i is None else float(i) for m, length, i in
                 zip(masses, bars, inertias)]  # fmt: skip
