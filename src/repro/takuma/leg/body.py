@@ -19,7 +19,14 @@ import numpy as np
 from repro.common.errors import InvalidInputError
 from repro.common.geometry import rotation
 from repro.common.validate import MAX_SCALAR, as_bounded, as_points, as_posture, describe
-from repro.takuma.leg.linkage import JOINT_LIMITS, MAX_FRICTION, MAX_LINK_MASS, Linkage, build, linkage_urdf  # noqa: F401 (JOINT_LIMITS: the monopod's, re-exported)
+from repro.takuma.leg.linkage import (  # noqa: F401 (JOINT_LIMITS: the monopod's, re-exported)
+    JOINT_LIMITS,
+    MAX_FRICTION,
+    MAX_LINK_MASS,
+    Linkage,
+    build,
+    linkage_urdf,
+)
 from repro.takuma.leg.model import (
     FOOT,
     MAX_LENGTH,
