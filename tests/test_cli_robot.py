@@ -152,6 +152,8 @@ def test_jump_on_the_monopod_file_is_the_paper_monopods_jump(capsys, monopod_fil
         (["plate", "--robot", LONG_LEG, "--pulleys", "[[-0.2, 0.2], [0, 0.1]]"], "more than its bracket's reach"),
         (["plate", "--knee", "0", "0.1", "--hip", "0", "0.2", "--mount", "glued"], "invalid choice"),
         (["plate"], "plate needs --knee and --hip"),
+        (["jump", "--robot", str(REPOSITORY / "examples" / "robots" / "two_joint_leg.toml"), "--pulleys", "[[-0.06, 0.16]]",
+          "--gif", "/tmp/two.gif"], "--gif draws a leg of 3 joints"),  # fmt: skip
         (["force", "--robot", LONG_LEG, "--pulleys", "[[0, 0.2]]"], "--pulleys must hold 2 [x, y] pairs"),
         (["force", "--robot", LONG_LEG, "--pulleys", "[[0, 0.2], [0, 5]]"], "beyond ±1 m"),
         (["force", "--robot", LONG_LEG, "--pulleys", '{"tension": 3}'], "the output of design"),

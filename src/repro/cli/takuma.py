@@ -57,6 +57,9 @@ PULLEYS_HELP = (
 def _jump(args) -> None:
     gif = None if args.gif is None else _output_file(args.gif, "--gif", ".gif")
     params, body, points, tension = _jump_inputs(args)
+    if gif is not None and len(points) != 4:
+        raise ReproError(f"--gif draws a leg of 3 joints (the monopod's animation); {args.robot} has {len(points) - 1}: "
+                         "leave --gif out")  # fmt: skip
     result, trajectory = _simulate(params, body, points, tension, args.engine)
     if gif is not None:
         from repro.takuma.report.jump_figures import jump_gif  # matplotlib: see repro.cli._figures
