@@ -1,4 +1,6 @@
-"""What a simulated monopod is, engine apart: the cylinder (:class:`Actuator`), a
+"""What a simulated monopod is, engine apart: the leg (the monopod's, or any of N ≥ 2
+joints as a :class:`~repro.takuma.leg.linkage.Linkage`, :func:`leg_of`), the wire's
+forces on it (:func:`pulley_forces`), the cylinder (:class:`Actuator`), a
 run's numerical settings (:class:`Settings`), what a run records
 (:class:`Trajectory`) and its outcome (:class:`JumpMetrics`, :func:`metrics`), and
 the virtual force plate's two runs and reading (:func:`run_plate`,
