@@ -1,4 +1,4 @@
-"""Command line: ``python -m repro figures | table1 | monopod-file | design | force | jump | plate | route | classify | finger | atlas``.
+"""Command line: ``python -m repro figures|table1|monopod-file|design|force|jump|plate|route|classify|finger|atlas``.
 
 The JSON keys printed here are a public interface (documented in the README);
 bad input ends with a one-line reason on stderr and exit status 2.  Every option
