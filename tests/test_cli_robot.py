@@ -2,6 +2,8 @@
 through the printed text, the paper's monopod unchanged without --robot, and the
 refusals."""
 
+import contextlib
+import io
 import json
 import math
 
@@ -181,7 +183,15 @@ def test_jump_on_the_monopod_file_is_the_paper_monopods_jump(capsys, monopod_fil
 @pytest.mark.parametrize(
     "argv, message",
     [
-        (["jump", "--robot", TOE_LEG, "--pulleys", "[[0,0.2],[0,0.1],[0,0.02]]"], "jump simulates a chain of 3 joints"),
+        (["jump", "--robot", TOE_LEG, "--pulleys", "[[0,0.2],[0,0.1],[0,0.02]]"],
+         "key 'links[i].mass': the simulation needs a mass for every link"),  # fmt: skip
+        (["plate", "--robot", TOE_LEG, "--pulleys", "[[0,0.2],[0,0.1],[0,0.02]]"],
+         "key 'links[i].mass': the simulation needs a mass for every link"),  # fmt: skip
+        (["plate", "--robot", LONG_LEG, "--pulleys", "[[-0.2, 0.2], [0, 0.1]]"], "more than its bracket's reach"),
+        (["plate", "--knee", "0", "0.1", "--hip", "0", "0.2", "--mount", "glued"], "invalid choice"),
+        (["plate"], "plate needs --knee and --hip"),
+        (["jump", "--robot", str(REPOSITORY / "examples" / "robots" / "two_joint_leg.toml"), "--pulleys", "[[-0.06, 0.16]]",
+          "--gif", "/tmp/two.gif"], "--gif draws a leg of 3 joints"),  # fmt: skip
         (["force", "--robot", LONG_LEG, "--pulleys", "[[0, 0.2]]"], "--pulleys must hold 2 [x, y] pairs"),
         (["force", "--robot", LONG_LEG, "--pulleys", "[[0, 0.2], [0, 5]]"], "beyond ±1 m"),
         (["force", "--robot", LONG_LEG, "--pulleys", '{"tension": 3}'], "the output of design"),
@@ -268,3 +278,41 @@ def test_readme_and_help_state_the_jump_design_s_defaults(capsys):
         main(["design", "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert f"(default {TOLERANCE_DEG:g})" in text and f"(default {MAX_SIMULATIONS})" in text and "--for-jump" in text
+
+
+#: The example legs of two and five joints with the vertical push their routings are designed for.
+N_JOINT_LEGS = {2: ("two_joint_leg.toml", "5"), 5: ("five_joint_leg.toml", "4")}
+
+
+@pytest.fixture(scope="module")
+def n_joint_designs():
+    """The text design --robot prints for each leg of N_JOINT_LEGS (one search each)."""
+    printed = {}
+    for n, (name, force) in N_JOINT_LEGS.items():
+        path = str(REPOSITORY / "examples" / "robots" / name)
+        with contextlib.redirect_stdout(io.StringIO()) as out:
+            assert main(["design", "--robot", path, "--magnitude", force, "--xi", repr(math.pi / 2)]) == 0
+        printed[n] = (path, out.getvalue())
+    return printed
+
+
+@pytest.mark.parametrize("engine", ["pybullet", "mujoco"])
+@pytest.mark.parametrize("n", N_JOINT_LEGS)
+def test_design_to_jump_round_trip_of_legs_of_two_and_five_joints(capsys, n_joint_designs, n, engine):
+    path, out = n_joint_designs[n]
+    code, jumped, err = run(capsys, "jump", "--robot", path, "--pulleys", out, "--engine", engine, "--json")
+    assert code == 0, err
+    assert json.loads(jumped)["lifted_off"]
+
+
+@pytest.mark.parametrize("engine", ["pybullet", "mujoco"])
+def test_plate_reads_the_design_of_a_leg_of_two_joints(capsys, n_joint_designs, engine):
+    """The plate command: the welded plate's reading beside the statics' force (within the
+    1 % of tests/takuma/sim/test_legs.py), for the routing design --robot printed."""
+    path, out = n_joint_designs[2]
+    code, read, err = run(capsys, "plate", "--robot", path, "--pulleys", out, "--engine", engine, "--json")
+    assert code == 0, err
+    reading = json.loads(read)
+    assert set(reading) == {"engine", "mount", "tension", "fx", "fy", "static_fx", "static_fy"}
+    assert reading["mount"] == "welded" and reading["engine"] == engine and abs(reading["static_fy"] + 5.0) < 1e-9
+    assert math.hypot(reading["fx"] - reading["static_fx"], reading["fy"] - reading["static_fy"]) < 0.05

@@ -159,11 +159,11 @@ def jump_simulator(robot: Robot, *, engine: str = "pybullet", tension: float | N
         from repro.takuma.sim.mujoco import simulate_jump
     else:
         from repro.takuma.sim.bullet import simulate_jump
-    params, body = robot.monopod_parameters(), robot.body_parameters()
+    leg = robot.linkage()  # any N; refuses a file the simulation cannot build, naming file and key
     actuator = Actuator(tension=robot.chain.tension if tension is None else tension)
 
     def simulate(points) -> JumpMetrics:
-        return simulate_jump(params, points, body=body, actuator=actuator)[0]
+        return simulate_jump(leg, points, actuator=actuator)[0]
 
     return simulate
 
