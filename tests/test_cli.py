@@ -255,8 +255,7 @@ def test_classify_states_its_tendon_limit(capsys):
 def test_figures_refuses_an_unusable_out_before_any_work(capsys, tmp_path, monkeypatch, where):
     import repro.figures
 
-    monkeypatch.setattr(repro.figures, "computed_figures", lambda out: pytest.fail("work started"))
-    monkeypatch.setattr(repro.figures, "FIGURES", {"x.png": lambda: pytest.fail("work started")})
+    monkeypatch.setattr(repro.figures, "write_figures", lambda out: pytest.fail("work started"))
     a_file = tmp_path / "a_file"
     a_file.write_text("")
     out = {
@@ -277,16 +276,21 @@ def test_figures_writes_into_a_new_folder_and_reports_a_failing_write(capsys, tm
         return subplots()[0]
 
     monkeypatch.setattr(repro.figures, "FIGURES", {"x.png": figure})
-    monkeypatch.setattr(repro.figures, "computed_figures", lambda out: [])
+    for part in ("_jump_figures", "_sweep_figures", "_ozawa_figures"):
+        monkeypatch.setattr(repro.figures, part, lambda out: [])
     code, out, _ = run(capsys, "figures", "--out", str(tmp_path / "new" / "folder"))
     assert code == 0 and (tmp_path / "new" / "folder" / "x.png").is_file()
+    assert out.splitlines() == [str(tmp_path / "new" / "folder" / "x.png")]
 
     def unwritable(out):
         raise PermissionError(13, "Permission denied", str(out / "y.png"))
 
-    monkeypatch.setattr(repro.figures, "computed_figures", unwritable)
-    err = one_error_line(capsys, main(["figures", "--out", str(tmp_path / "new")]))
-    assert "y.png" in err
+    # A failing write is reported whether it happens here (the sweeps) or in the process beside them.
+    for part in ("_sweep_figures", "_ozawa_figures"):
+        monkeypatch.setattr(repro.figures, part, unwritable)
+        err = one_error_line(capsys, main(["figures", "--out", str(tmp_path / "new")]))
+        assert "y.png" in err
+        monkeypatch.setattr(repro.figures, part, lambda out: [])
 
 
 @pytest.mark.parametrize("where", ["missing folder", "a folder", "not a gif", "empty", "under a file"])

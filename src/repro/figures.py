@@ -5,6 +5,9 @@ name (:data:`FIGURES`) and those that need a simulation or a sweep
 
 from __future__ import annotations
 
+import multiprocessing
+from concurrent.futures import ProcessPoolExecutor
+
 from repro.common.plotting import save
 from repro.ozawa.fingers.experiments import grasp_table, index_fingertip
 from repro.ozawa.fingers.scene import GRASP_CYLINDER, Body
@@ -55,10 +58,17 @@ FIGURES = {
 MAP_COUNT = 41
 
 
-def computed_figures(out) -> list:
-    """Write the figures that need a simulation or a sweep (the jumps, their
-    animations, the jumps in both engines, the map, the robustness study, the atlas) into ``out``; returns the paths."""
+def static_figures(out) -> list:
+    """Write the figures of :data:`FIGURES` into ``out``; returns the paths."""
+    written = []
+    for name, make in FIGURES.items():
+        save(make(), out / name)
+        written.append(out / name)
+    return written
 
+
+def _jump_figures(out) -> list:
+    """The jumps' frames, their animations and the jumps in both engines."""
     written = []
     runs, routings = trajectories_with_contacts(), jump_designs()
     save(figure_jump_frames(runs, routings), out / "jump_frames.png")
@@ -69,28 +79,50 @@ def computed_figures(out) -> list:
         written.append(path)
     params = takuma_parameters()
     save(figure_engine_jumps(jump_frame(params, jump_designs(params))), out / "engines_jumps.png")
-    written.append(out / "engines_jumps.png")
+    return written + [out / "engines_jumps.png"]
+
+
+def _sweep_figures(out) -> list:
+    """The outcome maps and the robustness study: the sweeps, each on a pool of its own."""
     printed = printed_jump("successful")
     knee_map = outcome_map(count=MAP_COUNT, progress=False)
     save(figure_outcome_map(knee_map, design_knees(), printed.knee), out / "jump_outcome_map.png")
     hip_map = outcome_map(pulley="hip", count=MAP_COUNT, progress=False)
     save(figure_outcome_map(hip_map, printed_knee=printed.hip, pulley="hip"), out / "jump_outcome_map_hip.png")
     save(figure_robustness(robustness(progress=False)), out / "jump_robustness.png")
+    return [out / name for name in ("jump_outcome_map.png", "jump_outcome_map_hip.png", "jump_robustness.png")]
+
+
+def _ozawa_figures(out) -> list:
+    """The atlas and the fingers' simulated grasp and fingertip press."""
     save(figure_atlas(atlas(3)), out / "tdm_atlas.png")
     _, grasps = grasp_table()
     save(figure_finger_grasp(grasps, GRASP_CYLINDER, thickness=Body().thickness), out / "finger_grasp.png")
     grasp_gif(grasps, GRASP_CYLINDER, out / "finger_grasp.gif", thickness=Body().thickness)
     save(figure_index_fingertip(index_fingertip()[0]), out / "index_fingertip.png")
-    written += [
-        out / name
-        for name in (
-            "jump_outcome_map.png",
-            "jump_outcome_map_hip.png",
-            "jump_robustness.png",
-            "tdm_atlas.png",
-            "finger_grasp.png",
-            "finger_grasp.gif",
-            "index_fingertip.png",
-        )
-    ]
-    return written
+    return [out / name for name in ("tdm_atlas.png", "finger_grasp.png", "finger_grasp.gif", "index_fingertip.png")]
+
+
+def computed_figures(out) -> list:
+    """Write the figures that need a simulation or a sweep (the jumps, their
+    animations, the jumps in both engines, the map, the robustness study, the atlas) into ``out``; returns the paths."""
+    return _jump_figures(out) + _sweep_figures(out) + _ozawa_figures(out)
+
+
+def _beside_the_sweeps(out) -> tuple[list, list, list]:
+    return static_figures(out), _jump_figures(out), _ozawa_figures(out)
+
+
+def write_figures(out) -> list:
+    """Every figure of the book into ``out`` (what ``python -m repro figures`` writes), in the
+    order of :data:`FIGURES` then :func:`computed_figures`; returns the paths.
+
+    The sweeps run here, each on its pool of one worker per core; every other figure, each
+    drawn in one process as most of them are, is drawn meanwhile in one forked process beside
+    them, so that a core is not idle while the other draws.  Each figure depends only on its own
+    inputs and the caches, so the files are the bytes a single process writes."""
+    with ProcessPoolExecutor(max_workers=1, mp_context=multiprocessing.get_context("fork")) as side:
+        beside = side.submit(_beside_the_sweeps, out)
+        swept = _sweep_figures(out)
+        static, jumps, ozawa = beside.result()
+    return static + jumps + swept + ozawa

@@ -26,17 +26,12 @@ EXIT_BAD_INPUT = 2
 def _figures(args) -> None:
     # Imported here, as in takuma._jump and ozawa._simulated_bends: the figures need matplotlib
     # and PyBullet, whose import the other commands should not pay for.
-    from repro.common.plotting import save
-    from repro.figures import FIGURES, computed_figures
+    from repro.figures import write_figures
 
     out = _output_folder(args.out, "--out")
-    written = []
     with _writing(out, "--out"):
-        for name, make in FIGURES.items():
-            save(make(), out / name)
-            written.append(str(out / name))
-        written += [str(path) for path in computed_figures(out)]
-    print("\n".join(written))
+        written = write_figures(out)
+    print("\n".join(str(path) for path in written))
 
 
 def build_parser() -> argparse.ArgumentParser:
