@@ -79,15 +79,14 @@ lint: $(STAMP)
 	$(VENV)/bin/ruff check src tests scripts benchmarks book/_ext book/conftest.py
 
 # figures/ is committed: regenerating it on a clean checkout must change no byte.
-# The docstrings' >>> examples run as doctests (src/repro, with pyproject's warnings as errors).
-# pytest spreads single tests over the workers; nbval executes every chapter once
-# and compares every output with the committed one, images included
-# (book/conftest.py), a chapter whole on one worker.
+# The tests and the docstrings' >>> examples (doctests of src/repro) share one run on
+# both workers, a file whole on one worker; nbval executes every chapter once and
+# compares every output with the committed one, images included, each chapter whole on
+# one worker, the costliest first (book/conftest.py).
 test: figures lint
 	if git rev-parse --git-dir >/dev/null 2>&1; then git diff --stat --exit-code -- figures; fi
-	$(PY) -m pytest -n $(JOBS) --dist loadfile --durations=15 tests
-	$(PY) -m pytest --doctest-modules -p no:cacheprovider src/repro
-	$(PY) -m pytest -n $(JOBS) --dist loadfile --nbval --nbval-current-env -p no:cacheprovider --ignore=book/_build book
+	$(PY) -m pytest -n $(JOBS) --dist loadfile --durations=15 --doctest-modules tests src/repro
+	$(PY) -m pytest -n $(JOBS) --dist loadfile --no-loadscope-reorder --durations=10 --nbval --nbval-current-env -p no:cacheprovider --ignore=book/_build book
 
 bench: $(STAMP)
 	cd benchmarks && ../$(PY) jump_speed.py && ../$(PY) atlas_speed.py && ../$(PY) design_speed.py && ../$(PY) outcome_maps.py
