@@ -207,8 +207,10 @@ def _evaluate(setup: Setup, combo, free: np.ndarray):
 
 def _masks(setup: Setup, points: np.ndarray, geometry: np.ndarray) -> dict:
     chain, n, tips = setup.chain, setup.chain.joints, setup.tips
-    segments = np.diff(points, axis=1)
-    lengths = np.hypot(segments[..., 0], segments[..., 1])
+    # x and y apart: numpy's reductions over a last axis of two cost more than the arithmetic.
+    px, py = points[..., 0], points[..., 1]
+    dx, dy = np.diff(px, axis=1), np.diff(py, axis=1)
+    lengths = np.hypot(dx, dy)
     gaps = np.stack([segment_distances_xy(points[:, i, 0], points[:, i, 1], tips[i], tips[i + 1]) for i in range(1, n)], axis=1)
     crossing = np.zeros(len(points), dtype=bool)
     if chain.wire_in_link_plane:
@@ -217,11 +219,11 @@ def _masks(setup: Setup, points: np.ndarray, geometry: np.ndarray) -> dict:
                 if link not in (i - 1, i):
                     crossing |= segments_cross(points[:, i - 1], points[:, i], tips[link], tips[link + 1])
     # Every joint against every segment at once (rows × segments × joints).
-    start, d = points[:, :-1, None, :], segments[:, :, None, :]
-    w = setup.joints[None, None, :, :] - start
-    t = np.minimum(np.maximum((w * d).sum(axis=-1) / np.maximum((d * d).sum(axis=-1), 1e-300), 0.0), 1.0)
-    off = w - t[..., None] * d
-    clearance = np.any(np.hypot(off[..., 0], off[..., 1]) <= max(chain.joint_radius, 1e-9), axis=(1, 2))
+    wx = setup.joints[None, None, :, 0] - px[:, :-1, None]
+    wy = setup.joints[None, None, :, 1] - py[:, :-1, None]
+    ex, ey = dx[:, :, None], dy[:, :, None]
+    t = np.minimum(np.maximum((wx * ex + wy * ey) / np.maximum(ex * ex + ey * ey, 1e-300), 0.0), 1.0)
+    clearance = np.any(np.hypot(wx - t * ex, wy - t * ey) <= max(chain.joint_radius, 1e-9), axis=(1, 2))
     return {
         "gaps": gaps,
         "lengths": lengths,
