@@ -241,6 +241,8 @@ FUZZED_ELSEWHERE = {
        for name in ("design_for_jump", "requested_push_deg", "jump_simulator")},
     "repro.takuma.report.jump_figures.figure_push_lean": "tests/takuma/report/test_jump_figures.py::"
     "test_bad_input_is_refused_naming_it",
+    "repro.takuma.report.jump_figures.figure_leg_jump_frames": "tests/takuma/report/test_jump_figures.py::"
+    "test_the_leg_figure_refuses_bad_input_naming_it",
     "repro.takuma.sim.contacts.stepwise_run": _CONTACTS,
     "repro.takuma.sim.contacts.heel_share": _CONTACTS,
 }

@@ -43,7 +43,6 @@ LONG_FUNCTIONS = {
     "ozawa/tdm/routing.py:draw_routing": (73, "links, pulleys, tendons and sheaths drawn in turn"),
     "ozawa/paper/statements.py:statement_checks": (88, "one check a statement of the text; a table of checks would split it"),
     "takuma/report/figures.py:figure_monopod": (84, "the robot, its frames and its labels drawn in turn"),
-    "takuma/report/jump_figures.py:figure_jump_frames": (64, "one panel a routing, its argument checks first"),
     "takuma/leg/robotfile.py:robot_from_dict": (70, "one check a section of the file"),
     "takuma/sim/bullet.py:_steps": (115, "the step loop of both wire models, kept in one piece for speed"),
     "takuma/paper/tables.py:table1_hypotheses": (67, "one hypothesis a block"),

@@ -17,6 +17,7 @@ from repro.common.plotting import FORCE_COLOUR, LINK_COLOUR, TEXT_WIDTH_IN, WIRE
 from repro.common.validate import as_array, as_bounded, as_path, describe
 from repro.takuma.data import parameters_or_default
 from repro.takuma.leg.body import MAX_LINK_MASS, BodyParameters, heel_length, pulley_locals
+from repro.takuma.leg.linkage import Linkage
 from repro.takuma.leg.model import MonopodParameters
 from repro.takuma.sim.bullet import Monopod
 from repro.takuma.sim.scene import GRAVITY, Trajectory
@@ -115,21 +116,21 @@ def _pulleys_world(frame, locals_, lengths) -> np.ndarray:
 def _draw_robot(ax, frame, heel: float, *, pulleys=None, force=None, colour=LINK_COLOUR, lw: float = 3.0, alpha=1.0) -> None:
     """One recorded frame in mm: links, the sole back to the heel, and optionally the wire
     through its pulleys and the ground reaction (an arrow at the toe)."""
-    chain = np.asarray(frame, dtype=float) * 1e3
-    foot = (chain[4] - chain[3]) / np.linalg.norm(chain[4] - chain[3])
-    heel_point = chain[4] - heel * 1e3 * foot
-    ax.plot(chain[:4, 0], chain[:4, 1], "-", color=colour, lw=lw, solid_capstyle="round", alpha=alpha, zorder=3)
-    ax.plot([heel_point[0], chain[4, 0]], [heel_point[1], chain[4, 1]], "-", color=colour, lw=lw, alpha=alpha, zorder=3)
-    ax.plot(chain[1:4, 0], chain[1:4, 1], "o", color="white", mec=colour, mew=1.2, ms=4, alpha=alpha, zorder=4)
+    chain = np.asarray(frame, dtype=float) * 1e3  # the base's top, J1…JN, the toe
+    foot = (chain[-1] - chain[-2]) / np.linalg.norm(chain[-1] - chain[-2])
+    heel_point = chain[-1] - heel * 1e3 * foot
+    ax.plot(chain[:-1, 0], chain[:-1, 1], "-", color=colour, lw=lw, solid_capstyle="round", alpha=alpha, zorder=3)
+    ax.plot([heel_point[0], chain[-1, 0]], [heel_point[1], chain[-1, 1]], "-", color=colour, lw=lw, alpha=alpha, zorder=3)
+    ax.plot(chain[1:-1, 0], chain[1:-1, 1], "o", color="white", mec=colour, mew=1.2, ms=4, alpha=alpha, zorder=4)
     if pulleys is not None:
         wire = np.asarray(pulleys) * 1e3
         ax.plot(wire[:, 0], wire[:, 1], "-", color=WIRE_COLOUR, lw=1.2, alpha=alpha, zorder=5)
-        ax.plot(wire[1:3, 0], wire[1:3, 1], "o", color=WIRE_COLOUR, mfc="white", mew=1.3, ms=5, alpha=alpha, zorder=6)
-        ax.plot(wire[[0, 3], 0], wire[[0, 3], 1], "s", color=WIRE_COLOUR, ms=3.5, alpha=alpha, zorder=6)
+        ax.plot(wire[1:-1, 0], wire[1:-1, 1], "o", color=WIRE_COLOUR, mfc="white", mew=1.3, ms=5, alpha=alpha, zorder=6)
+        ax.plot(wire[[0, -1], 0], wire[[0, -1], 1], "s", color=WIRE_COLOUR, ms=3.5, alpha=alpha, zorder=6)
     if force is not None:
         vector = np.asarray(force) * FORCE_SCALE_MM_PER_N
         if np.hypot(*vector) > 1.0:  # shorter than a millimetre: nothing to draw
-            ax.annotate("", chain[4] + vector, chain[4], zorder=7,
+            ax.annotate("", chain[-1] + vector, chain[-1], zorder=7,
                         arrowprops={"arrowstyle": "-|>", "color": FORCE_COLOUR, "lw": 1.6, "alpha": alpha})  # fmt: skip
 
 
@@ -150,13 +151,59 @@ def _jump_limits(trajectory, last: int, heel: float, locals_, lengths) -> tuple[
     points = []
     for frame in trajectory.frames[:last]:
         chain = np.asarray(frame, dtype=float)
-        foot = (chain[4] - chain[3]) / np.linalg.norm(chain[4] - chain[3])
-        points += [chain, (chain[4] - heel * foot)[None, :]]
+        foot = (chain[-1] - chain[-2]) / np.linalg.norm(chain[-1] - chain[-2])
+        points += [chain, (chain[-1] - heel * foot)[None, :]]
         if locals_ is not None:
             points.append(_pulleys_world(frame, locals_, lengths))
     points = np.vstack(points) * 1e3
     low, high = points.min(axis=0) - 15.0, points.max(axis=0) + 15.0
     return (float(low[0]), float(high[0])), (-15.0, float(high[1]))
+
+
+def _jump_panels(trajectories: dict, locals_: dict, heel: float, lengths, total_mass) -> Figure:
+    """The panels of :func:`figure_jump_frames` and :func:`figure_leg_jump_frames`: one a
+    trajectory, ``locals_`` its pulleys' body-frame coordinates (None: no wire)."""
+    fig, axes = subplots(1, len(trajectories), figsize=(TEXT_WIDTH_IN, 5.6), sharey=True, squeeze=False)
+    colormap = matplotlib.colormaps["viridis"]
+    limits = [_jump_limits(t, _until_apex(t), heel, locals_[name], lengths) for name, t in trajectories.items()]
+    top = max(z[1] for _, z in limits)
+    # One width for every panel, so that the panels are the same size at one scale.
+    span = max(x[1] - x[0] for x, _ in limits)
+    for ax, (name, trajectory), (xlim, _) in zip(axes[0], trajectories.items(), limits):
+        last = _until_apex(trajectory)
+        forces = ground_reaction(trajectory, total_mass)
+        times = np.asarray(trajectory.frame_times)[:last]
+        shades = colormap(times / max(times[-1], 1e-12))
+        for index in range(last):
+            _draw_robot(ax, trajectory.frames[index], heel, colour=shades[index], lw=0.9, alpha=0.7)
+            vector = forces[index] * FORCE_SCALE_MM_PER_N
+            toe = np.asarray(trajectory.frames[index][-1]) * 1e3
+            if np.hypot(*vector) > 1.0:
+                ax.annotate("", toe + vector, toe, arrowprops={"arrowstyle": "-|>", "color": FORCE_COLOUR, "lw": 1.2})
+        for index in (0, last - 1):
+            pulleys = None if locals_[name] is None else _pulleys_world(trajectory.frames[index], locals_[name], lengths)
+            _draw_robot(ax, trajectory.frames[index], heel, pulleys=pulleys, force=forces[index], lw=2.4)
+        com = np.asarray(trajectory.com) * 1e3
+        apex = int(np.argmax(com[:, 1]))
+        ax.plot(com[: apex + 1, 0], com[: apex + 1, 1], "--", color="k", lw=1.3)
+        ax.axhline(0.0, color="0.5", lw=1, zorder=0)
+        ax.axhspan(-40, 0, color="0.93", zorder=0)
+        ax.set_aspect("equal")
+        middle = (xlim[0] + xlim[1]) / 2
+        ax.set_xlim(middle - span / 2, middle + span / 2)
+        ax.set_ylim(-15.0, top)
+        ax.set_title(f"{name}\napex at {times[-1] * 1e3:.0f} ms", fontsize=10)
+        ax.set_xlabel("x [mm]")
+    axes[0][0].set_ylabel("z [mm]")
+    fig.text(
+        0.5, 0.01,
+        "Thin: every 10 ms from firing (dark) to the apex (light).  Bold: the robot at firing and at the apex\n"
+        f"with the wire (red) through its pulleys.  Green: the ground's reaction at the toe, {FORCE_SCALE_MM_PER_N:g} mm per N.\n"
+        "Dashed: the centre of mass.",
+        ha="center", va="bottom", fontsize=9,
+    )  # fmt: skip
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
+    return fig
 
 
 def figure_jump_frames(trajectories: dict, routings: dict | None = None, params: MonopodParameters | None = None,
@@ -180,49 +227,30 @@ def figure_jump_frames(trajectories: dict, routings: dict | None = None, params:
     if routings is not None and not isinstance(routings, dict):
         raise InvalidInputError(f"routings must be a dict (name → P0…P3) or None, got {describe(routings)}")
     _total_mass(total_mass)
-    locals_ = _routing_locals(trajectories, routings, params)
-    heel = heel_length(params)
-    fig, axes = subplots(1, len(trajectories), figsize=(TEXT_WIDTH_IN, 5.6), sharey=True, squeeze=False)
-    colormap = matplotlib.colormaps["viridis"]
-    limits = [_jump_limits(t, _until_apex(t), heel, locals_[name], params.lengths) for name, t in trajectories.items()]
-    top = max(z[1] for _, z in limits)
-    # One width for every panel, so that the panels are the same size at one scale.
-    span = max(x[1] - x[0] for x, _ in limits)
-    for ax, (name, trajectory), (xlim, _) in zip(axes[0], trajectories.items(), limits):
-        last = _until_apex(trajectory)
-        forces = ground_reaction(trajectory, total_mass)
-        times = np.asarray(trajectory.frame_times)[:last]
-        shades = colormap(times / max(times[-1], 1e-12))
-        for index in range(last):
-            _draw_robot(ax, trajectory.frames[index], heel, colour=shades[index], lw=0.9, alpha=0.7)
-            vector = forces[index] * FORCE_SCALE_MM_PER_N
-            toe = np.asarray(trajectory.frames[index][4]) * 1e3
-            if np.hypot(*vector) > 1.0:
-                ax.annotate("", toe + vector, toe, arrowprops={"arrowstyle": "-|>", "color": FORCE_COLOUR, "lw": 1.2})
-        for index in (0, last - 1):
-            pulleys = None if locals_[name] is None else _pulleys_world(trajectory.frames[index], locals_[name], params.lengths)
-            _draw_robot(ax, trajectory.frames[index], heel, pulleys=pulleys, force=forces[index], lw=2.4)
-        com = np.asarray(trajectory.com) * 1e3
-        apex = int(np.argmax(com[:, 1]))
-        ax.plot(com[: apex + 1, 0], com[: apex + 1, 1], "--", color="k", lw=1.3)
-        ax.axhline(0.0, color="0.5", lw=1, zorder=0)
-        ax.axhspan(-40, 0, color="0.93", zorder=0)
-        ax.set_aspect("equal")
-        middle = (xlim[0] + xlim[1]) / 2
-        ax.set_xlim(middle - span / 2, middle + span / 2)
-        ax.set_ylim(-15.0, top)
-        ax.set_title(f"{name}\napex at {times[-1] * 1e3:.0f} ms", fontsize=10)
-        ax.set_xlabel("x [mm]")
-    axes[0][0].set_ylabel("z [mm]")
-    fig.text(
-        0.5, 0.01,
-        "Thin: every 10 ms from firing (dark) to the apex (light).  Bold: the robot at firing and at the apex\n"
-        f"with the wire (red) through its pulleys.  Green: the ground's reaction at the toe, {FORCE_SCALE_MM_PER_N:g} mm per N.\n"
-        "Dashed: the centre of mass.",
-        ha="center", va="bottom", fontsize=9,
-    )  # fmt: skip
-    fig.tight_layout(rect=(0, 0.1, 1, 1))
-    return fig
+    return _jump_panels(trajectories, _routing_locals(trajectories, routings, params), heel_length(params), params.lengths,
+                        total_mass)  # fmt: skip
+
+
+def figure_leg_jump_frames(trajectories: dict, routings: dict, leg: Linkage) -> Figure:
+    """:func:`figure_jump_frames` for a simulated leg of any N joints (``leg``, a
+    :class:`~repro.takuma.leg.linkage.Linkage`, e.g. ``Robot.linkage()``): each jump of
+    ``trajectories`` (name → :class:`~repro.takuma.sim.scene.Trajectory` of that leg's run)
+    from firing to the apex, with the wire through P0…P_N of ``routings`` (name → points in
+    Σ0 at the jumping posture; a name without one is drawn without its wire) and the
+    ground's reaction computed with the leg's total mass."""
+    if not isinstance(leg, Linkage):
+        raise InvalidInputError(f"leg must be a Linkage (Robot.linkage()), got {describe(leg)}")
+    if not isinstance(trajectories, dict) or not trajectories:
+        raise InvalidInputError(f"trajectories must be a non-empty dict of Trajectory, got {describe(trajectories)}")
+    if not isinstance(routings, dict):
+        raise InvalidInputError(f"routings must be a dict (name → P0…P{leg.joints}), got {describe(routings)}")
+    for name, trajectory in trajectories.items():
+        _check_trajectory(trajectory, f"trajectories[{name!r}]")
+        if trajectory.frames and len(trajectory.frames[0]) != leg.joints + 2:
+            raise InvalidInputError(f"trajectories[{name!r}] records {len(trajectory.frames[0]) - 2} joints, the leg "
+                                    f"has {leg.joints}")  # fmt: skip
+    locals_ = {name: leg.points_on_links(routings[name]) if name in routings else None for name in trajectories}
+    return _jump_panels(trajectories, locals_, leg.heel, leg.lengths, float(sum(leg.masses)))
 
 
 def jump_gif(trajectory, path, title: str = "", routing=None, params: MonopodParameters | None = None,
