@@ -238,7 +238,7 @@ FUZZED_ELSEWHERE = {
     "repro.takuma.sim.scene.sole_turn_deg": _SCENE + "test_the_sole_turn_is_heel_up_from_the_first_frame",
     "repro.takuma.studies.variation_text": _EXPERIMENTS + "test_every_variation_of_the_robustness_study_has_words",
     **{f"repro.takuma.jump_design.{name}": "tests/takuma/test_jump_design.py::test_bad_input_is_refused_naming_it"
-       for name in ("design_for_jump", "requested_push_deg", "jump_simulator")},
+       for name in ("design_for_jump", "requested_push_deg", "jump_simulator", "with_base_com_shift")},
     "repro.takuma.report.jump_figures.figure_push_lean": "tests/takuma/report/test_jump_figures.py::"
     "test_bad_input_is_refused_naming_it",
     "repro.takuma.report.jump_figures.figure_leg_jump_frames": "tests/takuma/report/test_jump_figures.py::"

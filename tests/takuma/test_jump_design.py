@@ -88,6 +88,57 @@ def test_the_direction_search_never_steps_past_a_refused_direction():
     assert 84.0 < jd._next_direction([(84.0, 4.0), (86.0, -4.0)], [], 86.0, -4.0) < 86.0
 
 
+def shifting(offset_deg: float, deg_per_m: float):
+    """A stand-in engine whose push is the request's 24° plus ``offset_deg``, whatever the routing,
+    and ``deg_per_m`` more per metre the trunk's centre of mass moves forwards."""
+    shifts = []
+
+    def simulate(points, com_shift: float = 0.0):
+        shifts.append(com_shift)
+        return metrics(24.0 + offset_deg + deg_per_m * com_shift)
+
+    return simulate, shifts
+
+
+def test_the_trunk_s_centre_of_mass_is_moved_only_when_allowed_and_reported():
+    simulate, shifts = shifting(5.0, 500.0)  # met with the centre of mass 10 mm back (towards the heel)
+    held = jd.design_for_jump(ROBOT, REQUEST, simulate=simulate)
+    assert not held.met and held.com_shift == 0.0 and held.base_com is None and set(shifts) == {0.0}
+    moved = jd.design_for_jump(ROBOT, REQUEST, simulate=simulate, com_range=0.02)
+    assert moved.met and abs(moved.refined_push_deg - 24.0) <= jd.TOLERANCE_DEG
+    assert abs(moved.com_shift) <= 0.02 and moved.com_shift == pytest.approx(-0.01, abs=jd.TOLERANCE_DEG / 500.0)
+    x, y = ROBOT.linkage().coms[0]
+    assert moved.base_com == pytest.approx((x + moved.com_shift, y))
+    assert moved.trials[-1].com_shift == moved.com_shift and moved.simulations <= jd.MAX_SIMULATIONS
+    # The routing is the best one of direction and size: only the centre of mass moved.
+    assert moved.designed_for == held.designed_for
+
+
+def test_the_centre_of_mass_stays_within_its_range_and_a_miss_is_reported():
+    simulate, shifts = shifting(5.0, 100.0)  # would need 50 mm
+    result = jd.design_for_jump(ROBOT, REQUEST, simulate=simulate, com_range=0.02, max_simulations=12)
+    assert not result.met and max(map(abs, shifts)) <= 0.02 and result.simulations <= 12
+    assert result.com_shift == pytest.approx(-0.02) and result.refined_push_deg == pytest.approx(27.0)
+
+
+def test_a_moved_centre_of_mass_is_the_file_s_with_links_0_com_stated():
+    moved = jd.with_base_com_shift(ROBOT, -0.01)
+    before, after = ROBOT.linkage(), moved.linkage()
+    assert after.coms[0] == pytest.approx((before.coms[0][0] - 0.01, before.coms[0][1]))
+    assert after.coms[1:] == before.coms[1:] and after.masses == before.masses
+
+
+def test_the_two_joint_leg_s_vertical_jump_is_met_with_the_trunk_s_centre_of_mass_moved():
+    robot = load_robot(REPOSITORY / "examples" / "robots" / "two_joint_leg.toml")
+    held = jd.design_for_jump(robot, (5.0, math.pi / 2))
+    assert not held.met  # direction and size alone do not do (the construction refuses other sizes)
+    result = jd.design_for_jump(robot, (5.0, math.pi / 2), com_range=0.02)
+    assert result.met and result.com_shift != 0.0 and abs(result.com_shift) <= 0.02
+    rerun = jd.jump_simulator(jd.with_base_com_shift(robot, result.com_shift))(
+        robot.chain.points_from_k(result.refined.pulleys_k))
+    assert rerun.push_angle_deg == result.refined_push_deg
+
+
 def test_the_long_leg_s_vertical_jump_is_refined_in_pybullet_and_reruns_as_reported():
     result = jd.design_for_jump(ROBOT, (4.0, math.pi / 2))
     assert abs(result.static_push_deg) > jd.TOLERANCE_DEG  # the static design leans towards the heel
@@ -113,6 +164,10 @@ def test_the_long_leg_s_vertical_jump_is_refined_in_pybullet_and_reruns_as_repor
         (lambda: jd.requested_push_deg("x"), "force"),
         (lambda: jd.jump_simulator(None), "robot must be a Robot"),
         (lambda: jd.jump_simulator(ROBOT, engine="ode"), "engine must be one of"),
+        *[(lambda bad=bad: jd.design_for_jump(ROBOT, REQUEST, simulate=len, com_range=bad), "com_range")
+          for bad in (0.0, -0.01, jd.MAX_COM_RANGE * 2, float("nan"), "x")],
+        (lambda: jd.with_base_com_shift("robot", 0.01), "robot must be a Robot"),
+        *[(lambda bad=bad: jd.with_base_com_shift(ROBOT, bad), "shift") for bad in (jd.MAX_COM_RANGE * 2, float("inf"), None)],
     ],
 )
 def test_bad_input_is_refused_naming_it(call, message):

@@ -30,9 +30,17 @@ request's.  What is varied, in this order:
    of ``magnitudes`` in turn (default :data:`MAGNITUDE_FACTORS`), each started at the
    requested direction and, if the construction refuses it there, at the best ξ' so far.
 
+3. only if that fails too, and only where the caller allows it (``com_range``, m), the
+   trunk's centre of mass: the base link's moved along its body-frame x by δ within
+   ±``com_range``, the best routing so far held, on a secant in δ (first probe
+   ``com_range``/4 forwards, then the secant of the last two runs, regula falsi inside a
+   bracket; each δ its own robot, made by :meth:`~repro.takuma.leg.robotfile.Robot.linkage`
+   from the file with ``links[0].com`` stated, so it is checked as a file's is).
+
 The free distances are the construction's (its default search for the pulleys nearest
-their links at every ξ', or the caller's ``free``, held); the posture and the trunk's
-centre of mass are the robot file's and never changed.  Each evaluation is one design and
+their links at every ξ', or the caller's ``free``, held); the posture is the robot file's,
+and so is the trunk's centre of mass unless ``com_range`` lets step 3 move it
+(:attr:`JumpDesign.base_com` reports the one used).  Each evaluation is one design and
 one simulated jump; :data:`MAX_SIMULATIONS` bounds the jumps (each size gets an equal
 share, the static design's jump included), and a request not met within the bound is returned with ``met`` false and the
 best routing tried (the smallest error), never as met.  Everything is deterministic: the
@@ -50,7 +58,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -84,6 +92,12 @@ MIN_STEP_DEG = 0.05
 #: Designs (refused ones included) a direction search may try per simulation it may run.
 TRIES_PER_SIMULATION = 3
 
+#: Largest ``com_range`` (m): the trunk's centre of mass moved by more than 10 cm is another robot.
+MAX_COM_RANGE = 0.1
+
+#: Steps of δ smaller than this fraction of ``com_range`` end the centre-of-mass search.
+MIN_COM_STEP = 1e-3
+
 #: Designed directions are kept within [XI_MARGIN_DEG, 180° − XI_MARGIN_DEG], so that
 #: every designed force presses the ground.
 XI_MARGIN_DEG = 1.0
@@ -108,6 +122,7 @@ class Trial:
     xi: float
     push_deg: float | None
     refusal: str | None = None
+    com_shift: float = 0.0
 
 
 @dataclass(frozen=True, eq=False)
@@ -119,7 +134,9 @@ class JumpDesign:
     for the pre-compensated request ``designed_for`` (F', ξ') and ``refined_metrics`` its jump
     (the static ones when the static design already jumps within the tolerance); ``met``:
     the refined push is within ``tolerance_deg`` of the request; ``simulations`` the jumps run,
-    ``trials`` every evaluation in order.
+    ``trials`` every evaluation in order; ``com_shift`` (m) how far the refined jump's trunk
+    centre of mass was moved along the base's x, and ``base_com`` ((x, y) m, the base's body
+    frame) that centre of mass, or None when it is the file's (``com_shift`` 0).
     """
 
     engine: str
@@ -134,6 +151,8 @@ class JumpDesign:
     met: bool
     simulations: int
     trials: tuple[Trial, ...]
+    com_shift: float = 0.0
+    base_com: tuple[float, float] | None = None
 
     @property
     def static_push_deg(self) -> float | None:
@@ -148,7 +167,8 @@ def jump_simulator(robot: Robot, *, engine: str = "pybullet", tension: float | N
     """The jump of a routing of ``robot`` in ``engine``: a function of P0…P_N (Σ0, m) that
     returns the :class:`~repro.takuma.sim.scene.JumpMetrics` of
     :func:`repro.takuma.sim.bullet.simulate_jump` (or MuJoCo's), with the robot file's body and
-    an actuator of ``tension`` (default the file's), as ``repro jump --robot`` runs it."""
+    an actuator of ``tension`` (default the file's), as ``repro jump --robot`` runs it.  Called
+    with ``com_shift`` (m), it simulates the robot of :func:`with_base_com_shift` instead."""
     if not isinstance(robot, Robot):
         raise InvalidInputError(f"robot must be a Robot (repro.takuma.leg.robotfile.load_robot), got {describe(robot)}")
     if engine not in ENGINES:
@@ -159,13 +179,27 @@ def jump_simulator(robot: Robot, *, engine: str = "pybullet", tension: float | N
         from repro.takuma.sim.mujoco import simulate_jump
     else:
         from repro.takuma.sim.bullet import simulate_jump
-    leg = robot.linkage()  # any N; refuses a file the simulation cannot build, naming file and key
+    legs = {0.0: robot.linkage()}  # any N; refuses a file the simulation cannot build, naming file and key
     actuator = Actuator(tension=robot.chain.tension if tension is None else tension)
 
-    def simulate(points) -> JumpMetrics:
-        return simulate_jump(leg, points, actuator=actuator)[0]
+    def simulate(points, com_shift: float = 0.0) -> JumpMetrics:
+        if com_shift not in legs:
+            legs[com_shift] = with_base_com_shift(robot, com_shift).linkage()
+        return simulate_jump(legs[com_shift], points, actuator=actuator)[0]
 
     return simulate
+
+
+def with_base_com_shift(robot: Robot, shift: float) -> Robot:
+    """``robot`` with its base link's centre of mass (the file's ``links[0].com``, or the
+    default :meth:`~repro.takuma.leg.robotfile.Robot.linkage` places) moved by ``shift`` (m)
+    along the base's body-frame x; the others as the file states them."""
+    if not isinstance(robot, Robot):
+        raise InvalidInputError(f"robot must be a Robot (repro.takuma.leg.robotfile.load_robot), got {describe(robot)}")
+    shift = as_bounded(shift, "shift", -MAX_COM_RANGE, MAX_COM_RANGE, " m")
+    x, y = robot.linkage().coms[0]
+    coms = list(robot.coms) if robot.coms is not None else [None] * (robot.chain.joints + 1)
+    return replace(robot, coms=((x + shift, y), *coms[1:]))
 
 
 class _Runs:
@@ -183,11 +217,11 @@ class _Runs:
             return None
         return (metrics.push_angle_deg - self.target + 180.0) % 360.0 - 180.0
 
-    def __call__(self, magnitude: float, xi_deg: float, built: ChainDesign | None = None):
-        """(design, metrics, error) at (F', ξ' in deg) (``built``: its design, made already);
-        design, metrics and error None when the construction refuses it, error None when the
-        jump does not lift off."""
-        key = (magnitude, xi_deg)
+    def __call__(self, magnitude: float, xi_deg: float, built: ChainDesign | None = None, shift: float = 0.0):
+        """(design, metrics, error) at (F', ξ' in deg) and the trunk's centre of mass moved by
+        ``shift`` (m; ``built``: its design, made already); design, metrics and error None when
+        the construction refuses it, error None when the jump does not lift off."""
+        key = (magnitude, xi_deg, shift)
         if key in self.done:
             return self.done[key]
         try:
@@ -195,21 +229,26 @@ class _Runs:
                 built = design(self.robot.chain, polar=(magnitude, math.radians(xi_deg)), **self.options)
         except ReproError as exc:
             result = (None, None, None)
-            self.trials.append(Trial(magnitude, math.radians(xi_deg), None, f"{type(exc).__name__}: {exc}"))
+            self.trials.append(Trial(magnitude, math.radians(xi_deg), None, f"{type(exc).__name__}: {exc}", shift))
         else:
-            self.simulations += 1
             points = self.robot.chain.points_from_k(built.pulleys_k)  # as the robot file states the routing
-            metrics = self.simulate(points)
+            try:
+                metrics = self.simulate(points, com_shift=shift) if shift else self.simulate(points)
+            except ReproError as exc:  # a moved centre of mass the file's checks refuse: no jump
+                self.trials.append(Trial(magnitude, math.radians(xi_deg), None, f"{type(exc).__name__}: {exc}", shift))
+                self.done[key] = (None, None, None)
+                return self.done[key]
+            self.simulations += 1
             if not isinstance(metrics, JumpMetrics):
                 raise InvalidInputError(f"simulate must return JumpMetrics, got {describe(metrics)}")
             result = (built, metrics, self.error(metrics))
             refusal = None if metrics.lifted_off else "did not lift off"
-            self.trials.append(Trial(magnitude, math.radians(xi_deg), metrics.push_angle_deg, refusal))
+            self.trials.append(Trial(magnitude, math.radians(xi_deg), metrics.push_angle_deg, refusal, shift))
         self.done[key] = result
         return result
 
     def best(self):
-        """The (F', ξ' deg) tried whose push is nearest the request (the first of equals)."""
+        """The (F', ξ' deg, δ) tried whose push is nearest the request (the first of equals)."""
         scored = [(abs(r[2]), key) for key, r in self.done.items() if r[2] is not None]
         return min(scored, key=lambda item: item[0])[1] if scored else None
 
@@ -252,7 +291,7 @@ def _direction_search(runs: _Runs, magnitude: float, start: float, stop: int) ->
     simulation allowed)."""
     tried, refused, x = [], [], start
     for _ in range(TRIES_PER_SIMULATION * max(1, stop - runs.simulations + 1)):
-        if (magnitude, x) not in runs.done and runs.simulations >= stop:
+        if (magnitude, x, 0.0) not in runs.done and runs.simulations >= stop:
             return
         error = runs(magnitude, x)[2]
         if error is None:
@@ -262,12 +301,66 @@ def _direction_search(runs: _Runs, magnitude: float, start: float, stop: int) ->
         else:
             tried.append((x, error))
         following = _next_direction(tried, refused, x, error)
-        if following is None or abs(following - x) < MIN_STEP_DEG or (magnitude, following) in runs.done:
+        if following is None or abs(following - x) < MIN_STEP_DEG or (magnitude, following, 0.0) in runs.done:
             return
         x = following
 
 
-def _check_options(polar, engine, tolerance_deg, max_simulations, magnitudes, simulate) -> tuple:
+def _next_shift(tried: list, last_good: float, x: float, error: float | None, bound: float) -> float | None:
+    """The next δ (m) of the centre-of-mass search from the runs ``tried`` [(δ, error)] (δ = 0,
+    the best routing's jump, first); ``x`` the last δ, ``error`` its error (None: refused, then
+    halfway back to ``last_good``).  None: nowhere left to go."""
+    if error is None:
+        return (x + last_good) / 2
+    brackets = [(a, b) for a in tried for b in tried if a[0] < b[0] and a[1] * b[1] < 0]
+    if brackets:
+        (xa, ea), (xb, eb) = min(brackets, key=lambda pair: pair[1][0] - pair[0][0])
+        guess = xa - ea * (xb - xa) / (eb - ea)
+        return float(np.clip(guess, xa + 0.1 * (xb - xa), xb - 0.1 * (xb - xa)))
+    (x1, e1), (x2, e2) = tried[-2], tried[-1]
+    if e2 == e1:
+        return None
+    return float(np.clip(x2 - e2 * (x2 - x1) / (e2 - e1), -bound, bound))
+
+
+def _size_search(runs: _Runs, sizes: list, xi_deg: float, limit: int, share: int) -> None:
+    """The direction search at each of ``sizes`` (N) in turn, each within ``share`` jumps, until
+    met or ``limit`` jumps are spent (the first share includes the static design's jump)."""
+    spent = 0
+    for size in sizes:
+        if runs.met(runs.best()) or runs.simulations >= limit:
+            return
+        stop = min(limit, spent + share)
+        for start in dict.fromkeys((xi_deg, runs.best()[1])):  # the request's direction, else the best so far
+            if runs(size, start)[0] is not None:  # a routing to start from (simulated: at most one a size)
+                _direction_search(runs, size, start, stop)
+                break
+        spent = runs.simulations
+
+
+def _com_search(runs: _Runs, bound: float, stop: int) -> None:
+    """Move the trunk's centre of mass by δ within ±``bound`` (m), the best routing so far held,
+    until met, stuck, or ``stop`` simulations are spent in all."""
+    best = runs.best()
+    magnitude, xi_deg, _ = best
+    built, _, error = runs.done[best]
+    tried, last_good, x = [(0.0, error)], 0.0, bound / 4  # a first probe, forwards: no slope is known
+    for _ in range(TRIES_PER_SIMULATION * max(1, stop - runs.simulations + 1)):
+        if (magnitude, xi_deg, x) in runs.done or runs.simulations >= stop:
+            return
+        error = runs(magnitude, xi_deg, built, shift=x)[2]
+        if error is not None:
+            if abs(error) <= runs.tolerance:
+                return
+            tried.append((x, error))
+            last_good = x
+        following = _next_shift(tried, last_good, x, error, bound)
+        if following is None or abs(following - x) < MIN_COM_STEP * bound:
+            return
+        x = following
+
+
+def _check_options(polar, engine, tolerance_deg, max_simulations, magnitudes, simulate, com_range) -> tuple:
     magnitude, xi = as_array(polar, (2,), "polar (F, xi)", MAX_TOE_FORCE)
     as_bounded(magnitude, "F", 0.0, MAX_TOE_FORCE, " N", low_open=True)
     as_bounded(xi, "xi", -MAX_JOINT_ANGLE, MAX_JOINT_ANGLE, " rad")
@@ -280,7 +373,9 @@ def _check_options(polar, engine, tolerance_deg, max_simulations, magnitudes, si
         raise InvalidInputError(f"magnitudes must start with 1.0 (the requested size), got {describe(magnitudes)}")
     if simulate is not None and not callable(simulate):
         raise InvalidInputError(f"simulate must be a function of the routing points or None, got {describe(simulate)}")
-    return float(magnitude), float(xi), tolerance, limit, tuple(map(float, factors))
+    if com_range is not None:
+        com_range = as_bounded(com_range, "com_range", 0.0, MAX_COM_RANGE, " m", low_open=True)
+    return float(magnitude), float(xi), tolerance, limit, tuple(map(float, factors)), com_range
 
 
 def design_for_jump(
@@ -296,6 +391,7 @@ def design_for_jump(
     max_simulations: int = MAX_SIMULATIONS,
     magnitudes=MAGNITUDE_FACTORS,
     simulate: Callable | None = None,
+    com_range: float | None = None,
 ) -> JumpDesign:
     """The routing of ``robot`` whose simulated jump pushes in the direction of ``polar`` =
     (F [N], ξ [rad]) of Takuma Eq. (4), within ``tolerance_deg`` (see the module's docstring
@@ -304,14 +400,18 @@ def design_for_jump(
     ``statics``, ``tension``, ``free`` and ``min_segment`` are the construction's
     (:func:`repro.takuma.leg.construction.design`); ``engine`` one of :data:`ENGINES`;
     ``max_simulations`` bounds the simulated jumps; ``magnitudes`` the factors of F tried
-    (the first 1.0).  ``simulate`` replaces the engine: a function of P0…P_N (Σ0) returning
-    :class:`~repro.takuma.sim.scene.JumpMetrics` (default :func:`jump_simulator`).  The
+    (the first 1.0).  ``com_range`` (m, at most :data:`MAX_COM_RANGE`; None, the default: never)
+    lets the trunk's centre of mass move along the base's x within ± it when direction and size
+    do not meet the request (then each stage gets an equal share of the jumps).  ``simulate``
+    replaces the engine: a function of P0…P_N (Σ0) returning
+    :class:`~repro.takuma.sim.scene.JumpMetrics` (default :func:`jump_simulator`), called with
+    the keyword ``com_shift`` (m) for a moved centre of mass.  The
     request's own design is refused as :func:`~repro.takuma.leg.construction.design` refuses
     it; a static design that does not lift off raises
     :class:`~repro.common.errors.InfeasibleDesignError`.
     """
-    magnitude, xi, tolerance, limit, factors = _check_options(polar, engine, tolerance_deg, max_simulations,
-                                                              magnitudes, simulate)  # fmt: skip
+    magnitude, xi, tolerance, limit, factors, com_range = _check_options(
+        polar, engine, tolerance_deg, max_simulations, magnitudes, simulate, com_range)  # fmt: skip
     if simulate is None:
         simulate = jump_simulator(robot, engine=engine, tension=tension)
     elif not isinstance(robot, Robot):
@@ -325,19 +425,14 @@ def design_for_jump(
     if first[2] is None:
         raise InfeasibleDesignError(f"the static design for F = {magnitude:g} N, xi = {xi:g} rad does not lift off "
                                     f"in {engine}: there is no jump to refine")  # fmt: skip
-    share, spent = max(1, limit // len(factors)), 0  # each size's share of the jumps, the static one included
-    for factor in factors:
-        if runs.met(runs.best()) or runs.simulations >= limit:
-            break
-        size, stop = factor * magnitude, min(limit, spent + share)
-        for start in dict.fromkeys((xi_deg, runs.best()[1])):  # the request's direction, else the best so far
-            if runs(size, start)[0] is not None:  # a routing to start from (simulated: at most one a size)
-                _direction_search(runs, size, start, stop)
-                break
-        spent = runs.simulations
+    stages = len(factors) + (com_range is not None)  # each stage's share of the jumps, the static one included
+    _size_search(runs, [factor * magnitude for factor in factors], xi_deg, limit, max(1, limit // stages))
+    if com_range is not None and not runs.met(runs.best()) and runs.simulations < limit:
+        _com_search(runs, com_range, limit)
     best = runs.best()
     refined, refined_metrics, _ = runs.done[best]
+    base_com = tuple(with_base_com_shift(robot, best[2]).linkage().coms[0]) if best[2] else None
     return JumpDesign(
         engine, (magnitude, xi), target, tolerance, static, first[1], refined, refined_metrics,
-        (best[0], math.radians(best[1])), runs.met(best), runs.simulations, tuple(runs.trials),
+        (best[0], math.radians(best[1])), runs.met(best), runs.simulations, tuple(runs.trials), best[2], base_com,
     )  # fmt: skip
