@@ -158,11 +158,35 @@ def test_design_for_jump_not_met_within_its_bound_says_so(capsys):
         (("--robot", LONG_LEG, "--engine", "mujoco"), "--engine needs --for-jump"),
         (("--robot", LONG_LEG, "--json", "--tolerance", "1"), "--json, --tolerance need --for-jump"),
         (("--for-jump",), "--for-jump needs --robot"),
+        (("--robot", LONG_LEG, "--com-range", "0.01"), "--com-range needs --for-jump"),
+        (("--robot", LONG_LEG, "--for-jump", "--com-range", "0.5"), "--com-range"),
+        (("--robot", LONG_LEG, "--for-jump", "--com-range", "0"), "--com-range"),
     ],
 )
 def test_design_for_jump_options_are_refused_out_of_place(capsys, argv, message):
     code, out, err = run(capsys, "design", "--magnitude", "4", "--xi", "1.5", *argv)
     assert code == 2 and out == "" and message in err
+
+
+def test_a_moved_trunk_centre_of_mass_is_printed_for_the_file_and_reruns_as_reported(capsys, tmp_path):
+    """``--com-range`` meets the two-joint leg's vertical request that direction and size miss; the
+    centre of mass it prints, stated as the file's ``links[0].com``, reruns the reported jump."""
+    two = REPOSITORY / "examples" / "robots" / "two_joint_leg.toml"
+    request = ("design", "--robot", str(two), "--magnitude", "5", "--xi", repr(math.pi / 2), "--for-jump")
+    code, out, _ = run(capsys, *request, "--json")
+    assert code == 1 and json.loads(out)["refined"]["base_com"] is None
+    code, out, err = run(capsys, *request, "--com-range", "0.02", "--json")
+    assert code == 0, err
+    refined = json.loads(out)["refined"]
+    assert 0 < abs(refined["com_shift"]) <= 0.02 and refined["base_com"][0] == refined["com_shift"]
+    text = two.read_text()
+    moved = tmp_path / "moved.toml"
+    moved.write_text(text.replace('name = "trunk"\n', f'name = "trunk"\ncom = {json.dumps(refined["base_com"])}\n', 1))
+    code, jumped, err = run(capsys, "jump", "--robot", str(moved), "--pulleys", json.dumps(refined), "--json")
+    assert code == 0, err
+    assert json.loads(jumped)["push_angle_deg"] == refined["push_deg"]
+    code, text, _ = run(capsys, *request, "--com-range", "0.02")
+    assert code == 0 and f"links[0].com = {json.dumps(refined['base_com'])} m" in text
 
 
 def test_jump_on_the_monopod_file_is_the_paper_monopods_jump(capsys, monopod_file):
@@ -278,6 +302,7 @@ def test_readme_and_help_state_the_jump_design_s_defaults(capsys):
         main(["design", "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert f"(default {TOLERANCE_DEG:g})" in text and f"(default {MAX_SIMULATIONS})" in text and "--for-jump" in text
+    assert "--com-range" in text and "--com-range" in readme
 
 
 #: The example legs of two and five joints with the vertical push their routings are designed for.

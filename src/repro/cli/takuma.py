@@ -15,7 +15,7 @@ from repro.common.errors import ReproError
 from repro.common.geometry import distance_to_segment
 from repro.common.validate import MAX_JOINT_ANGLE, as_path
 from repro.takuma.data import takuma_parameters
-from repro.takuma.jump_design import MAX_SIMULATIONS, TOLERANCE_DEG, design_for_jump
+from repro.takuma.jump_design import MAX_COM_RANGE, MAX_SIMULATIONS, TOLERANCE_DEG, design_for_jump
 from repro.takuma.leg.chain import FRAMES, MAX_CHAIN_JOINTS, force_from_polar, request_in_link_frame
 from repro.takuma.leg.chain import forward_force as chain_forward_force
 from repro.takuma.leg.construction import MIN_BUILDABLE_SEGMENT, MIN_SEGMENT
@@ -227,7 +227,8 @@ def _design_robot(args, force) -> int | None:
 def _refuse_jump_options(args) -> None:
     """Refuse the options of ``design --for-jump`` without it."""
     given = [name for name, value in (("--engine", args.engine), ("--json", args.json or None),
-                                      ("--max-simulations", args.max_simulations), ("--tolerance", args.tolerance))
+                                      ("--max-simulations", args.max_simulations), ("--tolerance", args.tolerance),
+                                      ("--com-range", args.com_range))
              if value is not None]  # fmt: skip
     if given and not args.for_jump:
         raise ReproError(f"{', '.join(given)} {'needs' if len(given) == 1 else 'need'} --for-jump "
@@ -246,6 +247,7 @@ def _design_for_jump(args, robot, force) -> int | None:
         robot, polar, statics=args.statics, tension=args.tension, free=args.free, min_segment=args.min_segment,
         engine=args.engine or "pybullet", tolerance_deg=TOLERANCE_DEG if args.tolerance is None else args.tolerance,
         max_simulations=MAX_SIMULATIONS if args.max_simulations is None else args.max_simulations,
+        com_range=args.com_range,
     )  # fmt: skip
     printed = {
         "robot": robot.name,
@@ -257,6 +259,7 @@ def _design_for_jump(args, robot, force) -> int | None:
         "static": {"magnitude": result.request[0], "xi": result.request[1], "push_deg": result.static_push_deg,
                    **_design_dict(result.static)},
         "refined": {"magnitude": result.designed_for[0], "xi": result.designed_for[1], "push_deg": result.refined_push_deg,
+                    "com_shift": result.com_shift, "base_com": None if result.base_com is None else list(result.base_com),
                     **_design_dict(result.refined)},
     }  # fmt: skip
     if args.json:
@@ -270,6 +273,9 @@ def _design_for_jump(args, robot, force) -> int | None:
         print(f"{name:8s} designed for F = {part['magnitude']:.4g} N, xi = {part['xi']:.6g} rad "
               f"({math.degrees(part['xi']):.2f} deg): simulated push {push}")  # fmt: skip
         print(f"{'':8s} pulleys {json.dumps(part['pulleys'])}")
+    if result.base_com is not None:
+        print(f"{'':8s} with the trunk's centre of mass moved {result.com_shift * 1e3:+.2f} mm along its x: "
+              f"links[0].com = {json.dumps(list(result.base_com))} m (state it in the file to rerun this jump)")  # fmt: skip
     verdict = "met" if result.met else "NOT met: the refined routing is the nearest tried"
     print(f"{verdict} after {result.simulations} simulated jumps (bound {args.max_simulations or MAX_SIMULATIONS})")
     return None if result.met else EXIT_NOT_MET
@@ -460,6 +466,10 @@ def _add_jump_design_options(design) -> None:
                         f"(default {TOLERANCE_DEG:g})")  # fmt: skip
     design.add_argument("--max-simulations", type=_count(1, 1000), default=None, metavar="N",
                         help=f"with --for-jump: most jumps simulated, in [1, 1000] (default {MAX_SIMULATIONS})")  # fmt: skip
+    design.add_argument("--com-range", type=_quantity(0.0, MAX_COM_RANGE, "m", low_open=True), default=None, metavar="M",
+                        help="with --for-jump: where direction and size cannot meet the request, also move the trunk's "
+                        f"centre of mass (the first link's) along its x within +-M m, M in (0, {MAX_COM_RANGE:g}] "
+                        "(default: never moved); the one used is printed, as links[0].com for the robot file")  # fmt: skip
     design.add_argument("--json", action="store_true", help="with --for-jump: print the result as JSON (default: text)")
 
 
