@@ -353,6 +353,10 @@ NO_BOUNDARY = {
     "calls it with those, tests/common/test_sweep.py with temporary copies",
     "repro.figures.computed_figures": "called only by the command line's figures command, with the folder that "
     "cli._output_folder checked and created (tests/test_cli.py::test_figures_refuses_an_unusable_out_before_any_work)",
+    "repro.figures.static_figures": "called only through write_figures, with the folder that cli._output_folder "
+    "checked and created",
+    "repro.figures.write_figures": "called only by the command line's figures command, with the folder that "
+    "cli._output_folder checked and created (tests/test_cli.py::test_figures_refuses_an_unusable_out_before_any_work)",
     "repro.ozawa.report.figures.figure_atlas": "plotting function whose only input is the rows of repro.ozawa.tdm.atlas.atlas",
     "repro.ozawa.report.figures.coincident_groups": "called only by figure_gripper_tensions and figure_finger_grasp with the "
     "tension curves of tensions_over_bend and of simulated Runs",

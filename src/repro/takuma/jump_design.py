@@ -226,7 +226,8 @@ class _Runs:
             return self.done[key]
         try:
             if built is None:
-                built = design(self.robot.chain, polar=(magnitude, math.radians(xi_deg)), **self.options)
+                # A trial's refusal needs no alternatives: computing them is most of its cost.
+                built = design(self.robot.chain, polar=(magnitude, math.radians(xi_deg)), alternatives=False, **self.options)
         except ReproError as exc:
             result = (None, None, None)
             self.trials.append(Trial(magnitude, math.radians(xi_deg), None, f"{type(exc).__name__}: {exc}", shift))

@@ -10,7 +10,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from repro.common.errors import SingularConfigurationError
+from repro.common.errors import InvalidInputError, SingularConfigurationError
 from repro.takuma.leg.chain import Chain, NoRoutingError, ShortSegmentError, forward_force
 from repro.takuma.leg.construction import AWAY, MIN_BUILDABLE_SEGMENT, check_feasible, design
 
@@ -69,8 +69,15 @@ def test_a_request_in_the_world_frame_is_the_same_request_in_the_link_frame():
 
 
 def test_a_refusal_says_no_routing_meets_it_and_offers_a_smaller_force():
-    with pytest.raises(NoRoutingError, match=r"no routing of the construction \(every tangent orientation.*of the force, "):
+    refused = r"no routing of the construction \(every tangent orientation.*of the force, "
+    with pytest.raises(NoRoutingError, match=refused) as full:
         design(AWAY_CHAIN, (-40.8, -39.8))
+    # Without the alternatives, the same refusal up to them.
+    with pytest.raises(NoRoutingError) as short:
+        design(AWAY_CHAIN, (-40.8, -39.8), alternatives=False)
+    assert "of the force" not in str(short.value) and str(full.value).startswith(str(short.value) + "; ")
+    with pytest.raises(InvalidInputError, match="alternatives must be True or False"):
+        design(AWAY_CHAIN, (-4.0, -3.0), alternatives="no")
 
 
 def _chain(n, lengths, posture, p0, pn):

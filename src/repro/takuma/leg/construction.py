@@ -491,6 +491,7 @@ def design(
     frame: str = "link",
     min_segment: float = MIN_BUILDABLE_SEGMENT,
     check: bool = True,
+    alternatives: bool = True,
 ) -> ChainDesign:
     """The routing of ``chain`` whose toe pushes with ``force_k`` (Fx, Fy, N, in ``frame``:
     see :func:`repro.takuma.leg.chain.request_in_link_frame`) — or with ``polar`` = (F, ξ) of Takuma Eq. (4), in Σk —
@@ -501,7 +502,12 @@ def design(
     :data:`MIN_SEGMENT`.  With ``check`` a request no routing meets raises
     :class:`~repro.takuma.leg.chain.NoRoutingError` (see :func:`search`); without, the best constructible routing is
     returned whatever its reach and segments (None of them: :class:`~repro.takuma.leg.chain.NoRoutingError` too).
+    ``alternatives=False`` leaves the nearest alternatives out of a refusal's message: finding them
+    searches again at each halving of the force, most of a refusal's cost, which a caller that
+    only needs to know that the request is refused (:mod:`repro.takuma.jump_design`) need not pay.
     """
+    if not isinstance(alternatives, bool):
+        raise InvalidInputError(f"alternatives must be True or False, got {alternatives!r}")
     if (force_k is None) == (polar is None):
         raise InvalidInputError("give the toe force either as force_k = (Fx, Fy) or as polar = (F, xi), not both")
     if polar is not None:
@@ -521,7 +527,7 @@ def design(
         _check_shortening(setup)
     result = search(setup, given)
     if result.points is None:
-        raise NoRoutingError(_refusal(setup, result, given) + _alternatives(setup, given, check))
+        raise NoRoutingError(_refusal(setup, result, given) + (_alternatives(setup, given, check) if alternatives else ""))
     points = result.points
     back = np.diff(points, axis=0)
     directions = back / np.hypot(back[:, 0], back[:, 1])[:, None]
