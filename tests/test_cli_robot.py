@@ -341,3 +341,20 @@ def test_plate_reads_the_design_of_a_leg_of_two_joints(capsys, n_joint_designs, 
     assert set(reading) == {"engine", "mount", "tension", "fx", "fy", "static_fx", "static_fy"}
     assert reading["mount"] == "welded" and reading["engine"] == engine and abs(reading["static_fy"] + 5.0) < 1e-9
     assert math.hypot(reading["fx"] - reading["static_fx"], reading["fy"] - reading["static_fy"]) < 0.05
+
+
+def test_a_robot_file_s_jump_is_animated_with_its_own_leg_and_mass(capsys, monkeypatch, tmp_path):
+    """jump --robot --gif draws the file's links and heel and uses its mass, not the paper's monopod's."""
+    import repro.takuma.report.jump_figures as jump_figures
+    from repro.takuma.leg.robotfile import load_robot
+
+    drawn = {}
+    monkeypatch.setattr(jump_figures, "jump_gif", lambda trajectory, path, title, **kwargs: drawn.update(kwargs))
+    path = REPOSITORY / "examples" / "robots" / "long_leg.toml"
+    code, printed, err = run(capsys, "design", "--robot", str(path), "--magnitude", "4", "--xi", repr(math.pi / 2))
+    assert code == 0, err
+    code, _, err = run(capsys, "jump", "--robot", str(path), "--pulleys", printed, "--gif", str(tmp_path / "j.gif"))
+    assert code == 0, err
+    robot = load_robot(path)
+    assert drawn["params"] == robot.monopod_parameters() and drawn["total_mass"] == sum(robot.masses)
+    assert drawn["params"] != takuma_parameters()

@@ -68,8 +68,13 @@ def _jump(args) -> None:
     if gif is not None:
         from repro.takuma.report.jump_figures import jump_gif  # matplotlib: see repro.cli._figures
 
+        # A robot file's leg is drawn as its file states it (links, heel) and its reaction with its own mass.
+        drawn = {}
+        if args.robot is not None:
+            robot = _load_robot(args.robot)
+            drawn = {"params": robot.monopod_parameters(), "total_mass": float(sum(robot.masses))}
         with _writing(gif, "--gif"):
-            jump_gif(trajectory, gif, "jump", routing=points)
+            jump_gif(trajectory, gif, "jump", routing=points, **drawn)
     if args.json:
         _print_json(result.as_dict())
     else:
