@@ -21,10 +21,10 @@ COMPARED_IMAGES = ("image/png", "image/jpeg")
 #: chapter with few cells (pytest-xdist's own order is by number of cells) does not start last
 #: and leave the other core idle; a chapter not listed runs after these.
 COST_ORDER = (
+    "own_robot",
     "contradictions",
     "fingers",
     "engines",
-    "own_robot",
     "experiments",
     "simulation",
     "intro",
