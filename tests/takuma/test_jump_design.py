@@ -71,7 +71,27 @@ def test_a_request_it_cannot_meet_is_reported_as_not_met_within_the_bound():
     # Every size of MAGNITUDE_FACTORS was tried (the construction refuses some of them), none with
     # more than its share of the jumps.
     assert sorted({t.magnitude for t in result.trials}) == sorted(4.0 * f for f in jd.MAGNITUDE_FACTORS)
-    assert max(Counter(t.magnitude for t in result.trials if t.push_deg is not None).values()) <= 2
+    sized = Counter(t.magnitude for t in result.trials if t.push_deg is not None and t.free is None)
+    assert max(sized.values()) <= 2
+
+
+def test_where_direction_and_size_cannot_meet_it_the_free_distance_is_searched():
+    """A stand-in engine whose push follows where P1 sits on t1 (the free distance s1 =
+    |P1 − P0|, 0.6° per mm), which the construction's own choices, at every direction and size
+    the refinement tries, move too little: the free-distance stage meets it, and the reported
+    routing is the one it found."""
+    start = float(jd.design(ROBOT.chain, polar=REQUEST).free[0])
+
+    def simulate(points):
+        return metrics(60.0 - 600.0 * (math.dist(points[1], points[0]) - start))
+
+    result = jd.design_for_jump(ROBOT, REQUEST, simulate=simulate)
+    assert result.met and abs(result.refined_push_deg - result.requested_push_deg) <= jd.TOLERANCE_DEG
+    assert result.trials[-1].free == tuple(result.refined.free) and result.refined.free[0] != start
+    assert result.simulations <= jd.MAX_SIMULATIONS
+    # Free distances the caller fixes are held.
+    held = jd.design_for_jump(ROBOT, REQUEST, simulate=simulate, free=[start])
+    assert not held.met and all(t.free is None for t in held.trials)
 
 
 def test_a_static_design_that_does_not_lift_off_is_refused():

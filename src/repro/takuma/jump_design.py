@@ -30,7 +30,12 @@ request's.  What is varied, in this order:
    of ``magnitudes`` in turn (default :data:`MAGNITUDE_FACTORS`), each started at the
    requested direction and, if the construction refuses it there, at the best ξ' so far.
 
-3. only if that fails too, and only where the caller allows it (``com_range``, m), the
+3. only if that fails too, and unless the caller fixed them (``free``), the construction's
+   free distances (N ≥ 3), one at a time, the best (F', ξ') so far held: a secant on each
+   from the best routing's (first probe :data:`FREE_PROBE` longer, regula falsi inside a
+   bracket, halfway back after a refusal), within :data:`FREE_RANGE`, with the jumps the
+   sizes left (less the centre of mass's share when ``com_range`` is given);
+4. only if that fails too, and only where the caller allows it (``com_range``, m), the
    trunk's centre of mass: the base link's moved along its body-frame x by δ within
    ±``com_range``, the best routing so far held, on a secant in δ (first probe
    ``com_range``/4 forwards, then the secant of the last two runs, regula falsi inside a
@@ -38,8 +43,8 @@ request's.  What is varied, in this order:
    from the file with ``links[0].com`` stated, so it is checked as a file's is).
 
 The free distances are the construction's (its default search for the pulleys nearest
-their links at every ξ', or the caller's ``free``, held); the posture is the robot file's,
-and so is the trunk's centre of mass unless ``com_range`` lets step 3 move it
+their links at every ξ', or the caller's ``free``, held) until step 3; the posture is the robot file's,
+and so is the trunk's centre of mass unless ``com_range`` lets step 4 move it
 (:attr:`JumpDesign.base_com` reports the one used).  Each evaluation is one design and
 one simulated jump; :data:`MAX_SIMULATIONS` bounds the jumps (each size gets an equal
 share, the static design's jump included), and a request not met within the bound is returned with ``met`` false and the
@@ -65,7 +70,7 @@ import numpy as np
 from repro.common.errors import InfeasibleDesignError, InvalidInputError, ReproError
 from repro.common.validate import MAX_JOINT_ANGLE, as_array, as_bounded, as_count, describe
 from repro.takuma.leg.chain import ChainDesign, force_from_polar
-from repro.takuma.leg.construction import MIN_BUILDABLE_SEGMENT, design
+from repro.takuma.leg.construction import FREE_SEARCH, MIN_BUILDABLE_SEGMENT, design
 from repro.takuma.leg.model import MAX_TOE_FORCE
 from repro.takuma.leg.robotfile import Robot
 from repro.takuma.sim.scene import JumpMetrics
@@ -98,6 +103,14 @@ MAX_COM_RANGE = 0.1
 #: Steps of δ smaller than this fraction of ``com_range`` end the centre-of-mass search.
 MIN_COM_STEP = 1e-3
 
+#: The free-distance search's first probe: this fraction longer than the construction's choice.
+FREE_PROBE = 0.2
+
+#: The range (m) of a free distance in the free-distance search (the construction's own grid's,
+#: :data:`repro.takuma.leg.construction.FREE_SEARCH`), and the step (m) below which it stops.
+FREE_RANGE = (FREE_SEARCH[0], FREE_SEARCH[1])
+MIN_FREE_STEP = 1e-5
+
 #: Designed directions are kept within [XI_MARGIN_DEG, 180° − XI_MARGIN_DEG], so that
 #: every designed force presses the ground.
 XI_MARGIN_DEG = 1.0
@@ -123,6 +136,7 @@ class Trial:
     push_deg: float | None
     refusal: str | None = None
     com_shift: float = 0.0
+    free: tuple | None = None
 
 
 @dataclass(frozen=True, eq=False)
@@ -217,26 +231,29 @@ class _Runs:
             return None
         return (metrics.push_angle_deg - self.target + 180.0) % 360.0 - 180.0
 
-    def __call__(self, magnitude: float, xi_deg: float, built: ChainDesign | None = None, shift: float = 0.0):
-        """(design, metrics, error) at (F', ξ' in deg) and the trunk's centre of mass moved by
-        ``shift`` (m; ``built``: its design, made already); design, metrics and error None when
-        the construction refuses it, error None when the jump does not lift off."""
-        key = (magnitude, xi_deg, shift)
+    def __call__(self, magnitude: float, xi_deg: float, built: ChainDesign | None = None, shift: float = 0.0,
+                 free: tuple | None = None):  # fmt: skip
+        """(design, metrics, error) at (F', ξ' in deg), the free distances ``free`` (m; None: the
+        construction's own) and the trunk's centre of mass moved by ``shift`` (m; ``built``: its
+        design, made already); design, metrics and error None when the construction refuses it,
+        error None when the jump does not lift off."""
+        key = (magnitude, xi_deg, shift) if free is None else (magnitude, xi_deg, shift, free)
         if key in self.done:
             return self.done[key]
+        options = self.options if free is None else {**self.options, "free": list(free)}
         try:
             if built is None:
                 # A trial's refusal needs no alternatives: computing them is most of its cost.
-                built = design(self.robot.chain, polar=(magnitude, math.radians(xi_deg)), alternatives=False, **self.options)
+                built = design(self.robot.chain, polar=(magnitude, math.radians(xi_deg)), alternatives=False, **options)
         except ReproError as exc:
             result = (None, None, None)
-            self.trials.append(Trial(magnitude, math.radians(xi_deg), None, f"{type(exc).__name__}: {exc}", shift))
+            self.trials.append(Trial(magnitude, math.radians(xi_deg), None, f"{type(exc).__name__}: {exc}", shift, free))
         else:
             points = self.robot.chain.points_from_k(built.pulleys_k)  # as the robot file states the routing
             try:
                 metrics = self.simulate(points, com_shift=shift) if shift else self.simulate(points)
             except ReproError as exc:  # a moved centre of mass the file's checks refuse: no jump
-                self.trials.append(Trial(magnitude, math.radians(xi_deg), None, f"{type(exc).__name__}: {exc}", shift))
+                self.trials.append(Trial(magnitude, math.radians(xi_deg), None, f"{type(exc).__name__}: {exc}", shift, free))
                 self.done[key] = (None, None, None)
                 return self.done[key]
             self.simulations += 1
@@ -244,12 +261,12 @@ class _Runs:
                 raise InvalidInputError(f"simulate must return JumpMetrics, got {describe(metrics)}")
             result = (built, metrics, self.error(metrics))
             refusal = None if metrics.lifted_off else "did not lift off"
-            self.trials.append(Trial(magnitude, math.radians(xi_deg), metrics.push_angle_deg, refusal, shift))
+            self.trials.append(Trial(magnitude, math.radians(xi_deg), metrics.push_angle_deg, refusal, shift, free))
         self.done[key] = result
         return result
 
     def best(self):
-        """The (F', ξ' deg, δ) tried whose push is nearest the request (the first of equals)."""
+        """The (F', ξ' deg, δ[, free]) tried whose push is nearest the request (the first of equals)."""
         scored = [(abs(r[2]), key) for key, r in self.done.items() if r[2] is not None]
         return min(scored, key=lambda item: item[0])[1] if scored else None
 
@@ -311,6 +328,14 @@ def _next_shift(tried: list, last_good: float, x: float, error: float | None, bo
     """The next δ (m) of the centre-of-mass search from the runs ``tried`` [(δ, error)] (δ = 0,
     the best routing's jump, first); ``x`` the last δ, ``error`` its error (None: refused, then
     halfway back to ``last_good``).  None: nowhere left to go."""
+    return _secant_step(tried, last_good, x, error, -bound, bound)
+
+
+def _secant_step(tried: list, last_good: float, x: float, error: float | None, low: float, high: float) -> float | None:
+    """The next value of a one-variable search (δ, or a free distance) within [``low``, ``high``]:
+    halfway back to ``last_good`` after a refusal (``error`` None), regula falsi inside the
+    narrowest bracket of a sign change among ``tried`` [(value, error)], else the secant of the
+    last two.  None: nowhere left to go."""
     if error is None:
         return (x + last_good) / 2
     brackets = [(a, b) for a in tried for b in tried if a[0] < b[0] and a[1] * b[1] < 0]
@@ -321,7 +346,7 @@ def _next_shift(tried: list, last_good: float, x: float, error: float | None, bo
     (x1, e1), (x2, e2) = tried[-2], tried[-1]
     if e2 == e1:
         return None
-    return float(np.clip(x2 - e2 * (x2 - x1) / (e2 - e1), -bound, bound))
+    return float(np.clip(x2 - e2 * (x2 - x1) / (e2 - e1), low, high))
 
 
 def _size_search(runs: _Runs, sizes: list, xi_deg: float, limit: int, share: int) -> None:
@@ -339,11 +364,36 @@ def _size_search(runs: _Runs, sizes: list, xi_deg: float, limit: int, share: int
         spent = runs.simulations
 
 
+def _free_search(runs: _Runs, stop: int) -> None:
+    """Vary the construction's free distances of the best routing so far, one at a time (a secant
+    on each, from the best so far; first probe :data:`FREE_PROBE` longer), its (F', ξ') held,
+    until met, stuck, or ``stop`` simulations are spent in all."""
+    for index in range(len(runs.done[runs.best()][0].free)):
+        magnitude, xi_deg = runs.best()[:2]
+        start = tuple(float(v) for v in runs.done[runs.best()][0].free)
+        low, high = FREE_RANGE
+        tried, last_good, x = [(start[index], runs.done[runs.best()][2])], start[index], start[index] * (1 + FREE_PROBE)
+        for _ in range(TRIES_PER_SIMULATION * max(1, stop - runs.simulations + 1)):
+            free = start[:index] + (x,) + start[index + 1 :]
+            if runs.met(runs.best()) or runs.simulations >= stop or (magnitude, xi_deg, 0.0, free) in runs.done:
+                break
+            error = runs(magnitude, xi_deg, free=free)[2]
+            if error is not None:
+                tried.append((x, error))
+                last_good = x
+            following = _secant_step(tried, last_good, x, error, low, high)
+            if following is None or abs(following - x) < MIN_FREE_STEP:
+                break
+            x = following
+        if runs.met(runs.best()) or runs.simulations >= stop:
+            return
+
+
 def _com_search(runs: _Runs, bound: float, stop: int) -> None:
     """Move the trunk's centre of mass by δ within ±``bound`` (m), the best routing so far held,
     until met, stuck, or ``stop`` simulations are spent in all."""
     best = runs.best()
-    magnitude, xi_deg, _ = best
+    magnitude, xi_deg = best[:2]
     built, _, error = runs.done[best]
     tried, last_good, x = [(0.0, error)], 0.0, bound / 4  # a first probe, forwards: no slope is known
     for _ in range(TRIES_PER_SIMULATION * max(1, stop - runs.simulations + 1)):
@@ -427,7 +477,10 @@ def design_for_jump(
         raise InfeasibleDesignError(f"the static design for F = {magnitude:g} N, xi = {xi:g} rad does not lift off "
                                     f"in {engine}: there is no jump to refine")  # fmt: skip
     stages = len(factors) + (com_range is not None)  # each stage's share of the jumps, the static one included
-    _size_search(runs, [factor * magnitude for factor in factors], xi_deg, limit, max(1, limit // stages))
+    share = max(1, limit // stages)
+    _size_search(runs, [factor * magnitude for factor in factors], xi_deg, limit, share)
+    if free is None and not runs.met(runs.best()) and robot.chain.joints > 2:  # the com stage keeps its share
+        _free_search(runs, limit - (share if com_range is not None else 0))
     if com_range is not None and not runs.met(runs.best()) and runs.simulations < limit:
         _com_search(runs, com_range, limit)
     best = runs.best()
