@@ -208,6 +208,23 @@ def test_jump_frames_and_animation(tmp_path, designed_jump):
         assert image.n_frames == min(len(trajectory.frames), _until_apex(trajectory) + 8)
 
 
+def test_the_jump_panels_share_one_x_and_z_range(designed_jump):
+    """Jumps that travel apart are drawn on one range, the union of theirs, so that they compare."""
+    from dataclasses import replace
+
+    params, points, trajectory = designed_jump
+    shift = np.array([0.2, 0.0])  # m: the same jump 200 mm farther along x
+    moved = replace(trajectory, frames=[np.asarray(f) + shift for f in trajectory.frames],
+                    com=[np.asarray(c) + shift for c in trajectory.com])  # fmt: skip
+    fig = figure_jump_frames({"here": trajectory, "moved": moved}, {"here": points, "moved": points}, params)
+    here, there = fig.axes
+    assert here.get_xlim() == there.get_xlim() and here.get_ylim() == there.get_ylim()
+    x0, x1 = here.get_xlim()
+    drawn = _until_apex(trajectory)  # the frames drawn: firing to the apex
+    assert x0 <= min(np.asarray(f)[:, 0].min() for f in trajectory.frames[:drawn]) * 1e3
+    assert x1 >= max(np.asarray(f)[:, 0].max() for f in moved.frames[:drawn]) * 1e3
+
+
 def test_gifs_are_the_same_bytes_twice(tmp_path):
     digests = []
     for attempt in range(2):

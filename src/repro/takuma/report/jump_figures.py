@@ -162,7 +162,7 @@ def _jump_limits(trajectory, last: int, heel: float, locals_, lengths) -> tuple[
 def figure_jump_frames(trajectories: dict, routings: dict | None = None, params: MonopodParameters | None = None,
                        total_mass: float | None = None) -> Figure:  # fmt: skip
     """Each jump from firing to the apex, drawn from the recorded frames (mm, world x
-    and z, the toe at x = 0 at firing).
+    and z, the toe at x = 0 at firing), every panel on the same x and z range.
 
     Every 10 ms frame is a thin stick figure, coloured by time; the robot at firing
     and at the apex is drawn whole, with the wire through its pulleys (P0…P3 of
@@ -182,13 +182,13 @@ def figure_jump_frames(trajectories: dict, routings: dict | None = None, params:
     _total_mass(total_mass)
     locals_ = _routing_locals(trajectories, routings, params)
     heel = heel_length(params)
-    fig, axes = subplots(1, len(trajectories), figsize=(TEXT_WIDTH_IN, 5.6), sharey=True, squeeze=False)
+    fig, axes = subplots(1, len(trajectories), figsize=(TEXT_WIDTH_IN, 5.6), sharex=True, sharey=True, squeeze=False)
     colormap = matplotlib.colormaps["viridis"]
     limits = [_jump_limits(t, _until_apex(t), heel, locals_[name], params.lengths) for name, t in trajectories.items()]
+    # One x and one z range for every panel (the union of theirs), so that the jumps are compared at one place and scale.
+    left, right = min(x[0] for x, _ in limits), max(x[1] for x, _ in limits)
     top = max(z[1] for _, z in limits)
-    # One width for every panel, so that the panels are the same size at one scale.
-    span = max(x[1] - x[0] for x, _ in limits)
-    for ax, (name, trajectory), (xlim, _) in zip(axes[0], trajectories.items(), limits):
+    for ax, (name, trajectory) in zip(axes[0], trajectories.items()):
         last = _until_apex(trajectory)
         forces = ground_reaction(trajectory, total_mass)
         times = np.asarray(trajectory.frame_times)[:last]
@@ -208,8 +208,7 @@ def figure_jump_frames(trajectories: dict, routings: dict | None = None, params:
         ax.axhline(0.0, color="0.5", lw=1, zorder=0)
         ax.axhspan(-40, 0, color="0.93", zorder=0)
         ax.set_aspect("equal")
-        middle = (xlim[0] + xlim[1]) / 2
-        ax.set_xlim(middle - span / 2, middle + span / 2)
+        ax.set_xlim(left, right)
         ax.set_ylim(-15.0, top)
         ax.set_title(f"{name}\napex at {times[-1] * 1e3:.0f} ms", fontsize=10)
         ax.set_xlabel("x [mm]")
