@@ -252,3 +252,17 @@ def test_the_runs_with_contacts_are_the_chapter_runs():
         # what the base joints' masses explain (0.58 N measured; the landings differ more).
         shown = _until_apex(plain[name]) + 8
         assert ground_reaction(probed[name])[:shown] == pytest.approx(ground_reaction(plain[name])[:shown], abs=0.7)
+
+
+def test_the_push_map_gives_the_vertical_band_a_colour_of_its_own():
+    """|push| ≤ 5° (a vertical jump, as the simulation chapter calls it) is one colour, and no push outside it has it."""
+    from matplotlib.colors import to_hex
+
+    from repro.takuma.report.figures import VERTICAL_DEG, VERTICAL_FILL, _push_colours
+
+    cmap, norm = _push_colours()
+    colour = lambda degrees: to_hex(cmap(norm(degrees)))  # noqa: E731
+    assert {colour(d) for d in (-VERTICAL_DEG + 0.01, 0.0, 2.0, VERTICAL_DEG - 0.01)} == {VERTICAL_FILL}
+    outside = [-90.0, -30.0, -15.0, -7.0, 7.0, 15.0, 30.0, 90.0]
+    assert VERTICAL_FILL not in {colour(d) for d in outside}
+    assert len({colour(d) for d in outside}) == len(outside)  # each step and each off-scale end told apart

@@ -7,8 +7,10 @@ flat on the ground that is the world as the robot stands in it.
 
 from __future__ import annotations
 
+import matplotlib
 import numpy as np
 import pandas as pd
+from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.figure import Figure
 
 from repro.common.errors import InvalidInputError
@@ -266,10 +268,33 @@ def figure_monopod(params: MonopodParameters | None = None, fy: float = -6.8, st
 ROUTING_COLOURS = {"paper, designed": "#c0392b", "paper, not designed": "#7f8c8d", "wire statics design": "#2980b9"}
 
 
+#: Bounds of the push map's colour steps (deg): 5° steps near vertical, coarser beyond.
+PUSH_BOUNDS_DEG = (-40, -20, -10, -5, 5, 10, 20, 40)
+#: The push from vertical (deg) within which the chapters call a jump vertical.
+VERTICAL_DEG = 5.0
+#: Colour of the vertical band |push| ≤ :data:`VERTICAL_DEG` and of its edge in the push map.
+VERTICAL_FILL, VERTICAL_EDGE = "#a8e6a1", "#1e7b34"
+
+
+def _push_colours():
+    """The push map's colour map and norm: a discrete diverging scale on
+    :data:`PUSH_BOUNDS_DEG`, blue for a backward and red for a forward push, the band
+    within ±:data:`VERTICAL_DEG` its own colour (:data:`VERTICAL_FILL`), beyond ±40° the ends' colours."""
+    side = (len(PUSH_BOUNDS_DEG) - 2) // 2
+    blues = matplotlib.colormaps["Blues_r"](np.linspace(0.2, 0.75, side))
+    reds = matplotlib.colormaps["Reds"](np.linspace(0.25, 0.8, side))
+    cmap = ListedColormap([*blues, VERTICAL_FILL, *reds]).with_extremes(
+        under=matplotlib.colormaps["Blues_r"](0.0), over=matplotlib.colormaps["Reds"](1.0)
+    )
+    return cmap, BoundaryNorm(PUSH_BOUNDS_DEG, cmap.N)
+
+
 def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None, *, pulley: str = "knee") -> Figure:
     """Push direction and apex height over the position of one pulley (``pulley``, the
     knee's or the hip's, as :func:`repro.takuma.studies.outcome_map` made the
     frame), with the lines on which each statics says the geometric condition holds;
+    the push is coloured in steps (:data:`PUSH_BOUNDS_DEG`), the vertical band
+    |push| ≤ :data:`VERTICAL_DEG` in a colour of its own and outlined;
     ``knees`` marks the constructed knee pulleys (knee map only), ``printed_knee`` the
     printed position of the pulley that moves."""
     if not isinstance(pulley, str) or pulley not in ("knee", "hip"):
@@ -288,22 +313,20 @@ def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None, *, p
         return frame.pivot(index=y_name, columns=x_name, values=column).reindex(index=ys, columns=xs).to_numpy()
 
     fig, axes = subplots(1, 2, figsize=(TEXT_WIDTH_IN, 4.9), sharey=True)
+    push_cmap, push_norm = _push_colours()
     panels = (
-        ("push_angle_deg", "push direction from vertical [deg]", "coolwarm", (-40, 40), 1.0),
+        ("push_angle_deg", "push from vertical [deg]\n(green: within ±5°, a vertical jump)", push_cmap, push_norm, 1.0),
         ("apex_rise_m", "apex rise [mm]", "viridis", None, 1e3),
     )
-    for ax, (column, label, cmap, limits, unit) in zip(axes, panels):
+    for ax, (column, label, cmap, norm, unit) in zip(axes, panels):
         values = grid(column).astype(float) * unit
-        mesh = ax.pcolormesh(
-            xs * 1e3,
-            ys * 1e3,
-            values,
-            cmap=cmap,
-            shading="nearest",
-            vmin=None if limits is None else limits[0],
-            vmax=None if limits is None else limits[1],
-        )
-        fig.colorbar(mesh, ax=ax, label=label, shrink=0.72)
+        mesh = ax.pcolormesh(xs * 1e3, ys * 1e3, values, cmap=cmap, norm=norm, shading="nearest")
+        bar = fig.colorbar(mesh, ax=ax, label=label, shrink=0.72, extend="neither" if norm is None else "both")
+        if norm is not None:
+            bar.set_ticks(PUSH_BOUNDS_DEG)
+        # The vertical band's edge, on the apex map too: which of the high jumps are vertical.
+        push = grid("push_angle_deg").astype(float)
+        ax.contour(xs * 1e3, ys * 1e3, push, levels=[-VERTICAL_DEG, VERTICAL_DEG], colors=VERTICAL_EDGE, linewidths=1.4)
         for model, style in (("paper", "-"), ("wire", "--")):
             ax.contour(xs * 1e3, ys * 1e3, grid(f"{model}_moment_nm"), levels=[0.0], colors="k", linestyles=style, linewidths=1.2)
             ax.contour(xs * 1e3, ys * 1e3, grid(f"{model}_fx_n"), levels=[0.0], colors="w", linestyles=style, linewidths=1.2)
@@ -318,7 +341,7 @@ def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None, *, p
     fig.legend(*axes[0].get_legend_handles_labels(), fontsize=9, loc="lower center", ncol=3, frameon=False)
     fig.suptitle(
         f"{'Hip' if pulley == 'knee' else 'Knee'} pulley as designed.  Black: contact moment M = 0; white: $F_x$ = 0\n"
-        "(solid: paper statics, dashed: wire statics)",
+        f"(solid: paper statics, dashed: wire statics).  Green outline: push ±{VERTICAL_DEG:g}° from vertical",
         fontsize=9,
     )
     fig.tight_layout(rect=(0, 0.07, 1, 1))
