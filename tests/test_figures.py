@@ -266,3 +266,21 @@ def test_the_push_map_gives_the_vertical_band_a_colour_of_its_own():
     outside = [-90.0, -30.0, -15.0, -7.0, 7.0, 15.0, 30.0, 90.0]
     assert VERTICAL_FILL not in {colour(d) for d in outside}
     assert len({colour(d) for d in outside}) == len(outside)  # each step and each off-scale end told apart
+
+
+def test_no_two_tendons_of_the_grasp_share_a_colour_or_a_line_style():
+    from types import SimpleNamespace
+
+    from repro.ozawa.report.figures import figure_finger_grasp
+
+    time = np.linspace(0.0, 1.0, 11)
+    chain = [np.array([[0.0, 0.0], [0.045, 0.0], [0.07, 0.0], [0.09, 0.0]])] * len(time)
+    active = np.column_stack((time, 2 * time))
+    passive = np.column_stack([np.full_like(time, k + 1.0) for k in range(4)])
+    run = SimpleNamespace(time=time, chain=chain, active=active, passive=passive)
+    fig = figure_finger_grasp({"b": run}, SimpleNamespace(x=0.035, y=0.022, radius=0.015))
+    tensions = fig.axes[1]
+    assert len(tensions.lines) == 6
+    assert len({line.get_color() for line in tensions.lines}) == 6
+    assert len({(line.get_linestyle(), tuple(line._dash_pattern[1] or ())) for line in tensions.lines}) == 6  # dash patterns
+    assert [text.get_text() for text in tensions.get_legend().get_texts()] == [line.get_label() for line in tensions.lines]

@@ -204,6 +204,24 @@ def figure_gripper_tensions(rows_by_design: dict) -> Figure:
 FINGER_STYLES = {"a": "#c0392b", "b": "#2980b9", "c": "#27ae60"}
 
 
+#: Colour and line style of each tendon in :func:`figure_finger_grasp`, the same in every
+#: panel: no two tendons share either, so that a curve is told by its legend entry alone.
+TENDON_STYLES = {
+    "active 1": ("#000000", "-"),
+    "active 2": ("#e67e22", "-."),
+    "passive 1": ("#1f77b4", "--"),
+    "passive 2": ("#9467bd", ":"),
+    "passive 3": ("#8c564b", (0, (6, 2, 1, 2, 1, 2))),
+    "passive 4": ("#17becf", (0, (1, 1))),
+}
+
+
+def _tendon_style(label: str) -> tuple:
+    """The (colour, line style) of a tendon named as :func:`figure_finger_grasp` names it
+    (``"active 1"``, ``"passive 3"``, ...): :data:`TENDON_STYLES`, grey and solid for one beyond them."""
+    return TENDON_STYLES.get(label, ("0.5", "-"))
+
+
 def _draw_phalanges(ax, chain, thickness: float, colour) -> None:
     """Phalanges as outlined boxes between consecutive joints (chain in mm)."""
     for start, end in zip(chain[:-1], chain[1:]):
@@ -274,8 +292,9 @@ def grasp_gif(runs: dict, cylinder, path, thickness: float = 0.010, until: float
 def figure_finger_grasp(runs: dict, cylinder, snapshots=(0.0, 0.1, 0.2, 0.3, 1.0), thickness: float = 0.010) -> Figure:
     """The grippers closing on a cylinder in PyBullet: the phalanges (``thickness`` m
     thick) at a few times (top row, x–y plane in mm, lighter = earlier) and the
-    tendon tensions over time (bottom row; tensions that stay the same are drawn once,
-    their legend entry naming each, :func:`coincident_groups`)."""
+    tendon tensions over time (bottom row, each tendon in its own colour and line style,
+    :data:`TENDON_STYLES`; tensions that stay the same are drawn once, their legend
+    entry naming each, :func:`coincident_groups`)."""
     thickness = _check_grasp(runs, cylinder, thickness)
     as_array(snapshots, (None,), "snapshots", 60.0, " s", low=0.0)
     fig, axes = subplots(2, len(runs), figsize=(TEXT_WIDTH_IN, 6.0), squeeze=False, sharey="row")
@@ -298,10 +317,9 @@ def figure_finger_grasp(runs: dict, cylinder, snapshots=(0.0, 0.1, 0.2, 0.3, 1.0
         active, passive = np.asarray(run.active), np.asarray(run.passive)
         series = [(f"active {k + 1}", active[:, k]) for k in range(active.shape[1])]
         series += [(f"passive {k + 1}", passive[:, k]) for k in range(passive.shape[1] if passive.ndim == 2 else 0)]
-        for number, (members, values) in enumerate(coincident_groups(series)):
-            style = "-" if members[0].startswith("active") else "--"
-            colour = FINGER_STYLES.get(name, "k") if style == "-" else f"C{number}"
-            ax.plot(times, values, style, color=colour, lw=1.6 if style == "-" else 1.2, label=", ".join(members))
+        for members, values in coincident_groups(series):
+            colour, style = _tendon_style(members[0])
+            ax.plot(times, values, color=colour, ls=style, lw=1.6, label=", ".join(members))
         ax.set_xlabel("time [s]", fontsize=9)
         ax.tick_params(labelsize=9)
         ax.grid(alpha=0.3)
