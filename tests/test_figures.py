@@ -284,3 +284,24 @@ def test_no_two_tendons_of_the_grasp_share_a_colour_or_a_line_style():
     assert len({line.get_color() for line in tensions.lines}) == 6
     assert len({(line.get_linestyle(), tuple(line._dash_pattern[1] or ())) for line in tensions.lines}) == 6  # dash patterns
     assert [text.get_text() for text in tensions.get_legend().get_texts()] == [line.get_label() for line in tensions.lines]
+
+
+def test_the_force_trace_is_on_the_desired_forces_scale_and_writes_what_is_off_it():
+    """A −26.6 N reading beside desired forces of 0.25 and 0.8 N squashed the traces compared; it is marked instead."""
+    from repro.takuma.report.figures import figure_force_trace
+
+    times = np.round(np.arange(0.0, 5.01, 0.1), 2)
+
+    def trace(fx):
+        forces = np.zeros((len(times), 2))
+        forces[:, 0] = -fx  # the toe's push: minus Table 3's reading
+        return times, forces
+
+    traces = {"row 1: 0.25 N": {"welded": trace(0.23), "resting": trace(-26.6)}, "row 5: 0.8 N": {"welded": trace(0.9)}}
+    fig = figure_force_trace(traces, {"row 1: 0.25 N": 0.25, "row 5: 0.8 N": 0.8})
+    check_readable(fig)
+    first, second = fig.axes[:2]
+    assert first.get_ylim() == second.get_ylim() == (-2.0, 2.0)
+    assert [text.get_text() for text in first.texts] == ["off-scale from 0.0 s:\n-26.6 N at 5 s"]
+    assert len(second.texts) == 0
+    assert "off-scale (value written)" in [text.get_text() for text in fig.legends[0].get_texts()]

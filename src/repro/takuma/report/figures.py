@@ -398,6 +398,33 @@ def figure_robustness(frame, columns: int = 3) -> Figure:
 MOUNT_COLOURS = {"welded": "#2c3e50", "resting": "#e67e22"}
 
 
+#: The y range of :func:`figure_force_trace` spans this many times the largest desired |Fx|.
+TRACE_RANGE_FACTOR = 2.5
+
+
+def _trace_range(desired) -> tuple[float, float]:
+    """The y range (N) of the force traces: ±:data:`TRACE_RANGE_FACTOR` × the largest
+    desired |Fx|, at least ±1 N: the scale on which a reading is compared with its design."""
+    half = max(TRACE_RANGE_FACTOR * max(abs(float(value)) for value in desired), 1.0)
+    return -half, half
+
+
+def _mark_off_scale(ax, times, reading, limits, colour) -> None:
+    """Draw the samples of ``reading`` beyond ``limits`` at the axis edge (open triangles)
+    and write where they are: from when, and the last value."""
+    low, high = limits
+    off = (reading < low) | (reading > high)
+    if not off.any():
+        return
+    edge = np.where(reading[off] < low, low, high)
+    ax.plot(np.asarray(times)[off], edge, "v" if edge[-1] == low else "^", ms=5, mfc="none", mec=colour, ls="none",
+            clip_on=False, label="off-scale (value written)")  # fmt: skip
+    first = int(np.argmax(off))
+    ax.annotate(f"off-scale from {times[first]:.1f} s:\n{reading[-1]:.1f} N at {times[-1]:.0f} s", (times[-1], edge[-1]),
+                xytext=(-4, 10 if edge[-1] == low else -10), textcoords="offset points", ha="right",
+                va="bottom" if edge[-1] == low else "top", fontsize=9, color=colour)  # fmt: skip
+
+
 def figure_force_trace(traces: dict, desired: dict, *, reading_sign: float = -1.0) -> Figure:
     """Fig. 8 simulated: the horizontal force on the virtual force plate over time.
 
@@ -407,24 +434,33 @@ def figure_force_trace(traces: dict, desired: dict, *, reading_sign: float = -1.
     prints it (N).  Each panel plots ``reading_sign`` × Fx at the sampled times
     beside the desired value (dashed).  The default −1 is Table 3's reading of the
     book (chapter *Experiments*): the printed Fx is the ground's reaction on the
-    toe along +Xk, minus the toe's push.
+    toe along +Xk, minus the toe's push.  The y range is the desired forces' scale
+    (:func:`_trace_range`); a reading beyond it is drawn at the edge and its value written.
     """
     if not isinstance(traces, dict) or not traces or not isinstance(desired, dict) or not set(traces) <= set(desired):
         raise InvalidInputError(f"traces and desired must be dicts, desired holding every title of traces, got "
-                                f"{describe(traces)} and {describe(desired)}")
+                                f"{describe(traces)} and {describe(desired)}")  # fmt: skip
     reading_sign = as_finite(reading_sign, "reading_sign")
+    limits = _trace_range([desired[title] for title in traces])
     fig, axes = subplots(1, len(traces), figsize=(TEXT_WIDTH_IN, 4.0), sharey=True, squeeze=False)
     for ax, (title, mounts) in zip(axes[0], traces.items()):
         for mount, (times, forces) in mounts.items():
-            reading = reading_sign * np.asarray(forces)[:, 0]
-            ax.plot(times, reading, "-o", ms=3, lw=1, color=MOUNT_COLOURS.get(mount, "k"), label=f"simulated, {mount}")
+            colour = MOUNT_COLOURS.get(mount, "k")
+            reading = reading_sign * np.asarray(forces, dtype=float)[:, 0]
+            shown = np.where((reading < limits[0]) | (reading > limits[1]), np.nan, reading)
+            ax.plot(times, shown, "-o", ms=3, lw=1, color=colour, label=f"simulated, {mount}")
+            _mark_off_scale(ax, np.asarray(times, dtype=float), reading, limits, colour)
         ax.axhline(desired[title], color=WIRE_COLOUR, ls="--", lw=1.2, label="desired (Table 3)")
         ax.axhline(0.0, color="0.7", lw=0.8, zorder=0)
+        ax.set_ylim(*limits)
         ax.set_title(title.replace(": ", ":\n", 1), fontsize=9)
         ax.set_xlabel("time from supplying the air [s]")
     axes[0][0].set_ylabel("$F_x$, Table 3's reading [N]" if reading_sign < 0 else "$F_x$ the toe exerts [N]")
-    axes[0][0].legend(fontsize=9)
-    fig.tight_layout()
+    handles = {}
+    for ax in axes[0]:
+        handles.update(zip(*reversed(ax.get_legend_handles_labels())))
+    fig.legend(list(handles.values()), list(handles), fontsize=9, loc="lower center", ncol=len(handles), frameon=False)
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
     return fig
 
 
