@@ -305,3 +305,13 @@ def test_the_force_trace_is_on_the_desired_forces_scale_and_writes_what_is_off_i
     assert [text.get_text() for text in first.texts] == ["off-scale from 0.0 s:\n-26.6 N at 5 s"]
     assert len(second.texts) == 0
     assert "off-scale (value written)" in [text.get_text() for text in fig.legends[0].get_texts()]
+
+
+def test_the_example_mechanisms_are_drawn_one_class_to_a_row_of_four():
+    fig = figure_example_mechanisms()
+    rows = {}
+    for ax in fig.axes:
+        if ax.get_title():
+            rows.setdefault(round(ax.get_position().y0, 3), []).append(ax.get_title().split("-")[0])
+    assert all(len(set(prefixes)) == 1 and len(prefixes) <= 4 for prefixes in rows.values())
+    assert [prefixes[0] for _, prefixes in sorted(rows.items(), reverse=True)] == ["N", "CF", "CS", "CP", "UF", "US", "UP"]

@@ -131,32 +131,51 @@ def _example_mechanisms() -> list[tuple[str, np.ndarray, np.ndarray, bool]]:
     return out
 
 
-def figure_example_mechanisms(columns: int = 5) -> Figure:
+def _rows_by_class(labels: list[str], columns: int) -> list[list[int]]:
+    """The indices of ``labels`` in rows of at most ``columns``, a new row wherever the
+    class prefix (N, CF, CS, ...) changes, so that each row holds one class."""
+    rows: list[list[int]] = []
+    for index, label in enumerate(labels):
+        prefix = label.split("-")[0]
+        if not rows or len(rows[-1]) == columns or labels[rows[-1][0]].split("-")[0] != prefix:
+            rows.append([])
+        rows[-1].append(index)
+    return rows
+
+
+#: Height (in) of one row of thumbnails in :func:`figure_example_mechanisms`.
+THUMBNAIL_HEIGHT_IN = 1.55
+
+
+def figure_example_mechanisms(columns: int = 4) -> Figure:
     """Ozawa Figs. 2–4: the 23 example mechanisms of Tables I–III drawn from their
     Jacobians (the reconstruction where a printed row needed one, marked with an asterisk), in the
-    order of the tables, with one legend (:func:`repro.ozawa.tdm.routing.draw_routing`
-    explains the drawing)."""
+    order of the tables, one class to a row of at most ``columns``, with one legend
+    (:func:`repro.ozawa.tdm.routing.draw_routing` explains the drawing)."""
     from repro.ozawa.paper.tables import label_class
 
     columns = as_count(columns, "columns", 1, 23)  # 23 mechanisms: one row at most
     mechanisms = _example_mechanisms()
-    grid_rows = -(-len(mechanisms) // columns)
+    rows = _rows_by_class([label for label, *_ in mechanisms], columns)
     note = Line2D([], [], ls="none", marker="none", label="* reconstructed row (damaged in the extraction)")
     handles = routing_legend_handles() + [note]
     key = legend_height(handles) + 0.3
-    height = 1.2 * grid_rows + key + 0.3
-    fig, axes = subplots(grid_rows, columns, figsize=(TEXT_WIDTH_IN, height), squeeze=False)
-    flat = axes.ravel()
-    for ax, (label, active, passive, rebuilt) in zip(flat, mechanisms):
-        routing, count = _routed(active, passive)
-        draw_routing(ax, routing, active=count, labels=False)
-        klass = label_class(label)
-        ax.set_title(f"{label}{'*' if rebuilt else ''}" + ("" if klass == "nontendon-drivable" else f"  ({klass})"), fontsize=9)
-    for ax in flat[len(mechanisms) :]:
-        ax.axis("off")
+    height = THUMBNAIL_HEIGHT_IN * len(rows) + key + 0.3
+    fig, axes = subplots(len(rows), columns, figsize=(TEXT_WIDTH_IN, height), squeeze=False)
+    for row, members in enumerate(rows):
+        for ax in axes[row, len(members) :]:
+            ax.axis("off")
+        for ax, index in zip(axes[row], members):
+            label, active, passive, rebuilt = mechanisms[index]
+            routing, count = _routed(active, passive)
+            draw_routing(ax, routing, active=count, labels=False)
+            klass = label_class(label)
+            ax.set_title(f"{label}{'*' if rebuilt else ''}" + ("" if klass == "nontendon-drivable" else f"  ({klass})"),
+                         fontsize=10)  # fmt: skip
     fig.legend(handles=handles, loc="lower center", ncol=2, fontsize=9, frameon=False)
-    fig.suptitle("Tables I–III (Figs. 2–4) drawn from their Jacobians (N: nontendon-drivable)", fontsize=10)
-    fig.tight_layout(rect=(0, key / height, 1, 1))
+    fig.suptitle("Tables I–III (Figs. 2–4) drawn from their Jacobians, one class to a row (N: nontendon-drivable)",
+                 fontsize=10)  # fmt: skip
+    fig.tight_layout(rect=(0, key / height, 1, 1 - 0.15 / height))  # the suptitle clear of the first row's titles
     return fig
 
 
