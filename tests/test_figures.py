@@ -315,3 +315,19 @@ def test_the_example_mechanisms_are_drawn_one_class_to_a_row_of_four():
             rows.setdefault(round(ax.get_position().y0, 3), []).append(ax.get_title().split("-")[0])
     assert all(len(set(prefixes)) == 1 and len(prefixes) <= 4 for prefixes in rows.values())
     assert [prefixes[0] for _, prefixes in sorted(rows.items(), reverse=True)] == ["N", "CF", "CS", "CP", "UF", "US", "UP"]
+
+
+@pytest.mark.parametrize("name", ["fig3_construction.png", "fig6_force_panels.png", "p1_family.png"])
+def test_the_construction_labels_overlap_nothing_and_stay_inside(name):
+    """J1–J3, C1–C3 and P0–P3: no two labels overlap, none is clipped by its axes, none lies on a joint's marker."""
+    fig = FIGURES[name]()
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    for ax in fig.axes:
+        boxes = [text.get_window_extent(renderer) for text in ax.texts]
+        assert len(boxes) == 10
+        frame = ax.get_window_extent(renderer)
+        assert all(frame.x0 <= b.x0 and b.x1 <= frame.x1 and frame.y0 <= b.y0 and b.y1 <= frame.y1 for b in boxes)
+        assert not any(a.overlaps(b) for i, a in enumerate(boxes) for b in boxes[i + 1 :])
+        joints = ax.transData.transform(np.column_stack(ax.lines[1].get_data()))  # the joints' white circles
+        assert not any(b.contains(x, y) for b in boxes for x, y in joints)

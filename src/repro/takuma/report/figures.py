@@ -31,9 +31,8 @@ def _draw_leg(ax, params: MonopodParameters, theta) -> None:
     chain = np.vstack((top, joints))
     ax.plot(chain[:, 0], chain[:, 1], "-", color=LINK_COLOUR, lw=4, solid_capstyle="round", zorder=2)
     ax.plot(joints[:3, 0], joints[:3, 1], "o", color="white", mec=LINK_COLOUR, mew=2, ms=7, zorder=3)
-    for name, point in zip(("J1", "J2", "J3"), joints[:3]):
-        ax.annotate(name, point, xytext=(6, -12), textcoords="offset points", fontsize=9, color=LINK_COLOUR)
     ax.axhline(0.0, color="0.6", lw=1, zorder=0)
+    return [(name, point, LINK_COLOUR) for name, point in zip(("J1", "J2", "J3"), joints[:3])]
 
 
 def _line_through(ax, point, direction, span, **style) -> None:
@@ -41,31 +40,94 @@ def _line_through(ax, point, direction, span, **style) -> None:
     ax.plot(ends[:, 0], ends[:, 1], **style)
 
 
-def draw_design(ax, design: Design, params: MonopodParameters, *, labels: bool = True) -> None:
-    """Draw a construction on ``ax`` in Σk (mm): leg, circles Ci, tangents t1–t3, wire and pulleys."""
+#: Distances (points) from its anchor at which :func:`_place_labels` tries a label, nearest first.
+LABEL_DISTANCES_PT = (8.0, 12.0, 17.0, 23.0, 30.0)
+
+
+def _obstacles(ax) -> np.ndarray:
+    """Every line of ``ax`` as display points, its segments sampled every 2 px and each
+    marker as the ring of its outline."""
+    points = []
+    ring = np.column_stack((np.cos(np.linspace(0, 2 * np.pi, 12)), np.sin(np.linspace(0, 2 * np.pi, 12))))
+    for line in ax.lines:
+        xy = line.get_transform().transform(np.asarray(line.get_xydata(), dtype=float))
+        xy = xy[np.isfinite(xy).all(axis=1)]
+        if line.get_linestyle() not in ("None", ""):
+            for start, end in zip(xy[:-1], xy[1:]):
+                count = int(min(np.hypot(*(end - start)) / 2.0, 2000)) + 2
+                points.append(np.linspace(start, end, count))
+        if line.get_marker() not in ("None", "", None):
+            radius = (line.get_markersize() / 2.0 + line.get_markeredgewidth()) * ax.figure.dpi / 72.0
+            points += [point + radius * ring for point in xy]
+        points.append(xy)
+    return np.vstack(points) if points else np.zeros((0, 2))
+
+
+def _place_labels(ax, labels) -> None:
+    """Annotate ``ax`` with each (text, anchor (x, y) in data, colour) of ``labels``, 9 pt,
+    at the nearest offset (:data:`LABEL_DISTANCES_PT`, 16 directions) whose box touches no
+    line of ``ax`` nor a label placed before it and stays inside the axes; failing that, where
+    it covers the fewest points of lines.  Call it once the axes' limits and layout are final."""
+    fig = ax.figure
+    renderer = fig.canvas.get_renderer()
+    ax.apply_aspect()
+    obstacles, inside, placed = _obstacles(ax), ax.get_window_extent(renderer), []
+    scale, pad = fig.dpi / 72.0, 2.0 * fig.dpi / 72.0
+    angles = np.deg2rad(np.arange(16) * 22.5 + 45.0)
+    for text, anchor, colour in labels:
+        probe = ax.text(0.0, 0.0, text, fontsize=9)
+        box = probe.get_window_extent(renderer)
+        probe.remove()
+        half = np.array([box.width, box.height]) / 2.0 + pad
+        centre0 = ax.transData.transform(np.asarray(anchor, dtype=float))
+        best = None
+        for distance in LABEL_DISTANCES_PT:
+            for angle in angles:
+                offset = distance * np.array([np.cos(angle), np.sin(angle)])
+                centre = centre0 + offset * scale
+                low, high = centre - half, centre + half
+                covered = int(np.sum(np.all((obstacles > low) & (obstacles < high), axis=1)))
+                clash = any(np.all(low < b_high) and np.all(b_low < high) for b_low, b_high in placed)
+                outside = bool(low[0] < inside.x0 or low[1] < inside.y0 or high[0] > inside.x1 or high[1] > inside.y1)
+                cost = covered + 1000 * (clash or outside)
+                if best is None or cost < best[0]:
+                    best = (cost, offset, low, high)
+            if best[0] == 0:
+                break
+        _, offset, low, high = best
+        placed.append((low, high))
+        ax.annotate(text, anchor, xytext=tuple(offset), textcoords="offset points", ha="center", va="center",
+                    fontsize=9, color=colour, zorder=6)  # fmt: skip
+
+
+def draw_design(ax, design: Design, params: MonopodParameters, *, labels: bool = True) -> list:
+    """Draw a construction on ``ax`` in Σk (mm): leg, circles Ci, tangents t1–t3, wire and
+    pulleys; returns the labels J1–J3, C1–C3 and P0–P3 as (text, anchor, colour), placed by
+    :func:`_place_labels` when ``labels`` (after the limits; a caller that changes the
+    layout afterwards passes ``labels=False`` and places them itself)."""
     theta, lengths = design.theta, params.lengths
-    _draw_leg(ax, params, theta)
+    names = _draw_leg(ax, params, theta)
     to_k = lambda p: sigma0_to_sigma_k(p, theta, lengths) * 1e3  # noqa: E731
     to_k_direction = foot_rotation(theta)  # a direction d in Σ0 is d @ R in Σk
     angles = np.linspace(0, 2 * np.pi, 200)
     for i, (joint, radius) in enumerate(zip(to_k(design.joints), design.radii * 1e3)):
         ax.plot(joint[0] + radius * np.cos(angles), joint[1] + radius * np.sin(angles), color=CIRCLE_COLOURS[i], lw=1.2)
-        if labels:
-            ax.annotate(f"C{i + 1}", joint + radius * np.array([0.75, 0.75]), fontsize=9, color=CIRCLE_COLOURS[i])
+        names.append((f"C{i + 1}", joint + radius * np.array([np.sqrt(0.5), np.sqrt(0.5)]), CIRCLE_COLOURS[i]))
     for name, line in (("t1", design.t1), ("t2", design.t2), ("t3", design.t3)):
         point, direction = to_k(line.point), line.direction @ to_k_direction
         _line_through(ax, point, direction, 250.0, color="0.45", lw=0.8, ls="--", zorder=1)
     wire = to_k(design.points)
     ax.plot(wire[:, 0], wire[:, 1], "-", color=WIRE_COLOUR, lw=1.6, zorder=4)
     ax.plot(wire[:, 0], wire[:, 1], "s", color=WIRE_COLOUR, ms=5, zorder=5)
-    if labels:
-        for i, point in enumerate(wire):
-            ax.annotate(f"P{i}", point, xytext=(-16, 4), textcoords="offset points", fontsize=9, color=WIRE_COLOUR)
+    names += [(f"P{i}", point, WIRE_COLOUR) for i, point in enumerate(wire)]
     ax.set_aspect("equal")
     ax.set_xlim(-100.0, 75.0)
     ax.set_ylim(-15.0, 310.0)
     ax.set_xlabel("$X_k$ [mm]")
     ax.set_ylabel("$Y_k$ [mm]")
+    if labels:
+        _place_labels(ax, names)
+    return names
 
 
 def figure_construction(params: MonopodParameters | None = None, fy: float = -7.0, statics: str = "paper") -> Figure:
@@ -73,9 +135,10 @@ def figure_construction(params: MonopodParameters | None = None, fy: float = -7.
     params = parameters_or_default(params)
     design = construct(params, (0.0, fy), statics=statics)
     fig, ax = subplots(figsize=(5.6, 7.4))
-    draw_design(ax, design, params)
+    names = draw_design(ax, design, params, labels=False)
     ax.set_title(f"Construction, $F_y$ = {fy:g} N, {statics} statics", fontsize=10)
     fig.tight_layout()
+    _place_labels(ax, names)
     return fig
 
 
@@ -84,9 +147,11 @@ def figure_force_panels(params: MonopodParameters | None = None, statics: str = 
     params = parameters_or_default(params)
     panels = load("takuma2020_fig6.csv")
     fig, axes = subplots(1, len(panels), figsize=(TEXT_WIDTH_IN, 5.9), sharey=True, squeeze=False)
+    names = []
     for ax, (_, panel) in zip(axes[0], panels.iterrows()):
         # Fig. 6 shows every force, so the link margin is lifted here; the chapter reports the gaps.
-        draw_design(ax, construct(params, (0.0, panel["fy_n"]), statics=statics, margin=np.inf), params)
+        names.append(draw_design(ax, construct(params, (0.0, panel["fy_n"]), statics=statics, margin=np.inf), params,
+                                 labels=False))  # fmt: skip
         # The drawing needs no more width than the circles and the wire take.
         ax.set_xlim(-85.0, 50.0)
         ax.set_title(f"({panel['panel']}) $F_y$ = {panel['fy_n']:g} N", fontsize=10)
@@ -94,6 +159,8 @@ def figure_force_panels(params: MonopodParameters | None = None, statics: str = 
         ax.set_ylabel("")
     fig.suptitle(f"Circles $C_i$ and tangents $t_i$ ({statics} statics, T = {params.tension:g} N)", fontsize=10)
     fig.tight_layout()
+    for ax, labels in zip(axes[0], names):
+        _place_labels(ax, labels)
     return fig
 
 
@@ -103,7 +170,7 @@ def figure_p1_family(params: MonopodParameters | None = None, fy: float = -6.8, 
     reference = construct(params, (0.0, fy), statics=statics)
     s0 = float((reference.points[1] - reference.points[0]) @ reference.t1.direction)
     fig, ax = subplots(figsize=(5.6, 7.4))
-    draw_design(ax, reference, params)
+    names = draw_design(ax, reference, params, labels=False)
     theta, lengths = reference.theta, params.lengths
     for s in np.linspace(0.5 * s0, 1.5 * s0, count):
         try:
@@ -115,6 +182,7 @@ def figure_p1_family(params: MonopodParameters | None = None, fy: float = -6.8, 
         ax.plot(wire[1:3, 0], wire[1:3, 1], "o", color=WIRE_COLOUR, ms=3, alpha=0.7)
     ax.set_title(f"P1 along $t_1$, $F_y$ = {fy:g} N ({statics})", fontsize=10)
     fig.tight_layout()
+    _place_labels(ax, names)
     return fig
 
 
