@@ -208,6 +208,23 @@ def test_jump_frames_and_animation(tmp_path, designed_jump):
         assert image.n_frames == min(len(trajectory.frames), _until_apex(trajectory) + 8)
 
 
+def test_the_jump_panels_share_one_x_and_z_range(designed_jump):
+    """Jumps that travel apart are drawn on one range, the union of theirs, so that they compare."""
+    from dataclasses import replace
+
+    params, points, trajectory = designed_jump
+    shift = np.array([0.2, 0.0])  # m: the same jump 200 mm farther along x
+    moved = replace(trajectory, frames=[np.asarray(f) + shift for f in trajectory.frames],
+                    com=[np.asarray(c) + shift for c in trajectory.com])  # fmt: skip
+    fig = figure_jump_frames({"here": trajectory, "moved": moved}, {"here": points, "moved": points}, params)
+    here, there = fig.axes
+    assert here.get_xlim() == there.get_xlim() and here.get_ylim() == there.get_ylim()
+    x0, x1 = here.get_xlim()
+    drawn = _until_apex(trajectory)  # the frames drawn: firing to the apex
+    assert x0 <= min(np.asarray(f)[:, 0].min() for f in trajectory.frames[:drawn]) * 1e3
+    assert x1 >= max(np.asarray(f)[:, 0].max() for f in moved.frames[:drawn]) * 1e3
+
+
 def test_gifs_are_the_same_bytes_twice(tmp_path):
     digests = []
     for attempt in range(2):
@@ -235,3 +252,82 @@ def test_the_runs_with_contacts_are_the_chapter_runs():
         # what the base joints' masses explain (0.58 N measured; the landings differ more).
         shown = _until_apex(plain[name]) + 8
         assert ground_reaction(probed[name])[:shown] == pytest.approx(ground_reaction(plain[name])[:shown], abs=0.7)
+
+
+def test_the_push_map_gives_the_vertical_band_a_colour_of_its_own():
+    """|push| ≤ 5° (a vertical jump, as the simulation chapter calls it) is one colour, and no push outside it has it."""
+    from matplotlib.colors import to_hex
+
+    from repro.takuma.report.figures import VERTICAL_DEG, VERTICAL_FILL, _push_colours
+
+    cmap, norm = _push_colours()
+    colour = lambda degrees: to_hex(cmap(norm(degrees)))  # noqa: E731
+    assert {colour(d) for d in (-VERTICAL_DEG + 0.01, 0.0, 2.0, VERTICAL_DEG - 0.01)} == {VERTICAL_FILL}
+    outside = [-90.0, -30.0, -15.0, -7.0, 7.0, 15.0, 30.0, 90.0]
+    assert VERTICAL_FILL not in {colour(d) for d in outside}
+    assert len({colour(d) for d in outside}) == len(outside)  # each step and each off-scale end told apart
+
+
+def test_no_two_tendons_of_the_grasp_share_a_colour_or_a_line_style():
+    from types import SimpleNamespace
+
+    from repro.ozawa.report.figures import figure_finger_grasp
+
+    time = np.linspace(0.0, 1.0, 11)
+    chain = [np.array([[0.0, 0.0], [0.045, 0.0], [0.07, 0.0], [0.09, 0.0]])] * len(time)
+    active = np.column_stack((time, 2 * time))
+    passive = np.column_stack([np.full_like(time, k + 1.0) for k in range(4)])
+    run = SimpleNamespace(time=time, chain=chain, active=active, passive=passive)
+    fig = figure_finger_grasp({"b": run}, SimpleNamespace(x=0.035, y=0.022, radius=0.015))
+    tensions = fig.axes[1]
+    assert len(tensions.lines) == 6
+    assert len({line.get_color() for line in tensions.lines}) == 6
+    assert len({(line.get_linestyle(), tuple(line._dash_pattern[1] or ())) for line in tensions.lines}) == 6  # dash patterns
+    assert [text.get_text() for text in tensions.get_legend().get_texts()] == [line.get_label() for line in tensions.lines]
+
+
+def test_the_force_trace_is_on_the_desired_forces_scale_and_writes_what_is_off_it():
+    """A −26.6 N reading beside desired forces of 0.25 and 0.8 N squashed the traces compared; it is marked instead."""
+    from repro.takuma.report.figures import figure_force_trace
+
+    times = np.round(np.arange(0.0, 5.01, 0.1), 2)
+
+    def trace(fx):
+        forces = np.zeros((len(times), 2))
+        forces[:, 0] = -fx  # the toe's push: minus Table 3's reading
+        return times, forces
+
+    traces = {"row 1: 0.25 N": {"welded": trace(0.23), "resting": trace(-26.6)}, "row 5: 0.8 N": {"welded": trace(0.9)}}
+    fig = figure_force_trace(traces, {"row 1: 0.25 N": 0.25, "row 5: 0.8 N": 0.8})
+    check_readable(fig)
+    first, second = fig.axes[:2]
+    assert first.get_ylim() == second.get_ylim() == (-2.0, 2.0)
+    assert [text.get_text() for text in first.texts] == ["off-scale from 0.0 s:\n-26.6 N at 5 s"]
+    assert len(second.texts) == 0
+    assert "off-scale (value written)" in [text.get_text() for text in fig.legends[0].get_texts()]
+
+
+def test_the_example_mechanisms_are_drawn_one_class_to_a_row_of_four():
+    fig = figure_example_mechanisms()
+    rows = {}
+    for ax in fig.axes:
+        if ax.get_title():
+            rows.setdefault(round(ax.get_position().y0, 3), []).append(ax.get_title().split("-")[0])
+    assert all(len(set(prefixes)) == 1 and len(prefixes) <= 4 for prefixes in rows.values())
+    assert [prefixes[0] for _, prefixes in sorted(rows.items(), reverse=True)] == ["N", "CF", "CS", "CP", "UF", "US", "UP"]
+
+
+@pytest.mark.parametrize("name", ["fig3_construction.png", "fig6_force_panels.png", "p1_family.png"])
+def test_the_construction_labels_overlap_nothing_and_stay_inside(name):
+    """J1–J3, C1–C3 and P0–P3: no two labels overlap, none is clipped by its axes, none lies on a joint's marker."""
+    fig = FIGURES[name]()
+    fig.canvas.draw()
+    renderer = fig.canvas.get_renderer()
+    for ax in fig.axes:
+        boxes = [text.get_window_extent(renderer) for text in ax.texts]
+        assert len(boxes) == 10
+        frame = ax.get_window_extent(renderer)
+        assert all(frame.x0 <= b.x0 and b.x1 <= frame.x1 and frame.y0 <= b.y0 and b.y1 <= frame.y1 for b in boxes)
+        assert not any(a.overlaps(b) for i, a in enumerate(boxes) for b in boxes[i + 1 :])
+        joints = ax.transData.transform(np.column_stack(ax.lines[1].get_data()))  # the joints' white circles
+        assert not any(b.contains(x, y) for b in boxes for x, y in joints)

@@ -131,32 +131,51 @@ def _example_mechanisms() -> list[tuple[str, np.ndarray, np.ndarray, bool]]:
     return out
 
 
-def figure_example_mechanisms(columns: int = 5) -> Figure:
+def _rows_by_class(labels: list[str], columns: int) -> list[list[int]]:
+    """The indices of ``labels`` in rows of at most ``columns``, a new row wherever the
+    class prefix (N, CF, CS, ...) changes, so that each row holds one class."""
+    rows: list[list[int]] = []
+    for index, label in enumerate(labels):
+        prefix = label.split("-")[0]
+        if not rows or len(rows[-1]) == columns or labels[rows[-1][0]].split("-")[0] != prefix:
+            rows.append([])
+        rows[-1].append(index)
+    return rows
+
+
+#: Height (in) of one row of thumbnails in :func:`figure_example_mechanisms`.
+THUMBNAIL_HEIGHT_IN = 1.55
+
+
+def figure_example_mechanisms(columns: int = 4) -> Figure:
     """Ozawa Figs. 2–4: the 23 example mechanisms of Tables I–III drawn from their
     Jacobians (the reconstruction where a printed row needed one, marked with an asterisk), in the
-    order of the tables, with one legend (:func:`repro.ozawa.tdm.routing.draw_routing`
-    explains the drawing)."""
+    order of the tables, one class to a row of at most ``columns``, with one legend
+    (:func:`repro.ozawa.tdm.routing.draw_routing` explains the drawing)."""
     from repro.ozawa.paper.tables import label_class
 
     columns = as_count(columns, "columns", 1, 23)  # 23 mechanisms: one row at most
     mechanisms = _example_mechanisms()
-    grid_rows = -(-len(mechanisms) // columns)
+    rows = _rows_by_class([label for label, *_ in mechanisms], columns)
     note = Line2D([], [], ls="none", marker="none", label="* reconstructed row (damaged in the extraction)")
     handles = routing_legend_handles() + [note]
     key = legend_height(handles) + 0.3
-    height = 1.2 * grid_rows + key + 0.3
-    fig, axes = subplots(grid_rows, columns, figsize=(TEXT_WIDTH_IN, height), squeeze=False)
-    flat = axes.ravel()
-    for ax, (label, active, passive, rebuilt) in zip(flat, mechanisms):
-        routing, count = _routed(active, passive)
-        draw_routing(ax, routing, active=count, labels=False)
-        klass = label_class(label)
-        ax.set_title(f"{label}{'*' if rebuilt else ''}" + ("" if klass == "nontendon-drivable" else f"  ({klass})"), fontsize=9)
-    for ax in flat[len(mechanisms) :]:
-        ax.axis("off")
+    height = THUMBNAIL_HEIGHT_IN * len(rows) + key + 0.3
+    fig, axes = subplots(len(rows), columns, figsize=(TEXT_WIDTH_IN, height), squeeze=False)
+    for row, members in enumerate(rows):
+        for ax in axes[row, len(members) :]:
+            ax.axis("off")
+        for ax, index in zip(axes[row], members):
+            label, active, passive, rebuilt = mechanisms[index]
+            routing, count = _routed(active, passive)
+            draw_routing(ax, routing, active=count, labels=False)
+            klass = label_class(label)
+            ax.set_title(f"{label}{'*' if rebuilt else ''}" + ("" if klass == "nontendon-drivable" else f"  ({klass})"),
+                         fontsize=10)  # fmt: skip
     fig.legend(handles=handles, loc="lower center", ncol=2, fontsize=9, frameon=False)
-    fig.suptitle("Tables I–III (Figs. 2–4) drawn from their Jacobians (N: nontendon-drivable)", fontsize=10)
-    fig.tight_layout(rect=(0, key / height, 1, 1))
+    fig.suptitle("Tables I–III (Figs. 2–4) drawn from their Jacobians, one class to a row (N: nontendon-drivable)",
+                 fontsize=10)  # fmt: skip
+    fig.tight_layout(rect=(0, key / height, 1, 1 - 0.15 / height))  # the suptitle clear of the first row's titles
     return fig
 
 
@@ -202,6 +221,24 @@ def figure_gripper_tensions(rows_by_design: dict) -> Figure:
 
 
 FINGER_STYLES = {"a": "#c0392b", "b": "#2980b9", "c": "#27ae60"}
+
+
+#: Colour and line style of each tendon in :func:`figure_finger_grasp`, the same in every
+#: panel: no two tendons share either, so that a curve is told by its legend entry alone.
+TENDON_STYLES = {
+    "active 1": ("#000000", "-"),
+    "active 2": ("#e67e22", "-."),
+    "passive 1": ("#1f77b4", "--"),
+    "passive 2": ("#9467bd", ":"),
+    "passive 3": ("#8c564b", (0, (6, 2, 1, 2, 1, 2))),
+    "passive 4": ("#17becf", (0, (1, 1))),
+}
+
+
+def _tendon_style(label: str) -> tuple:
+    """The (colour, line style) of a tendon named as :func:`figure_finger_grasp` names it
+    (``"active 1"``, ``"passive 3"``, ...): :data:`TENDON_STYLES`, grey and solid for one beyond them."""
+    return TENDON_STYLES.get(label, ("0.5", "-"))
 
 
 def _draw_phalanges(ax, chain, thickness: float, colour) -> None:
@@ -274,8 +311,9 @@ def grasp_gif(runs: dict, cylinder, path, thickness: float = 0.010, until: float
 def figure_finger_grasp(runs: dict, cylinder, snapshots=(0.0, 0.1, 0.2, 0.3, 1.0), thickness: float = 0.010) -> Figure:
     """The grippers closing on a cylinder in PyBullet: the phalanges (``thickness`` m
     thick) at a few times (top row, x–y plane in mm, lighter = earlier) and the
-    tendon tensions over time (bottom row; tensions that stay the same are drawn once,
-    their legend entry naming each, :func:`coincident_groups`)."""
+    tendon tensions over time (bottom row, each tendon in its own colour and line style,
+    :data:`TENDON_STYLES`; tensions that stay the same are drawn once, their legend
+    entry naming each, :func:`coincident_groups`)."""
     thickness = _check_grasp(runs, cylinder, thickness)
     as_array(snapshots, (None,), "snapshots", 60.0, " s", low=0.0)
     fig, axes = subplots(2, len(runs), figsize=(TEXT_WIDTH_IN, 6.0), squeeze=False, sharey="row")
@@ -298,10 +336,9 @@ def figure_finger_grasp(runs: dict, cylinder, snapshots=(0.0, 0.1, 0.2, 0.3, 1.0
         active, passive = np.asarray(run.active), np.asarray(run.passive)
         series = [(f"active {k + 1}", active[:, k]) for k in range(active.shape[1])]
         series += [(f"passive {k + 1}", passive[:, k]) for k in range(passive.shape[1] if passive.ndim == 2 else 0)]
-        for number, (members, values) in enumerate(coincident_groups(series)):
-            style = "-" if members[0].startswith("active") else "--"
-            colour = FINGER_STYLES.get(name, "k") if style == "-" else f"C{number}"
-            ax.plot(times, values, style, color=colour, lw=1.6 if style == "-" else 1.2, label=", ".join(members))
+        for members, values in coincident_groups(series):
+            colour, style = _tendon_style(members[0])
+            ax.plot(times, values, color=colour, ls=style, lw=1.6, label=", ".join(members))
         ax.set_xlabel("time [s]", fontsize=9)
         ax.tick_params(labelsize=9)
         ax.grid(alpha=0.3)

@@ -7,8 +7,10 @@ flat on the ground that is the world as the robot stands in it.
 
 from __future__ import annotations
 
+import matplotlib
 import numpy as np
 import pandas as pd
+from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.figure import Figure
 
 from repro.common.errors import InvalidInputError
@@ -29,9 +31,8 @@ def _draw_leg(ax, params: MonopodParameters, theta) -> None:
     chain = np.vstack((top, joints))
     ax.plot(chain[:, 0], chain[:, 1], "-", color=LINK_COLOUR, lw=4, solid_capstyle="round", zorder=2)
     ax.plot(joints[:3, 0], joints[:3, 1], "o", color="white", mec=LINK_COLOUR, mew=2, ms=7, zorder=3)
-    for name, point in zip(("J1", "J2", "J3"), joints[:3]):
-        ax.annotate(name, point, xytext=(6, -12), textcoords="offset points", fontsize=9, color=LINK_COLOUR)
     ax.axhline(0.0, color="0.6", lw=1, zorder=0)
+    return [(name, point, LINK_COLOUR) for name, point in zip(("J1", "J2", "J3"), joints[:3])]
 
 
 def _line_through(ax, point, direction, span, **style) -> None:
@@ -39,31 +40,94 @@ def _line_through(ax, point, direction, span, **style) -> None:
     ax.plot(ends[:, 0], ends[:, 1], **style)
 
 
-def draw_design(ax, design: Design, params: MonopodParameters, *, labels: bool = True) -> None:
-    """Draw a construction on ``ax`` in Σk (mm): leg, circles Ci, tangents t1–t3, wire and pulleys."""
+#: Distances (points) from its anchor at which :func:`_place_labels` tries a label, nearest first.
+LABEL_DISTANCES_PT = (8.0, 12.0, 17.0, 23.0, 30.0)
+
+
+def _obstacles(ax) -> np.ndarray:
+    """Every line of ``ax`` as display points, its segments sampled every 2 px and each
+    marker as the ring of its outline."""
+    points = []
+    ring = np.column_stack((np.cos(np.linspace(0, 2 * np.pi, 12)), np.sin(np.linspace(0, 2 * np.pi, 12))))
+    for line in ax.lines:
+        xy = line.get_transform().transform(np.asarray(line.get_xydata(), dtype=float))
+        xy = xy[np.isfinite(xy).all(axis=1)]
+        if line.get_linestyle() not in ("None", ""):
+            for start, end in zip(xy[:-1], xy[1:]):
+                count = int(min(np.hypot(*(end - start)) / 2.0, 2000)) + 2
+                points.append(np.linspace(start, end, count))
+        if line.get_marker() not in ("None", "", None):
+            radius = (line.get_markersize() / 2.0 + line.get_markeredgewidth()) * ax.figure.dpi / 72.0
+            points += [point + radius * ring for point in xy]
+        points.append(xy)
+    return np.vstack(points) if points else np.zeros((0, 2))
+
+
+def _place_labels(ax, labels) -> None:
+    """Annotate ``ax`` with each (text, anchor (x, y) in data, colour) of ``labels``, 9 pt,
+    at the nearest offset (:data:`LABEL_DISTANCES_PT`, 16 directions) whose box touches no
+    line of ``ax`` nor a label placed before it and stays inside the axes; failing that, where
+    it covers the fewest points of lines.  Call it once the axes' limits and layout are final."""
+    fig = ax.figure
+    renderer = fig.canvas.get_renderer()
+    ax.apply_aspect()
+    obstacles, inside, placed = _obstacles(ax), ax.get_window_extent(renderer), []
+    scale, pad = fig.dpi / 72.0, 2.0 * fig.dpi / 72.0
+    angles = np.deg2rad(np.arange(16) * 22.5 + 45.0)
+    for text, anchor, colour in labels:
+        probe = ax.text(0.0, 0.0, text, fontsize=9)
+        box = probe.get_window_extent(renderer)
+        probe.remove()
+        half = np.array([box.width, box.height]) / 2.0 + pad
+        centre0 = ax.transData.transform(np.asarray(anchor, dtype=float))
+        best = None
+        for distance in LABEL_DISTANCES_PT:
+            for angle in angles:
+                offset = distance * np.array([np.cos(angle), np.sin(angle)])
+                centre = centre0 + offset * scale
+                low, high = centre - half, centre + half
+                covered = int(np.sum(np.all((obstacles > low) & (obstacles < high), axis=1)))
+                clash = any(np.all(low < b_high) and np.all(b_low < high) for b_low, b_high in placed)
+                outside = bool(low[0] < inside.x0 or low[1] < inside.y0 or high[0] > inside.x1 or high[1] > inside.y1)
+                cost = covered + 1000 * (clash or outside)
+                if best is None or cost < best[0]:
+                    best = (cost, offset, low, high)
+            if best[0] == 0:
+                break
+        _, offset, low, high = best
+        placed.append((low, high))
+        ax.annotate(text, anchor, xytext=tuple(offset), textcoords="offset points", ha="center", va="center",
+                    fontsize=9, color=colour, zorder=6)  # fmt: skip
+
+
+def draw_design(ax, design: Design, params: MonopodParameters, *, labels: bool = True) -> list:
+    """Draw a construction on ``ax`` in Σk (mm): leg, circles Ci, tangents t1–t3, wire and
+    pulleys; returns the labels J1–J3, C1–C3 and P0–P3 as (text, anchor, colour), placed by
+    :func:`_place_labels` when ``labels`` (after the limits; a caller that changes the
+    layout afterwards passes ``labels=False`` and places them itself)."""
     theta, lengths = design.theta, params.lengths
-    _draw_leg(ax, params, theta)
+    names = _draw_leg(ax, params, theta)
     to_k = lambda p: sigma0_to_sigma_k(p, theta, lengths) * 1e3  # noqa: E731
     to_k_direction = foot_rotation(theta)  # a direction d in Σ0 is d @ R in Σk
     angles = np.linspace(0, 2 * np.pi, 200)
     for i, (joint, radius) in enumerate(zip(to_k(design.joints), design.radii * 1e3)):
         ax.plot(joint[0] + radius * np.cos(angles), joint[1] + radius * np.sin(angles), color=CIRCLE_COLOURS[i], lw=1.2)
-        if labels:
-            ax.annotate(f"C{i + 1}", joint + radius * np.array([0.75, 0.75]), fontsize=9, color=CIRCLE_COLOURS[i])
+        names.append((f"C{i + 1}", joint + radius * np.array([np.sqrt(0.5), np.sqrt(0.5)]), CIRCLE_COLOURS[i]))
     for name, line in (("t1", design.t1), ("t2", design.t2), ("t3", design.t3)):
         point, direction = to_k(line.point), line.direction @ to_k_direction
         _line_through(ax, point, direction, 250.0, color="0.45", lw=0.8, ls="--", zorder=1)
     wire = to_k(design.points)
     ax.plot(wire[:, 0], wire[:, 1], "-", color=WIRE_COLOUR, lw=1.6, zorder=4)
     ax.plot(wire[:, 0], wire[:, 1], "s", color=WIRE_COLOUR, ms=5, zorder=5)
-    if labels:
-        for i, point in enumerate(wire):
-            ax.annotate(f"P{i}", point, xytext=(-16, 4), textcoords="offset points", fontsize=9, color=WIRE_COLOUR)
+    names += [(f"P{i}", point, WIRE_COLOUR) for i, point in enumerate(wire)]
     ax.set_aspect("equal")
     ax.set_xlim(-100.0, 75.0)
     ax.set_ylim(-15.0, 310.0)
     ax.set_xlabel("$X_k$ [mm]")
     ax.set_ylabel("$Y_k$ [mm]")
+    if labels:
+        _place_labels(ax, names)
+    return names
 
 
 def figure_construction(params: MonopodParameters | None = None, fy: float = -7.0, statics: str = "paper") -> Figure:
@@ -71,9 +135,10 @@ def figure_construction(params: MonopodParameters | None = None, fy: float = -7.
     params = parameters_or_default(params)
     design = construct(params, (0.0, fy), statics=statics)
     fig, ax = subplots(figsize=(5.6, 7.4))
-    draw_design(ax, design, params)
+    names = draw_design(ax, design, params, labels=False)
     ax.set_title(f"Construction, $F_y$ = {fy:g} N, {statics} statics", fontsize=10)
     fig.tight_layout()
+    _place_labels(ax, names)
     return fig
 
 
@@ -82,9 +147,11 @@ def figure_force_panels(params: MonopodParameters | None = None, statics: str = 
     params = parameters_or_default(params)
     panels = load("takuma2020_fig6.csv")
     fig, axes = subplots(1, len(panels), figsize=(TEXT_WIDTH_IN, 5.9), sharey=True, squeeze=False)
+    names = []
     for ax, (_, panel) in zip(axes[0], panels.iterrows()):
         # Fig. 6 shows every force, so the link margin is lifted here; the chapter reports the gaps.
-        draw_design(ax, construct(params, (0.0, panel["fy_n"]), statics=statics, margin=np.inf), params)
+        names.append(draw_design(ax, construct(params, (0.0, panel["fy_n"]), statics=statics, margin=np.inf), params,
+                                 labels=False))  # fmt: skip
         # The drawing needs no more width than the circles and the wire take.
         ax.set_xlim(-85.0, 50.0)
         ax.set_title(f"({panel['panel']}) $F_y$ = {panel['fy_n']:g} N", fontsize=10)
@@ -92,6 +159,8 @@ def figure_force_panels(params: MonopodParameters | None = None, statics: str = 
         ax.set_ylabel("")
     fig.suptitle(f"Circles $C_i$ and tangents $t_i$ ({statics} statics, T = {params.tension:g} N)", fontsize=10)
     fig.tight_layout()
+    for ax, labels in zip(axes[0], names):
+        _place_labels(ax, labels)
     return fig
 
 
@@ -101,7 +170,7 @@ def figure_p1_family(params: MonopodParameters | None = None, fy: float = -6.8, 
     reference = construct(params, (0.0, fy), statics=statics)
     s0 = float((reference.points[1] - reference.points[0]) @ reference.t1.direction)
     fig, ax = subplots(figsize=(5.6, 7.4))
-    draw_design(ax, reference, params)
+    names = draw_design(ax, reference, params, labels=False)
     theta, lengths = reference.theta, params.lengths
     for s in np.linspace(0.5 * s0, 1.5 * s0, count):
         try:
@@ -113,6 +182,7 @@ def figure_p1_family(params: MonopodParameters | None = None, fy: float = -6.8, 
         ax.plot(wire[1:3, 0], wire[1:3, 1], "o", color=WIRE_COLOUR, ms=3, alpha=0.7)
     ax.set_title(f"P1 along $t_1$, $F_y$ = {fy:g} N ({statics})", fontsize=10)
     fig.tight_layout()
+    _place_labels(ax, names)
     return fig
 
 
@@ -266,10 +336,33 @@ def figure_monopod(params: MonopodParameters | None = None, fy: float = -6.8, st
 ROUTING_COLOURS = {"paper, designed": "#c0392b", "paper, not designed": "#7f8c8d", "wire statics design": "#2980b9"}
 
 
+#: Bounds of the push map's colour steps (deg): 5° steps near vertical, coarser beyond.
+PUSH_BOUNDS_DEG = (-40, -20, -10, -5, 5, 10, 20, 40)
+#: The push from vertical (deg) within which the chapters call a jump vertical.
+VERTICAL_DEG = 5.0
+#: Colour of the vertical band |push| ≤ :data:`VERTICAL_DEG` and of its edge in the push map.
+VERTICAL_FILL, VERTICAL_EDGE = "#a8e6a1", "#1e7b34"
+
+
+def _push_colours():
+    """The push map's colour map and norm: a discrete diverging scale on
+    :data:`PUSH_BOUNDS_DEG`, blue for a backward and red for a forward push, the band
+    within ±:data:`VERTICAL_DEG` its own colour (:data:`VERTICAL_FILL`), beyond ±40° the ends' colours."""
+    side = (len(PUSH_BOUNDS_DEG) - 2) // 2
+    blues = matplotlib.colormaps["Blues_r"](np.linspace(0.2, 0.75, side))
+    reds = matplotlib.colormaps["Reds"](np.linspace(0.25, 0.8, side))
+    cmap = ListedColormap([*blues, VERTICAL_FILL, *reds]).with_extremes(
+        under=matplotlib.colormaps["Blues_r"](0.0), over=matplotlib.colormaps["Reds"](1.0)
+    )
+    return cmap, BoundaryNorm(PUSH_BOUNDS_DEG, cmap.N)
+
+
 def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None, *, pulley: str = "knee") -> Figure:
     """Push direction and apex height over the position of one pulley (``pulley``, the
     knee's or the hip's, as :func:`repro.takuma.studies.outcome_map` made the
     frame), with the lines on which each statics says the geometric condition holds;
+    the push is coloured in steps (:data:`PUSH_BOUNDS_DEG`), the vertical band
+    |push| ≤ :data:`VERTICAL_DEG` in a colour of its own and outlined;
     ``knees`` marks the constructed knee pulleys (knee map only), ``printed_knee`` the
     printed position of the pulley that moves."""
     if not isinstance(pulley, str) or pulley not in ("knee", "hip"):
@@ -288,22 +381,20 @@ def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None, *, p
         return frame.pivot(index=y_name, columns=x_name, values=column).reindex(index=ys, columns=xs).to_numpy()
 
     fig, axes = subplots(1, 2, figsize=(TEXT_WIDTH_IN, 4.9), sharey=True)
+    push_cmap, push_norm = _push_colours()
     panels = (
-        ("push_angle_deg", "push direction from vertical [deg]", "coolwarm", (-40, 40), 1.0),
+        ("push_angle_deg", "push from vertical [deg]\n(green: within ±5°, a vertical jump)", push_cmap, push_norm, 1.0),
         ("apex_rise_m", "apex rise [mm]", "viridis", None, 1e3),
     )
-    for ax, (column, label, cmap, limits, unit) in zip(axes, panels):
+    for ax, (column, label, cmap, norm, unit) in zip(axes, panels):
         values = grid(column).astype(float) * unit
-        mesh = ax.pcolormesh(
-            xs * 1e3,
-            ys * 1e3,
-            values,
-            cmap=cmap,
-            shading="nearest",
-            vmin=None if limits is None else limits[0],
-            vmax=None if limits is None else limits[1],
-        )
-        fig.colorbar(mesh, ax=ax, label=label, shrink=0.72)
+        mesh = ax.pcolormesh(xs * 1e3, ys * 1e3, values, cmap=cmap, norm=norm, shading="nearest")
+        bar = fig.colorbar(mesh, ax=ax, label=label, shrink=0.72, extend="neither" if norm is None else "both")
+        if norm is not None:
+            bar.set_ticks(PUSH_BOUNDS_DEG)
+        # The vertical band's edge, on the apex map too: which of the high jumps are vertical.
+        push = grid("push_angle_deg").astype(float)
+        ax.contour(xs * 1e3, ys * 1e3, push, levels=[-VERTICAL_DEG, VERTICAL_DEG], colors=VERTICAL_EDGE, linewidths=1.4)
         for model, style in (("paper", "-"), ("wire", "--")):
             ax.contour(xs * 1e3, ys * 1e3, grid(f"{model}_moment_nm"), levels=[0.0], colors="k", linestyles=style, linewidths=1.2)
             ax.contour(xs * 1e3, ys * 1e3, grid(f"{model}_fx_n"), levels=[0.0], colors="w", linestyles=style, linewidths=1.2)
@@ -318,7 +409,7 @@ def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None, *, p
     fig.legend(*axes[0].get_legend_handles_labels(), fontsize=9, loc="lower center", ncol=3, frameon=False)
     fig.suptitle(
         f"{'Hip' if pulley == 'knee' else 'Knee'} pulley as designed.  Black: contact moment M = 0; white: $F_x$ = 0\n"
-        "(solid: paper statics, dashed: wire statics)",
+        f"(solid: paper statics, dashed: wire statics).  Green outline: push ±{VERTICAL_DEG:g}° from vertical",
         fontsize=9,
     )
     fig.tight_layout(rect=(0, 0.07, 1, 1))
@@ -375,6 +466,33 @@ def figure_robustness(frame, columns: int = 3) -> Figure:
 MOUNT_COLOURS = {"welded": "#2c3e50", "resting": "#e67e22"}
 
 
+#: The y range of :func:`figure_force_trace` spans this many times the largest desired |Fx|.
+TRACE_RANGE_FACTOR = 2.5
+
+
+def _trace_range(desired) -> tuple[float, float]:
+    """The y range (N) of the force traces: ±:data:`TRACE_RANGE_FACTOR` × the largest
+    desired |Fx|, at least ±1 N: the scale on which a reading is compared with its design."""
+    half = max(TRACE_RANGE_FACTOR * max(abs(float(value)) for value in desired), 1.0)
+    return -half, half
+
+
+def _mark_off_scale(ax, times, reading, limits, colour) -> None:
+    """Draw the samples of ``reading`` beyond ``limits`` at the axis edge (open triangles)
+    and write where they are: from when, and the last value."""
+    low, high = limits
+    off = (reading < low) | (reading > high)
+    if not off.any():
+        return
+    edge = np.where(reading[off] < low, low, high)
+    ax.plot(np.asarray(times)[off], edge, "v" if edge[-1] == low else "^", ms=5, mfc="none", mec=colour, ls="none",
+            clip_on=False, label="off-scale (value written)")  # fmt: skip
+    first = int(np.argmax(off))
+    ax.annotate(f"off-scale from {times[first]:.1f} s:\n{reading[-1]:.1f} N at {times[-1]:.0f} s", (times[-1], edge[-1]),
+                xytext=(-4, 10 if edge[-1] == low else -10), textcoords="offset points", ha="right",
+                va="bottom" if edge[-1] == low else "top", fontsize=9, color=colour)  # fmt: skip
+
+
 def figure_force_trace(traces: dict, desired: dict, *, reading_sign: float = -1.0) -> Figure:
     """Fig. 8 simulated: the horizontal force on the virtual force plate over time.
 
@@ -384,24 +502,33 @@ def figure_force_trace(traces: dict, desired: dict, *, reading_sign: float = -1.
     prints it (N).  Each panel plots ``reading_sign`` × Fx at the sampled times
     beside the desired value (dashed).  The default −1 is Table 3's reading of the
     book (chapter *Experiments*): the printed Fx is the ground's reaction on the
-    toe along +Xk, minus the toe's push.
+    toe along +Xk, minus the toe's push.  The y range is the desired forces' scale
+    (:func:`_trace_range`); a reading beyond it is drawn at the edge and its value written.
     """
     if not isinstance(traces, dict) or not traces or not isinstance(desired, dict) or not set(traces) <= set(desired):
         raise InvalidInputError(f"traces and desired must be dicts, desired holding every title of traces, got "
-                                f"{describe(traces)} and {describe(desired)}")
+                                f"{describe(traces)} and {describe(desired)}")  # fmt: skip
     reading_sign = as_finite(reading_sign, "reading_sign")
+    limits = _trace_range([desired[title] for title in traces])
     fig, axes = subplots(1, len(traces), figsize=(TEXT_WIDTH_IN, 4.0), sharey=True, squeeze=False)
     for ax, (title, mounts) in zip(axes[0], traces.items()):
         for mount, (times, forces) in mounts.items():
-            reading = reading_sign * np.asarray(forces)[:, 0]
-            ax.plot(times, reading, "-o", ms=3, lw=1, color=MOUNT_COLOURS.get(mount, "k"), label=f"simulated, {mount}")
+            colour = MOUNT_COLOURS.get(mount, "k")
+            reading = reading_sign * np.asarray(forces, dtype=float)[:, 0]
+            shown = np.where((reading < limits[0]) | (reading > limits[1]), np.nan, reading)
+            ax.plot(times, shown, "-o", ms=3, lw=1, color=colour, label=f"simulated, {mount}")
+            _mark_off_scale(ax, np.asarray(times, dtype=float), reading, limits, colour)
         ax.axhline(desired[title], color=WIRE_COLOUR, ls="--", lw=1.2, label="desired (Table 3)")
         ax.axhline(0.0, color="0.7", lw=0.8, zorder=0)
+        ax.set_ylim(*limits)
         ax.set_title(title.replace(": ", ":\n", 1), fontsize=9)
         ax.set_xlabel("time from supplying the air [s]")
     axes[0][0].set_ylabel("$F_x$, Table 3's reading [N]" if reading_sign < 0 else "$F_x$ the toe exerts [N]")
-    axes[0][0].legend(fontsize=9)
-    fig.tight_layout()
+    handles = {}
+    for ax in axes[0]:
+        handles.update(zip(*reversed(ax.get_legend_handles_labels())))
+    fig.legend(list(handles.values()), list(handles), fontsize=9, loc="lower center", ncol=len(handles), frameon=False)
+    fig.tight_layout(rect=(0, 0.1, 1, 1))
     return fig
 
 
