@@ -477,8 +477,7 @@ def design_for_jump(
         raise InfeasibleDesignError(f"the static design for F = {magnitude:g} N, xi = {xi:g} rad does not lift off "
                                     f"in {engine}: there is no jump to refine")  # fmt: skip
     stages = len(factors) + (com_range is not None)  # each stage's share of the jumps, the static one included
-    share = max(1, limit // stages)
-    _size_search(runs, [factor * magnitude for factor in factors], xi_deg, limit, share)
+    _size_search(runs, [factor * magnitude for factor in factors], xi_deg, limit, share := max(1, limit // stages))
     if free is None and not runs.met(runs.best()) and robot.chain.joints > 2:  # the com stage keeps its share
         _free_search(runs, limit - (share if com_range is not None else 0))
     if com_range is not None and not runs.met(runs.best()) and runs.simulations < limit:

@@ -207,8 +207,7 @@ def _evaluate(setup: Setup, combo, free: np.ndarray):
 
 def _masks(setup: Setup, points: np.ndarray, geometry: np.ndarray) -> dict:
     chain, n, tips = setup.chain, setup.chain.joints, setup.tips
-    # x and y apart: numpy's reductions over a last axis of two cost more than the arithmetic.
-    px, py = points[..., 0], points[..., 1]
+    px, py = points[..., 0], points[..., 1]  # x and y apart: reductions over an axis of two cost more
     dx, dy = np.diff(px, axis=1), np.diff(py, axis=1)
     lengths = np.hypot(dx, dy)
     gaps = np.stack([segment_distances_xy(points[:, i, 0], points[:, i, 1], tips[i], tips[i + 1]) for i in range(1, n)], axis=1)
@@ -502,9 +501,7 @@ def design(
     :data:`MIN_SEGMENT`.  With ``check`` a request no routing meets raises
     :class:`~repro.takuma.leg.chain.NoRoutingError` (see :func:`search`); without, the best constructible routing is
     returned whatever its reach and segments (None of them: :class:`~repro.takuma.leg.chain.NoRoutingError` too).
-    ``alternatives=False`` leaves the nearest alternatives out of a refusal's message: finding them
-    searches again at each halving of the force, most of a refusal's cost, which a caller that
-    only needs to know that the request is refused (:mod:`repro.takuma.jump_design`) need not pay.
+    ``alternatives=False``: a refusal's message without its nearest alternatives, whose search is most of its cost.
     """
     if not isinstance(alternatives, bool):
         raise InvalidInputError(f"alternatives must be True or False, got {alternatives!r}")
