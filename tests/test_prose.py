@@ -164,15 +164,6 @@ def _plate_run_duration() -> list[float]:
     return [float(times[-1])]
 
 
-def _table_row(name: str, row: int, *columns: str, scale: float = 1e3) -> Callable[[], list[float]]:
-    def values():
-        from repro.takuma.data import load
-
-        line = load(name).iloc[row - 1]
-        return [scale * float(line[c]) for c in columns]
-
-    return values
-
 
 def _column_ends(name: str, column: str) -> Callable[[], list[float]]:
     def values():
@@ -246,12 +237,6 @@ TYPED_INPUTS: tuple[Typed, ...] = (
     # Geometric design
     *_in("geometric_design", TENSION, JUMP_FORCE),
     Typed("geometric_design", "$F_y = -7, -4, -2$ N", _fig6_forces, "data/takuma2020_fig6.csv"),
-    Typed(
-        "geometric_design",
-        "knee $(-10, 90)$ mm and hip $(-30, 230)$ mm",
-        _table_row("takuma2020_table2.csv", 2, "xk_m", "yk_m", "xh_m", "yh_m"),
-        "data/takuma2020_table2.csv, row 2",
-    ),
     Typed(
         "geometric_design",
         "$F_y = -9, \\dots, -1$ N",

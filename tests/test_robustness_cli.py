@@ -53,7 +53,7 @@ def stand_ins(tmp_path_factory):
         calls["jump"].append(points)
         return NO_LIFTOFF, None
 
-    def fake_gif(trajectory, path, title):
+    def fake_gif(trajectory, path, title, **drawing):
         with open(path, "wb") as file:
             file.write(b"GIF89a")
 
@@ -65,8 +65,7 @@ def stand_ins(tmp_path_factory):
     patch.setattr(simulation, "simulate_jump", fake_jump)
     patch.setattr(mujoco_monopod, "simulate_jump", fake_jump)
     patch.setattr(repro.takuma.report.jump_figures, "jump_gif", fake_gif)
-    patch.setattr(repro.figures, "FIGURES", {})
-    patch.setattr(repro.figures, "computed_figures", fake_figures)
+    patch.setattr(repro.figures, "write_figures", fake_figures)
     patch.setattr(ozawa_cli, "atlas", lambda n: SMALL_ATLAS)
     patch.setattr(ozawa_cli, "_simulated_bends", lambda finger, index: [])
     folder = tmp_path_factory.mktemp("cli_fuzz")
