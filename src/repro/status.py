@@ -15,6 +15,7 @@ import pandas as pd
 from repro import bridge
 from repro.common.display import count_of
 from repro.common.errors import InvalidInputError
+from repro.common.memo import disk_cached
 from repro.common.status import (
     AS_EXTRACTED,
     BEYOND,
@@ -53,8 +54,12 @@ def bridge_entry() -> Entry:
     )
 
 
+@disk_cached
 def status_table() -> pd.DataFrame:
-    """Every entry as a DataFrame (paper, item, status, cause, finding, assumes, link)."""
+    """Every entry as a DataFrame (paper, item, status, cause, finding, assumes, link).
+
+    Kept once per code version (:func:`repro.common.memo.disk_cached`): the status test
+    computes it and the introduction, which shows it, reads it."""
     entries = [*takuma_entries(), *ozawa_entries(), bridge_entry()]
     return pd.DataFrame(
         [
