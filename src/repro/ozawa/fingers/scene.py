@@ -26,7 +26,7 @@ MIN_SIZE, MAX_SIZE = 1e-3, 1.0
 MAX_DENSITY = 2.3e4
 
 #: Largest mass (kg) of one phalanx, as the monopod's
-#: :data:`repro.takuma.leg.body.MAX_LINK_MASS`: the book's are 2–8 g, and 10 kg is no
+#: :data:`repro.takuma.leg.linkage.MAX_LINK_MASS`: the book's are 2–8 g, and 10 kg is no
 #: finger that millimetre tendons move.
 MAX_PHALANX_MASS = 10.0
 
@@ -36,7 +36,7 @@ MAX_PHALANX_MASS = 10.0
 OBSTACLE_FRICTION = 1.0
 
 #: Largest contact friction coefficient: real pairs of materials stay below about 2
-#: (as the monopod's :data:`repro.takuma.leg.body.MAX_FRICTION`).
+#: (as the monopod's :data:`repro.takuma.leg.linkage.MAX_FRICTION`).
 MAX_FRICTION = 10.0
 
 #: Largest joint damping (N·m·s/rad): 2000 times the book's 5·10⁻⁴; under the book's

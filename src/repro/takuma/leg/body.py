@@ -159,7 +159,7 @@ def monopod_linkage(params: MonopodParameters, body: BodyParameters) -> Linkage:
     """Takuma's monopod (``params``) with ``body`` as the :class:`~repro.takuma.leg.linkage.Linkage`
     that :func:`urdf` and the engines build: its links' lengths, masses, the centres of mass of
     :func:`link_coms` at :func:`trunk_com_distance`, bars of ``link_width`` and
-    :data:`JOINT_LIMITS`."""
+    :data:`repro.takuma.leg.linkage.JOINT_LIMITS`."""
     _check_objects(params, body, body_given=True)
     return build(params.lengths, params.jump_posture, params.tension, heel_length(params), body.masses,
                  link_width=body.link_width, sole_thickness=body.sole_thickness, friction=body.friction)  # fmt: skip

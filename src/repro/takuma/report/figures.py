@@ -40,7 +40,7 @@ def _line_through(ax, point, direction, span, **style) -> None:
     ax.plot(ends[:, 0], ends[:, 1], **style)
 
 
-#: Distances (points) from its anchor at which :func:`_place_labels` tries a label, nearest first.
+#: Distances (points) from its anchor at which ``_place_labels`` tries a label, nearest first.
 LABEL_DISTANCES_PT = (8.0, 12.0, 17.0, 23.0, 30.0)
 
 
@@ -103,7 +103,7 @@ def _place_labels(ax, labels) -> None:
 def draw_design(ax, design: Design, params: MonopodParameters, *, labels: bool = True) -> list:
     """Draw a construction on ``ax`` in Σk (mm): leg, circles Ci, tangents t1–t3, wire and
     pulleys; returns the labels J1–J3, C1–C3 and P0–P3 as (text, anchor, colour), placed by
-    :func:`_place_labels` when ``labels`` (after the limits; a caller that changes the
+    ``_place_labels`` when ``labels`` (after the limits; a caller that changes the
     layout afterwards passes ``labels=False`` and places them itself)."""
     theta, lengths = design.theta, params.lengths
     names = _draw_leg(ax, params, theta)
@@ -340,7 +340,7 @@ ROUTING_COLOURS = {"paper, designed": "#c0392b", "paper, not designed": "#7f8c8d
 PUSH_BOUNDS_DEG = (-40, -20, -10, -5, 5, 10, 20, 40)
 #: The push from vertical (deg) within which the chapters call a jump vertical.
 VERTICAL_DEG = 5.0
-#: Colour of the vertical band |push| ≤ :data:`VERTICAL_DEG` and of its edge in the push map.
+#: Colour of the vertical band ``|push|`` ≤ :data:`VERTICAL_DEG` and of its edge in the push map.
 VERTICAL_FILL, VERTICAL_EDGE = "#a8e6a1", "#1e7b34"
 
 
@@ -362,7 +362,7 @@ def figure_outcome_map(frame, knees: dict | None = None, printed_knee=None, *, p
     knee's or the hip's, as :func:`repro.takuma.studies.outcome_map` made the
     frame), with the lines on which each statics says the geometric condition holds;
     the push is coloured in steps (:data:`PUSH_BOUNDS_DEG`), the vertical band
-    |push| ≤ :data:`VERTICAL_DEG` in a colour of its own and outlined;
+    ``|push|`` ≤ :data:`VERTICAL_DEG` in a colour of its own and outlined;
     ``knees`` marks the constructed knee pulleys (knee map only), ``printed_knee`` the
     printed position of the pulley that moves."""
     if not isinstance(pulley, str) or pulley not in ("knee", "hip"):
@@ -466,13 +466,13 @@ def figure_robustness(frame, columns: int = 3) -> Figure:
 MOUNT_COLOURS = {"welded": "#2c3e50", "resting": "#e67e22"}
 
 
-#: The y range of :func:`figure_force_trace` spans this many times the largest desired |Fx|.
+#: The y range of :func:`figure_force_trace` spans this many times the largest desired ``|Fx|``.
 TRACE_RANGE_FACTOR = 2.5
 
 
 def _trace_range(desired) -> tuple[float, float]:
     """The y range (N) of the force traces: ±:data:`TRACE_RANGE_FACTOR` × the largest
-    desired |Fx|, at least ±1 N: the scale on which a reading is compared with its design."""
+    desired ``|Fx|``, at least ±1 N: the scale on which a reading is compared with its design."""
     half = max(TRACE_RANGE_FACTOR * max(abs(float(value)) for value in desired), 1.0)
     return -half, half
 
@@ -503,7 +503,7 @@ def figure_force_trace(traces: dict, desired: dict, *, reading_sign: float = -1.
     beside the desired value (dashed).  The default −1 is Table 3's reading of the
     book (chapter *Experiments*): the printed Fx is the ground's reaction on the
     toe along +Xk, minus the toe's push.  The y range is the desired forces' scale
-    (:func:`_trace_range`); a reading beyond it is drawn at the edge and its value written.
+    (``_trace_range``); a reading beyond it is drawn at the edge and its value written.
     """
     if not isinstance(traces, dict) or not traces or not isinstance(desired, dict) or not set(traces) <= set(desired):
         raise InvalidInputError(f"traces and desired must be dicts, desired holding every title of traces, got "

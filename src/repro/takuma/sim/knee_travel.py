@@ -50,9 +50,9 @@ KNEE_BASELINE = {
 
 
 #: The range of each input of :data:`KNEE_BASELINE`: (lowest, highest, lowest excluded).
-#: Masses follow :data:`repro.takuma.leg.body.MAX_LINK_MASS` (the legs' scale keeps the
+#: Masses follow :data:`repro.takuma.leg.linkage.MAX_LINK_MASS` (the legs' scale keeps the
 #: heaviest default leg link, the 15 g thigh, within it), the offset
-#: :data:`repro.takuma.sim.rig.MAX_COM_OFFSET`, the friction :data:`repro.takuma.leg.body.MAX_FRICTION`, the
+#: :data:`repro.takuma.sim.rig.MAX_COM_OFFSET`, the friction :data:`repro.takuma.leg.linkage.MAX_FRICTION`, the
 #: delays :data:`repro.takuma.sim.rig.MAX_RELEASE_DELAY`; a pressure rise or a settling of more than 10 s
 #: is ten times the book's longest run.  ``free_speed_m_s`` may also be ``inf``.
 KNEE_RANGES = {
