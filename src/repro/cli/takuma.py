@@ -478,15 +478,21 @@ def _add_jump_design_options(design) -> None:
     design.add_argument("--json", action="store_true", help="with --for-jump: print the result as JSON (default: text)")
 
 
+def _add_routing_options(parser) -> None:
+    """The routing that ``jump`` and ``plate`` simulate: the paper's monopod's knee and hip, or a
+    robot file with its pulleys, and the tension."""
+    parser.add_argument("--knee", type=POSITION, nargs=2, default=None, metavar=("XK", "YK"),
+                        help=f"{POSITION_HELP}; each pulley within 50 mm of its link")  # fmt: skip
+    parser.add_argument("--hip", type=POSITION, nargs=2, default=None, metavar=("XH", "YH"), help=POSITION_HELP)
+    parser.add_argument("--robot", default=None, metavar="FILE", help=f"{ROBOT_HELP}; N = 2 to {MAX_CHAIN_JOINTS} joints")
+    parser.add_argument("--pulleys", default=None, metavar="JSON", help=PULLEYS_HELP)
+    parser.add_argument("--tension", type=TENSION, default=None, help=TENSION_HELP)
+
+
 def add_jump_command(commands) -> None:
     """Add ``jump`` and ``plate`` (the simulations) to the sub-parsers ``commands`` of :func:`repro.cli.build_parser`."""
     jump = commands.add_parser("jump", help="simulate a jump of a routing in PyBullet or MuJoCo")
-    jump.add_argument("--knee", type=POSITION, nargs=2, default=None, metavar=("XK", "YK"),
-                      help=f"{POSITION_HELP}; each pulley within 50 mm of its link")  # fmt: skip
-    jump.add_argument("--hip", type=POSITION, nargs=2, default=None, metavar=("XH", "YH"), help=POSITION_HELP)
-    jump.add_argument("--robot", default=None, metavar="FILE", help=f"{ROBOT_HELP}; N = 2 to {MAX_CHAIN_JOINTS} joints")
-    jump.add_argument("--pulleys", default=None, metavar="JSON", help=PULLEYS_HELP)
-    jump.add_argument("--tension", type=TENSION, default=None, help=TENSION_HELP)
+    _add_routing_options(jump)
     jump.add_argument("--engine", choices=ENGINES, default="pybullet",
                       help="pybullet (the book's engine, 1 ms step) or mujoco (its own tendon, 0.25 ms step)")  # fmt: skip
     jump.add_argument("--json", action="store_true", help="print the metrics as JSON")
@@ -494,12 +500,7 @@ def add_jump_command(commands) -> None:
     jump.set_defaults(run=_jump)
 
     plate = commands.add_parser("plate", help="the virtual force plate under a routing, in PyBullet or MuJoCo (JSON)")
-    plate.add_argument("--knee", type=POSITION, nargs=2, default=None, metavar=("XK", "YK"),
-                       help=f"{POSITION_HELP}; each pulley within 50 mm of its link")  # fmt: skip
-    plate.add_argument("--hip", type=POSITION, nargs=2, default=None, metavar=("XH", "YH"), help=POSITION_HELP)
-    plate.add_argument("--robot", default=None, metavar="FILE", help=f"{ROBOT_HELP}; N = 2 to {MAX_CHAIN_JOINTS} joints")
-    plate.add_argument("--pulleys", default=None, metavar="JSON", help=PULLEYS_HELP)
-    plate.add_argument("--tension", type=TENSION, default=None, help=TENSION_HELP)
+    _add_routing_options(plate)
     plate.add_argument("--engine", choices=ENGINES, default="pybullet", help="pybullet (the book's engine) or mujoco")
     plate.add_argument("--mount", choices=MOUNTS, default="welded",
                        help="welded (default): the foot bolted to the plate; resting: standing on it")  # fmt: skip

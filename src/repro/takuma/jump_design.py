@@ -283,11 +283,9 @@ def _next_direction(tried: list, refused: list, x: float, error: float | None) -
     last_good = tried[-1][0]
     if error is None:
         return (x + last_good) / 2
-    brackets = [(a, b) for a in tried for b in tried if a[0] < b[0] and a[1] * b[1] < 0]
-    if brackets:
-        (xa, ea), (xb, eb) = min(brackets, key=lambda pair: pair[1][0] - pair[0][0])
-        guess = xa - ea * (xb - xa) / (eb - ea)
-        return float(np.clip(guess, xa + 0.1 * (xb - xa), xb - 0.1 * (xb - xa)))
+    bracketed = _regula_falsi(tried)
+    if bracketed is not None:
+        return bracketed
     slope = -1.0  # a push that follows the design: one degree of ξ' less leans it one degree more
     if len(tried) >= 2:
         (x1, e1), (x2, e2) = tried[-2], tried[-1]
@@ -301,6 +299,17 @@ def _next_direction(tried: list, refused: list, x: float, error: float | None) -
         nearest = min(blocking, key=lambda r: abs(r - x))
         return (x + nearest) / 2
     return target
+
+
+def _regula_falsi(tried: list) -> float | None:
+    """Regula falsi inside the narrowest bracket of a sign change among ``tried`` [(value, error)],
+    kept a tenth of the bracket from its ends; None when no error changes sign."""
+    brackets = [(a, b) for a in tried for b in tried if a[0] < b[0] and a[1] * b[1] < 0]
+    if not brackets:
+        return None
+    (xa, ea), (xb, eb) = min(brackets, key=lambda pair: pair[1][0] - pair[0][0])
+    guess = xa - ea * (xb - xa) / (eb - ea)
+    return float(np.clip(guess, xa + 0.1 * (xb - xa), xb - 0.1 * (xb - xa)))
 
 
 def _direction_search(runs: _Runs, magnitude: float, start: float, stop: int) -> None:
@@ -338,11 +347,9 @@ def _secant_step(tried: list, last_good: float, x: float, error: float | None, l
     last two.  None: nowhere left to go."""
     if error is None:
         return (x + last_good) / 2
-    brackets = [(a, b) for a in tried for b in tried if a[0] < b[0] and a[1] * b[1] < 0]
-    if brackets:
-        (xa, ea), (xb, eb) = min(brackets, key=lambda pair: pair[1][0] - pair[0][0])
-        guess = xa - ea * (xb - xa) / (eb - ea)
-        return float(np.clip(guess, xa + 0.1 * (xb - xa), xb - 0.1 * (xb - xa)))
+    bracketed = _regula_falsi(tried)
+    if bracketed is not None:
+        return bracketed
     (x1, e1), (x2, e2) = tried[-2], tried[-1]
     if e2 == e1:
         return None
@@ -369,10 +376,12 @@ def _free_search(runs: _Runs, stop: int) -> None:
     on each, from the best so far; first probe :data:`FREE_PROBE` longer), its (F', ξ') held,
     until met, stuck, or ``stop`` simulations are spent in all."""
     for index in range(len(runs.done[runs.best()][0].free)):
-        magnitude, xi_deg = runs.best()[:2]
-        start = tuple(float(v) for v in runs.done[runs.best()][0].free)
+        best = runs.best()
+        magnitude, xi_deg = best[:2]
+        built, _, error = runs.done[best]
+        start = tuple(float(v) for v in built.free)
         low, high = FREE_RANGE
-        tried, last_good, x = [(start[index], runs.done[runs.best()][2])], start[index], start[index] * (1 + FREE_PROBE)
+        tried, last_good, x = [(start[index], error)], start[index], start[index] * (1 + FREE_PROBE)
         for _ in range(TRIES_PER_SIMULATION * max(1, stop - runs.simulations + 1)):
             free = start[:index] + (x,) + start[index + 1 :]
             if runs.met(runs.best()) or runs.simulations >= stop or (magnitude, xi_deg, 0.0, free) in runs.done:
